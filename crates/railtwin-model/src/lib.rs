@@ -1,0 +1,32 @@
+//! # railtwin-model
+//!
+//! The vertical vehicle/track model of Wang, Mao & Hu (2015), "Numerical simulation of a
+//! metro vehicle running over rail with fastening system failure using finite element
+//! method", corrected and completed as in the project's `MODEL_NOTES.md`:
+//!
+//! - [`vehicle`]: the 10-DOF multibody vehicle (Eqs. 1-10, 12);
+//! - [`rail`]: the Euler-Bernoulli rail of Hermite elements on discrete fasteners with
+//!   invalidation factors (Eqs. 13-19);
+//! - [`contact`]: the Hertz contact with loss of contact (Eq. 11);
+//! - [`newmark`]: Newmark-beta time integration;
+//! - [`simulation`]: the coupled stepper (Section 3), started from static equilibrium;
+//! - [`scenario`]: every input with the paper's values as defaults.
+//!
+//! The physics knows nothing of FMI, files or optimisers: it is a stepper with a small API
+//! (create from a [`Scenario`], [`Simulation::step`], read any output, read and write its
+//! whole [`ModelState`]).
+
+pub mod banded;
+pub mod contact;
+pub mod error;
+pub mod newmark;
+pub mod rail;
+pub mod scenario;
+pub mod simulation;
+pub mod vehicle;
+
+pub use error::ModelError;
+pub use scenario::{
+    ContactParams, FailedFastener, OutputParams, RunParams, Scenario, TrackParams, VehicleParams,
+};
+pub use simulation::{ModelState, Simulation, StepInfo, STATE_VERSION};

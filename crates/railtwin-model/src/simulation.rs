@@ -1,0 +1,652 @@
+//! The coupled vehicle/track stepper: Newmark-beta on both subsystems, coupled through the
+//! four Hertz contacts (Section 3 of the paper, solved in condensed form).
+//!
+//! One step from `t` to `t + dt`:
+//! 1. Track, free of contact forces: `K_hat_T u_free = M_T h_m + C_T h_c` (banded LDL^T,
+//!    factored once), with the Newmark history terms `h_m, h_c` of [`Newmark::history`].
+//! 2. Vehicle, free of contact forces: `z_free = K_hat_V^{-1} (F_g + M_V h_m + C_V h_c)`.
+//! 3. The contact forces `f` enter both linearly, so under wheel `j`
+//!    `delta_j = Zw_j - u_j - r_j = d_j - sum_i A_ji f_i`, with `d_j` from the free
+//!    solutions, `A = H + G`, `H_ji = (K_hat_V^{-1})_{wj,wi}` and
+//!    `G_ji = N_j^T K_hat_T^{-1} N_i`. The four equations `delta = d - A f(delta)`,
+//!    `f = C_H max(delta, 0)^1.5` are solved by Newton until the displacement update is at most
+//!    the tolerance (the criterion of Eq. 21). This converges to the same solution of the same
+//!    discrete equations as the paper's iteration (MODEL_NOTES.md allows it).
+//! 4. `u = K_hat_T^{-1} (M_T h_m + C_T h_c + sum_j N_j f_j)`, `z = z_free - K_hat_V^{-1} P^T f`,
+//!    then the Newmark updates of accelerations and velocities.
+//!
+//! The columns of `K_hat_T^{-1}` at the DOFs of each wheel's element are cached and computed
+//! again only when the wheel enters another element, so a step costs two banded solves.
+
+use nalgebra::{Matrix4, Vector4};
+use serde::{Deserialize, Serialize};
+
+use crate::banded::BandedLdl;
+use crate::contact::HertzContact;
+use crate::error::ModelError;
+use crate::newmark::Newmark;
+use crate::rail::{RailBeam, RailPoint};
+use crate::scenario::Scenario;
+use crate::vehicle::{wheel_dof, Mat10, Vec10, Vehicle, VEHICLE_DOFS, ZV};
+
+/// Version of the [`ModelState`] layout; bumped whenever it changes.
+pub const STATE_VERSION: u32 = 1;
+
+/// The whole dynamic state of a run: with the scenario, it restores a run exactly.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ModelState {
+    /// Layout version, [`STATE_VERSION`].
+    pub version: u32,
+    /// Time of the last landing on a step that was not a whole `dt` (or 0), s.
+    pub anchor_time_s: f64,
+    /// Full `dt` steps taken since the anchor.
+    pub steps_since_anchor: u64,
+    /// Total steps taken (full and partial).
+    pub steps_total: u64,
+    /// Vehicle displacements `[Zv, thv, Zt1, tht1, Zt2, tht2, Zw1..Zw4]`, m and rad.
+    pub vehicle_z: [f64; VEHICLE_DOFS],
+    /// Vehicle velocities, m/s and rad/s.
+    pub vehicle_v: [f64; VEHICLE_DOFS],
+    /// Vehicle accelerations, m/s^2 and rad/s^2.
+    pub vehicle_a: [f64; VEHICLE_DOFS],
+    /// Rail DOFs (free DOFs, `u, th` per interior node), m and rad.
+    pub rail_q: Vec<f64>,
+    /// Rail DOF velocities, m/s and rad/s.
+    pub rail_v: Vec<f64>,
+    /// Rail DOF accelerations, m/s^2 and rad/s^2.
+    pub rail_a: Vec<f64>,
+    /// Wheel/rail approach of each wheelset, m (positive = compression).
+    pub approach_m: [f64; 4],
+    /// Contact force of each wheelset, N.
+    pub contact_force_n: [f64; 4],
+    /// Vertical rail irregularity under each wheelset, m (positive downward = a dip).
+    pub irregularity_m: [f64; 4],
+    /// Coupling iterations of the last step.
+    pub iterations: u32,
+}
+
+/// What one step reports.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StepInfo {
+    /// Coupling iterations the step needed.
+    pub iterations: u32,
+    /// Last displacement update of the coupling iteration, m.
+    pub residual_m: f64,
+}
+
+/// The constant operators of a step of one size.
+#[derive(Debug, Clone)]
+struct StepOperator {
+    nm: Newmark,
+    track: BandedLdl,
+    /// `K_hat_V^{-1}`.
+    vehicle_inv: Mat10,
+    /// Wheel block of `K_hat_V^{-1}`.
+    h: Matrix4<f64>,
+    /// Per wheel: the element whose DOF columns of `K_hat_T^{-1}` are cached.
+    cache_element: [usize; 4],
+    /// Per wheel, per element DOF: the column of `K_hat_T^{-1}`.
+    columns: [[Vec<f64>; 4]; 4],
+}
+
+impl StepOperator {
+    fn new(dt_s: f64, vehicle: &Vehicle, rail: &RailBeam) -> Result<Self, ModelError> {
+        let nm = Newmark::average_acceleration(dt_s);
+        let mut k_hat = rail.stiffness.plus_scaled(nm.a0, &rail.mass);
+        for (i, c) in rail.damping_diag.iter().enumerate() {
+            k_hat.lower[i][0] += nm.a1 * c;
+        }
+        let track = k_hat.factor().ok_or_else(|| ModelError::InvalidParameter {
+            key: "track".into(),
+            value: "the assembled rail".into(),
+            allowed: "a positive-definite effective stiffness (check masses and stiffnesses)"
+                .into(),
+        })?;
+        let kv = vehicle.stiffness + vehicle.mass * nm.a0 + vehicle.damping * nm.a1;
+        let vehicle_inv = kv
+            .cholesky()
+            .ok_or_else(|| ModelError::InvalidParameter {
+                key: "vehicle".into(),
+                value: "the assembled vehicle".into(),
+                allowed: "a positive-definite effective stiffness (check masses)".into(),
+            })?
+            .inverse();
+        let mut h = Matrix4::zeros();
+        for j in 0..4 {
+            for i in 0..4 {
+                h[(j, i)] = vehicle_inv[(wheel_dof(j), wheel_dof(i))];
+            }
+        }
+        let n = rail.n_dofs();
+        let col = || vec![0.0; n];
+        Ok(Self {
+            nm,
+            track,
+            vehicle_inv,
+            h,
+            cache_element: [usize::MAX; 4],
+            columns: std::array::from_fn(|_| [col(), col(), col(), col()]),
+        })
+    }
+
+    /// Makes sure wheel `w`'s cached columns belong to `p.element`.
+    fn ensure_columns(&mut self, w: usize, p: &RailPoint) {
+        if self.cache_element[w] == p.element {
+            return;
+        }
+        for k in 0..4 {
+            let col = &mut self.columns[w][k];
+            col.iter_mut().for_each(|c| *c = 0.0);
+            col[p.dofs[k]] = 1.0;
+            self.track.solve_in_place(col);
+        }
+        self.cache_element[w] = p.element;
+    }
+
+    /// `G_ji = N_j^T K_hat_T^{-1} N_i` from the cached columns.
+    fn track_flexibility(&self, points: &[RailPoint; 4]) -> Matrix4<f64> {
+        let mut g = Matrix4::zeros();
+        for i in 0..4 {
+            for j in 0..4 {
+                let mut s = 0.0;
+                for b in 0..4 {
+                    let col = &self.columns[i][b];
+                    s += points[i].weights[b] * points[j].interpolate(col);
+                }
+                g[(j, i)] = s;
+            }
+        }
+        g
+    }
+}
+
+/// The parts of a model that a step reads but never changes.
+#[derive(Debug, Clone)]
+struct Structure {
+    scenario: Scenario,
+    vehicle: Vehicle,
+    rail: RailBeam,
+    hertz: HertzContact,
+    speed_m_s: f64,
+    offsets_m: [f64; 4],
+}
+
+impl Structure {
+    fn locate_wheels(&self, time_s: f64) -> Result<[RailPoint; 4], ModelError> {
+        let x_front = self.scenario.run.x_front_start_m + self.speed_m_s * time_s;
+        let mut pts = [self.rail.locate(self.rail.x_start_m); 4];
+        for (w, off) in self.offsets_m.iter().enumerate() {
+            let x = x_front + off;
+            if !self.rail.contains(x) {
+                return Err(ModelError::VehicleOffRail {
+                    time_s,
+                    wheelset: w + 1,
+                    x_m: x,
+                    x_start_m: self.rail.x_start_m,
+                    x_end_m: self.rail.x_end_m,
+                });
+            }
+            pts[w] = self.rail.locate(x);
+        }
+        Ok(pts)
+    }
+}
+
+/// Scratch vectors of the step (allocated once).
+#[derive(Debug, Clone)]
+struct Scratch {
+    rhs: Vec<f64>,
+    free: Vec<f64>,
+    hist_m: Vec<f64>,
+}
+
+/// The coupled vehicle/track model of one scenario, as a stepper.
+#[derive(Debug, Clone)]
+pub struct Simulation {
+    s: Structure,
+    full: StepOperator,
+    partial: Option<StepOperator>,
+    state: ModelState,
+    wheel_points: [RailPoint; 4],
+    sensor_points: Vec<RailPoint>,
+    scratch: Scratch,
+}
+
+impl Simulation {
+    /// Builds the model of a scenario and puts it in static equilibrium at t = 0.
+    pub fn new(scenario: &Scenario) -> Result<Self, ModelError> {
+        scenario.validate()?;
+        let vehicle = Vehicle::new(&scenario.vehicle, scenario.run.gravity_m_s2);
+        let rail = RailBeam::new(scenario);
+        let hertz = HertzContact {
+            constant_n_per_m1_5: scenario.contact.hertz_constant_n_per_m1_5,
+        };
+        let full = StepOperator::new(scenario.run.dt_s, &vehicle, &rail)?;
+        let n = rail.n_dofs();
+        let sensor_points = scenario
+            .output
+            .rail_sensors_x_m
+            .iter()
+            .map(|&x| rail.locate(x))
+            .collect();
+        let s = Structure {
+            speed_m_s: scenario.run.speed_m_s(),
+            offsets_m: scenario.vehicle.wheelset_offsets_m(),
+            scenario: scenario.clone(),
+            vehicle,
+            rail,
+            hertz,
+        };
+        let wheel_points = s.locate_wheels(0.0)?;
+        let mut sim = Self {
+            s,
+            full,
+            partial: None,
+            wheel_points,
+            sensor_points,
+            state: ModelState {
+                version: STATE_VERSION,
+                anchor_time_s: 0.0,
+                steps_since_anchor: 0,
+                steps_total: 0,
+                vehicle_z: [0.0; VEHICLE_DOFS],
+                vehicle_v: [0.0; VEHICLE_DOFS],
+                vehicle_a: [0.0; VEHICLE_DOFS],
+                rail_q: vec![0.0; n],
+                rail_v: vec![0.0; n],
+                rail_a: vec![0.0; n],
+                approach_m: [0.0; 4],
+                contact_force_n: [0.0; 4],
+                irregularity_m: [0.0; 4],
+                iterations: 0,
+            },
+            scratch: Scratch {
+                rhs: vec![0.0; n],
+                free: vec![0.0; n],
+                hist_m: vec![0.0; n],
+            },
+        };
+        sim.static_start()?;
+        Ok(sim)
+    }
+
+    /// Static equilibrium of the coupled system with zero velocities (MODEL_NOTES.md), and the
+    /// accelerations that the equations of motion give there (zero up to round-off).
+    ///
+    /// The vehicle on four wheels is statically determinate, so its wheel loads follow from
+    /// the vehicle alone; the rail then deflects under them (`K_T u = sum_j N_j f_j`), each
+    /// wheel sits `(f_j / C_H)^(2/3)` into the rail, and the sprung masses follow.
+    pub fn static_start(&mut self) -> Result<(), ModelError> {
+        let s = &self.s;
+        let (_, loads) = s.vehicle.static_equilibrium([0.0; 4]);
+        let mut u = vec![0.0; s.rail.n_dofs()];
+        for (p, f) in self.wheel_points.iter().zip(loads) {
+            p.spread(f, &mut u);
+        }
+        let k = s
+            .rail
+            .stiffness
+            .factor()
+            .ok_or_else(|| ModelError::InvalidParameter {
+                key: "track".into(),
+                value: "the assembled rail".into(),
+                allowed: "a positive-definite static stiffness".into(),
+            })?;
+        k.solve_in_place(&mut u);
+        let mut zw = [0.0; 4];
+        for j in 0..4 {
+            let approach = s.hertz.approach_m(loads[j]);
+            self.state.approach_m[j] = approach;
+            zw[j] = self.wheel_points[j].interpolate(&u) + self.state.irregularity_m[j] + approach;
+            self.state.contact_force_n[j] = s.hertz.force_n(approach);
+        }
+        let (z, _) = s.vehicle.static_equilibrium(zw);
+        self.state.vehicle_z = z.into();
+        self.state.rail_q = u;
+        self.state.vehicle_v = [0.0; VEHICLE_DOFS];
+        self.state.rail_v.iter_mut().for_each(|v| *v = 0.0);
+        self.initial_accelerations()
+    }
+
+    /// Accelerations from the equations of motion at the current displacements and velocities:
+    /// `M a = F - C v - K u` for vehicle and rail.
+    fn initial_accelerations(&mut self) -> Result<(), ModelError> {
+        let s = &self.s;
+        let f = self.state.contact_force_n;
+        let z = Vec10::from(self.state.vehicle_z);
+        let v = Vec10::from(self.state.vehicle_v);
+        let mut load = s.vehicle.gravity_load_n - s.vehicle.damping * v - s.vehicle.stiffness * z;
+        for j in 0..4 {
+            load[wheel_dof(j)] -= f[j];
+        }
+        // The vehicle mass matrix is diagonal and positive (validated).
+        let a = load.component_div(&s.vehicle.mass.diagonal());
+        self.state.vehicle_a = a.into();
+        let n = s.rail.n_dofs();
+        let mut ku = vec![0.0; n];
+        s.rail.stiffness.mul_vec(&self.state.rail_q, &mut ku);
+        let mut rhs = vec![0.0; n];
+        for (p, fj) in self.wheel_points.iter().zip(f) {
+            p.spread(fj, &mut rhs);
+        }
+        for i in 0..n {
+            rhs[i] -= ku[i] + s.rail.damping_diag[i] * self.state.rail_v[i];
+        }
+        let m = s
+            .rail
+            .mass
+            .factor()
+            .ok_or_else(|| ModelError::InvalidParameter {
+                key: "track.rail_mass_kg_per_m".into(),
+                value: format!("{}", s.scenario.track.rail_mass_kg_per_m),
+                allowed: "a value giving a positive-definite mass matrix".into(),
+            })?;
+        m.solve_in_place(&mut rhs);
+        self.state.rail_a = rhs;
+        Ok(())
+    }
+
+    /// One full time step of `dt_s`.
+    pub fn step(&mut self) -> Result<StepInfo, ModelError> {
+        let t_new = self.state.anchor_time_s
+            + (self.state.steps_since_anchor + 1) as f64 * self.s.scenario.run.dt_s;
+        let info = advance(
+            &self.s,
+            &mut self.full,
+            &mut self.state,
+            &mut self.scratch,
+            &mut self.wheel_points,
+            t_new,
+        )?;
+        self.state.steps_since_anchor += 1;
+        Ok(info)
+    }
+
+    /// Advances to `t_target_s` in full steps and, if `t_target_s` is not a whole number of
+    /// steps away, one shorter step that lands on it exactly. Times within `1e-9 dt` count as
+    /// equal. Returns the number of steps taken; on error the state is that of the last step
+    /// that succeeded.
+    pub fn advance_to(&mut self, t_target_s: f64) -> Result<u32, ModelError> {
+        let dt = self.s.scenario.run.dt_s;
+        let eps = 1e-9 * dt;
+        let mut steps = 0;
+        loop {
+            let remaining = t_target_s - self.time_s();
+            if remaining <= eps {
+                return Ok(steps);
+            }
+            if remaining >= dt - eps {
+                self.step()?;
+            } else {
+                self.step_partial(t_target_s)?;
+            }
+            steps += 1;
+        }
+    }
+
+    /// One step shorter than `dt_s` that ends at `t_new_s` exactly.
+    fn step_partial(&mut self, t_new_s: f64) -> Result<StepInfo, ModelError> {
+        let h = t_new_s - self.time_s();
+        let dt = self.s.scenario.run.dt_s;
+        let mut op = match self.partial.take() {
+            Some(p) if (p.nm.dt_s - h).abs() <= 1e-9 * dt => p,
+            _ => StepOperator::new(h, &self.s.vehicle, &self.s.rail)?,
+        };
+        let r = advance(
+            &self.s,
+            &mut op,
+            &mut self.state,
+            &mut self.scratch,
+            &mut self.wheel_points,
+            t_new_s,
+        );
+        self.partial = Some(op);
+        let info = r?;
+        self.state.anchor_time_s = t_new_s;
+        self.state.steps_since_anchor = 0;
+        Ok(info)
+    }
+
+    // ----- read-outs -----
+
+    /// The scenario this model was built from.
+    pub fn scenario(&self) -> &Scenario {
+        &self.s.scenario
+    }
+
+    /// The rail (mesh, matrices, fasteners).
+    pub fn rail(&self) -> &RailBeam {
+        &self.s.rail
+    }
+
+    /// The vehicle's matrices.
+    pub fn vehicle(&self) -> &Vehicle {
+        &self.s.vehicle
+    }
+
+    /// Current time, s.
+    pub fn time_s(&self) -> f64 {
+        self.state.anchor_time_s + self.state.steps_since_anchor as f64 * self.s.scenario.run.dt_s
+    }
+
+    /// Position of the leading wheelset, m.
+    pub fn x_front_m(&self) -> f64 {
+        self.s.scenario.run.x_front_start_m + self.s.speed_m_s * self.time_s()
+    }
+
+    /// Positions of the four wheelsets, m.
+    pub fn wheelset_x_m(&self) -> [f64; 4] {
+        let x = self.x_front_m();
+        self.s.offsets_m.map(|o| x + o)
+    }
+
+    /// Contact force of each wheelset, N.
+    pub fn contact_force_n(&self) -> [f64; 4] {
+        self.state.contact_force_n
+    }
+
+    /// Vehicle displacements `[Zv, thv, Zt1, tht1, Zt2, tht2, Zw1..Zw4]`, m and rad.
+    pub fn vehicle_displacement(&self) -> [f64; VEHICLE_DOFS] {
+        self.state.vehicle_z
+    }
+
+    /// Vehicle accelerations, m/s^2 and rad/s^2.
+    pub fn vehicle_acceleration(&self) -> [f64; VEHICLE_DOFS] {
+        self.state.vehicle_a
+    }
+
+    /// Vertical acceleration of the car body at its centre of mass, m/s^2.
+    pub fn carbody_acceleration_m_s2(&self) -> f64 {
+        self.state.vehicle_a[ZV]
+    }
+
+    /// Rail displacement under each wheelset, m.
+    pub fn rail_displacement_under_wheels_m(&self) -> [f64; 4] {
+        self.wheel_points.map(|p| p.interpolate(&self.state.rail_q))
+    }
+
+    /// Rail displacement at `x_m` (Hermite interpolation; clamped to the rail), m.
+    pub fn rail_displacement_at_m(&self, x_m: f64) -> f64 {
+        self.s.rail.locate(x_m).interpolate(&self.state.rail_q)
+    }
+
+    /// Rail acceleration at `x_m` (clamped to the rail), m/s^2.
+    pub fn rail_acceleration_at_m_s2(&self, x_m: f64) -> f64 {
+        self.s.rail.locate(x_m).interpolate(&self.state.rail_a)
+    }
+
+    /// Rail displacement at each sensor of the scenario, m.
+    pub fn sensor_displacements_m(&self, out: &mut [f64]) {
+        for (o, p) in out.iter_mut().zip(&self.sensor_points) {
+            *o = p.interpolate(&self.state.rail_q);
+        }
+    }
+
+    /// Coupling iterations of the last step.
+    pub fn iterations(&self) -> u32 {
+        self.state.iterations
+    }
+
+    /// Sets the vertical rail irregularity under each wheelset (m, positive = a dip), held
+    /// over the following steps.
+    pub fn set_irregularity_m(&mut self, r: [f64; 4]) -> Result<(), ModelError> {
+        for (j, v) in r.iter().enumerate() {
+            if !v.is_finite() {
+                return Err(ModelError::InvalidParameter {
+                    key: format!("irregularity of wheelset {}", j + 1),
+                    value: format!("{v}"),
+                    allowed: "a finite number of metres".into(),
+                });
+            }
+        }
+        self.state.irregularity_m = r;
+        Ok(())
+    }
+
+    /// The whole dynamic state.
+    pub fn state(&self) -> &ModelState {
+        &self.state
+    }
+
+    /// Restores a state taken from a model of the same scenario.
+    pub fn set_state(&mut self, st: &ModelState) -> Result<(), ModelError> {
+        let n = self.s.rail.n_dofs();
+        if st.version != STATE_VERSION {
+            return Err(ModelError::StateMismatch {
+                reason: format!(
+                    "state version {} (this model reads {STATE_VERSION})",
+                    st.version
+                ),
+            });
+        }
+        for (name, len) in [
+            ("rail_q", st.rail_q.len()),
+            ("rail_v", st.rail_v.len()),
+            ("rail_a", st.rail_a.len()),
+        ] {
+            if len != n {
+                return Err(ModelError::StateMismatch {
+                    reason: format!("{name} has {len} entries, this rail has {n} DOFs"),
+                });
+            }
+        }
+        let time = st.anchor_time_s + st.steps_since_anchor as f64 * self.s.scenario.run.dt_s;
+        let points = self.s.locate_wheels(time)?;
+        self.state = st.clone();
+        self.wheel_points = points;
+        Ok(())
+    }
+}
+
+/// The step itself, with the operator of its size. On error nothing but the operator's
+/// column cache has changed.
+fn advance(
+    s: &Structure,
+    op: &mut StepOperator,
+    st: &mut ModelState,
+    buf: &mut Scratch,
+    wheel_points: &mut [RailPoint; 4],
+    t_new: f64,
+) -> Result<StepInfo, ModelError> {
+    let points = s.locate_wheels(t_new)?;
+    for (w, p) in points.iter().enumerate() {
+        op.ensure_columns(w, p);
+    }
+    let nm = op.nm;
+    let n = s.rail.n_dofs();
+    // 1. track history load: rhs = M_T h_m + C_T h_c ; free = K_hat_T^{-1} rhs
+    for i in 0..n {
+        buf.hist_m[i] = nm.history(st.rail_q[i], st.rail_v[i], st.rail_a[i]).0;
+    }
+    s.rail.mass.mul_vec(&buf.hist_m, &mut buf.rhs);
+    for i in 0..n {
+        let hc = nm.history(st.rail_q[i], st.rail_v[i], st.rail_a[i]).1;
+        buf.rhs[i] += s.rail.damping_diag[i] * hc;
+    }
+    buf.free.copy_from_slice(&buf.rhs);
+    op.track.solve_in_place(&mut buf.free);
+    // 2. vehicle free response: z_free = K_hat_V^{-1} (F_g + M_V h_m + C_V h_c)
+    let mut hm = Vec10::zeros();
+    let mut hc = Vec10::zeros();
+    for i in 0..VEHICLE_DOFS {
+        (hm[i], hc[i]) = nm.history(st.vehicle_z[i], st.vehicle_v[i], st.vehicle_a[i]);
+    }
+    let rhs_v = s.vehicle.gravity_load_n + s.vehicle.mass * hm + s.vehicle.damping * hc;
+    let z_free = op.vehicle_inv * rhs_v;
+    // 3. condensed contact problem: delta = d - A f(delta)
+    let a = op.h + op.track_flexibility(&points);
+    let mut d = Vector4::zeros();
+    for j in 0..4 {
+        d[j] = z_free[wheel_dof(j)] - points[j].interpolate(&buf.free) - st.irregularity_m[j];
+    }
+    let tol = s.scenario.run.tolerance_m;
+    let max_it = s.scenario.run.max_iterations;
+    let mut delta = Vector4::from(st.approach_m);
+    let mut residual = f64::INFINITY;
+    let mut iterations = 0;
+    while iterations < max_it {
+        iterations += 1;
+        let mut f = Vector4::zeros();
+        let mut kf = Matrix4::zeros();
+        for j in 0..4 {
+            f[j] = s.hertz.force_n(delta[j]);
+            kf[(j, j)] = s.hertz.stiffness_n_per_m(delta[j]);
+        }
+        // R = delta + A f(delta) - d ; J = I + A diag(f'(delta)) ; delta -= J^{-1} R
+        let res = delta + a * f - d;
+        let jac = Matrix4::identity() + a * kf;
+        let Some(update) = jac.lu().solve(&res) else {
+            break;
+        };
+        delta -= update;
+        residual = update.amax();
+        if !residual.is_finite() || residual <= tol {
+            break;
+        }
+    }
+    if !(residual <= tol) {
+        return Err(ModelError::CouplingNotConverged {
+            time_s: t_new,
+            residual_m: residual,
+            tolerance_m: tol,
+            iterations,
+        });
+    }
+    let force = [0, 1, 2, 3].map(|j| s.hertz.force_n(delta[j]));
+    // 4. final displacements, then the Newmark updates
+    for (p, f) in points.iter().zip(force) {
+        p.spread(f, &mut buf.rhs);
+    }
+    op.track.solve_in_place(&mut buf.rhs);
+    let mut z_new = z_free;
+    for (j, f) in force.iter().enumerate() {
+        z_new -= op.vehicle_inv.column(wheel_dof(j)) * *f;
+    }
+    if !z_new.iter().all(|v| v.is_finite()) || !buf.rhs.iter().all(|v| v.is_finite()) {
+        return Err(ModelError::NonFinite {
+            time_s: t_new,
+            what: "the displacement field".into(),
+        });
+    }
+    for i in 0..n {
+        let a_new = nm.acceleration(buf.rhs[i], st.rail_q[i], st.rail_v[i], st.rail_a[i]);
+        st.rail_v[i] = nm.velocity(st.rail_v[i], st.rail_a[i], a_new);
+        st.rail_a[i] = a_new;
+        st.rail_q[i] = buf.rhs[i];
+    }
+    for i in 0..VEHICLE_DOFS {
+        let a_new = nm.acceleration(z_new[i], st.vehicle_z[i], st.vehicle_v[i], st.vehicle_a[i]);
+        st.vehicle_v[i] = nm.velocity(st.vehicle_v[i], st.vehicle_a[i], a_new);
+        st.vehicle_a[i] = a_new;
+        st.vehicle_z[i] = z_new[i];
+    }
+    st.approach_m = delta.into();
+    st.contact_force_n = force;
+    st.iterations = iterations;
+    st.steps_total += 1;
+    *wheel_points = points;
+    Ok(StepInfo {
+        iterations,
+        residual_m: residual,
+    })
+}
