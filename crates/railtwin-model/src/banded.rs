@@ -56,17 +56,24 @@ impl SymBanded {
     /// `y = A x`.
     pub fn mul_vec(&self, x: &[f64], y: &mut [f64]) {
         let n = self.n();
-        debug_assert!(x.len() == n && y.len() == n);
-        for i in 0..n {
-            let row = &self.lower[i];
+        assert!(x.len() == n && y.len() == n, "mul_vec: length mismatch");
+        // y_i = sum_k A(i, i-k) x_{i-k} + sum_k A(i+k, i) x_{i+k}
+        for (i, (yi, row)) in y.iter_mut().zip(&self.lower).enumerate() {
             let mut s = row[0] * x[i];
-            for k in 1..=BAND.min(i) {
-                s += row[k] * x[i - k];
+            if i >= BAND && i + BAND < n {
+                let w = &x[i - BAND..=i + BAND];
+                let below = &self.lower[i + 1..=i + BAND];
+                s += row[1] * w[2] + row[2] * w[1] + row[3] * w[0];
+                s += below[0][1] * w[4] + below[1][2] * w[5] + below[2][3] * w[6];
+            } else {
+                for k in 1..=BAND.min(i) {
+                    s += row[k] * x[i - k];
+                }
+                for k in 1..=BAND.min(n - 1 - i) {
+                    s += self.lower[i + k][k] * x[i + k];
+                }
             }
-            for k in 1..=BAND.min(n - 1 - i) {
-                s += self.lower[i + k][k] * x[i + k];
-            }
-            y[i] = s;
+            *yi = s;
         }
     }
 
@@ -95,44 +102,71 @@ impl SymBanded {
             d[i] = s;
             l[i][0] = 1.0;
         }
+        let col = |k: usize| l.iter().map(|r| r[k]).collect::<Vec<f64>>();
+        let mut l_below = [col(1), col(2), col(3)];
+        for (k, lk) in l_below.iter_mut().enumerate() {
+            // zero the entries that point above the first row
+            for v in lk.iter_mut().take(k + 1) {
+                *v = 0.0;
+            }
+        }
+        // The same entries indexed by column: u[k - 1][i] = L(i + k, i) (zero past the end).
+        let mut l_right = [vec![0.0; n], vec![0.0; n], vec![0.0; n]];
+        for (k, lk) in l_below.iter().enumerate() {
+            for i in 0..n.saturating_sub(k + 1) {
+                l_right[k][i] = lk[i + k + 1];
+            }
+        }
         let inv_d = d.iter().map(|x| 1.0 / x).collect();
-        Some(BandedLdl { l, inv_d })
+        Some(BandedLdl {
+            l: l_below,
+            u: l_right,
+            inv_d,
+        })
     }
 }
 
-/// `A = L D L^T` of a [`SymBanded`] matrix.
+/// `A = L D L^T` of a [`SymBanded`] matrix, stored by sub-diagonals:
+/// `l[k - 1][i] = L(i, i - k)` (zero where `i < k`).
 #[derive(Debug, Clone, PartialEq)]
 pub struct BandedLdl {
-    l: Vec<[f64; BAND + 1]>,
+    l: [Vec<f64>; BAND],
+    /// `u[k - 1][i] = L(i + k, i)` (zero where `i + k >= n`).
+    u: [Vec<f64>; BAND],
     inv_d: Vec<f64>,
 }
 
 impl BandedLdl {
     /// Order of the factored matrix.
     pub fn n(&self) -> usize {
-        self.l.len()
+        self.inv_d.len()
     }
 
     /// Solves `A x = b` in place (`b` becomes `x`). No allocation.
+    ///
+    /// Both sweeps are recurrences; the three previous values are kept in registers and the
+    /// term of the nearest one is subtracted last, so that only one multiply-subtract per row
+    /// lies on the critical path.
     pub fn solve_in_place(&self, b: &mut [f64]) {
-        let n = self.n();
-        debug_assert_eq!(b.len(), n);
-        // y := L^{-1} b
-        for i in 1..n {
-            let row = &self.l[i];
-            let mut s = b[i];
-            for k in 1..=BAND.min(i) {
-                s -= row[k] * b[i - k];
-            }
-            b[i] = s;
+        assert_eq!(b.len(), self.n(), "solve_in_place: length mismatch");
+        let [l1, l2, l3] = &self.l;
+        // y := L^{-1} b :  y_i = b_i - L(i,i-3) y_{i-3} - L(i,i-2) y_{i-2} - L(i,i-1) y_{i-1}
+        let (mut y1, mut y2, mut y3) = (0.0, 0.0, 0.0);
+        for (((bi, a1), a2), a3) in b.iter_mut().zip(l1).zip(l2).zip(l3) {
+            let t = *bi - a3 * y3 - a2 * y2;
+            let y = t - a1 * y1;
+            *bi = y;
+            (y3, y2, y1) = (y2, y1, y);
         }
-        // z := D^{-1} y ; x := L^{-T} z
-        for i in (0..n).rev() {
-            let mut s = b[i] * self.inv_d[i];
-            for k in 1..=BAND.min(n - 1 - i) {
-                s -= self.l[i + k][k] * b[i + k];
-            }
-            b[i] = s;
+        // x := L^{-T} D^{-1} y :  x_i = y_i / D_i - L(i+1,i) x_{i+1} - L(i+2,i) x_{i+2} - L(i+3,i) x_{i+3}
+        let [u1, u2, u3] = &self.u;
+        let (mut x1, mut x2, mut x3) = (0.0, 0.0, 0.0);
+        let rows = b.iter_mut().zip(&self.inv_d).zip(u1).zip(u2).zip(u3);
+        for ((((bi, di), c1), c2), c3) in rows.rev() {
+            let t = *bi * di - c3 * x3 - c2 * x2;
+            let x = t - c1 * x1;
+            *bi = x;
+            (x3, x2, x1) = (x2, x1, x);
         }
     }
 }
