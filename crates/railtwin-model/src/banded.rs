@@ -170,3 +170,48 @@ impl BandedLdl {
         }
     }
 }
+
+impl BandedLdl {
+    /// Solves `A X = B` in place for `m` right-hand sides at once (`B` becomes `X`).
+    ///
+    /// `b` holds the `n x m` matrix row by row (`b[i * m + p]` = row `i`, column `p`), so each
+    /// row operation runs over `m` contiguous values. Used by the forward sensitivities, which
+    /// carry one column per parameter.
+    pub fn solve_many_in_place(&self, b: &mut [f64], m: usize) {
+        let n = self.n();
+        assert_eq!(b.len(), n * m, "solve_many_in_place: length mismatch");
+        if m == 0 {
+            return;
+        }
+        // Y := L^{-1} B : row_i -= L(i,i-k) row_{i-k}, k = 1..3
+        for i in 1..n {
+            let (before, rest) = b.split_at_mut(i * m);
+            let row = &mut rest[..m];
+            for k in 1..=BAND.min(i) {
+                let lik = self.l[k - 1][i];
+                if lik != 0.0 {
+                    let prev = &before[(i - k) * m..(i - k + 1) * m];
+                    for (r, p) in row.iter_mut().zip(prev) {
+                        *r -= lik * p;
+                    }
+                }
+            }
+        }
+        // X := L^{-T} D^{-1} Y : row_i = row_i / D_i - L(i+k,i) row_{i+k}, k = 1..3
+        for i in (0..n).rev() {
+            let (head, after) = b.split_at_mut((i + 1) * m);
+            let row = &mut head[i * m..];
+            let di = self.inv_d[i];
+            row.iter_mut().for_each(|r| *r *= di);
+            for k in 1..=BAND.min(n - 1 - i) {
+                let lki = self.u[k - 1][i];
+                if lki != 0.0 {
+                    let next = &after[(k - 1) * m..k * m];
+                    for (r, x) in row.iter_mut().zip(next) {
+                        *r -= lki * x;
+                    }
+                }
+            }
+        }
+    }
+}

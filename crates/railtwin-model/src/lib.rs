@@ -11,6 +11,7 @@
 //! - [`newmark`]: Newmark-beta time integration;
 //! - [`simulation`]: the coupled stepper (Section 3), started from static equilibrium;
 //! - [`scenario`]: every input with the paper's values as defaults.
+//! - [`sensitivity`]: exact forward sensitivities of a run w.r.t. fastener gammas.
 //!
 //! The physics knows nothing of FMI, files or optimisers: it is a stepper with a small API
 //! (create from a [`Scenario`], [`Simulation::step`], read any output, read and write its
@@ -22,6 +23,7 @@ pub mod error;
 pub mod newmark;
 pub mod rail;
 pub mod scenario;
+pub mod sensitivity;
 pub mod simulation;
 pub mod vehicle;
 
@@ -29,4 +31,5 @@ pub use error::ModelError;
 pub use scenario::{
     ContactParams, FailedFastener, OutputParams, RunParams, Scenario, TrackParams, VehicleParams,
 };
+pub use sensitivity::Sensitivities;
 pub use simulation::{ModelState, Simulation, StepInfo, STATE_VERSION};

@@ -1,0 +1,505 @@
+//! Forward sensitivities of a run with respect to the invalidation factors `gamma_k` of chosen
+//! fasteners: the exact derivative of the discrete Newmark/Hertz recursion of
+//! [`crate::simulation`], carried alongside a running [`Simulation`].
+//!
+//! Fastener `k` (free displacement DOF `i`) enters only the track matrices:
+//! `K = K_0 + (1 - gamma_k) k_f e_i e_i^T`, `C = C_0 + (1 - gamma_k) c_f e_i e_i^T`, so
+//! `dK/dgamma_k = -k_f e_i e_i^T`, `dC/dgamma_k = -c_f e_i e_i^T`.
+//!
+//! One step (`K_hat u1 = M h_m + C h_c + sum_j N_j f_j`, `K_hat = K + a0 M + a1 C`),
+//! differentiated, with `s = du/dgamma_k` and the same `K_hat`:
+//!
+//! `K_hat s1 = M dh_m + C dh_c + N df + e_i (k_f u1_i + c_f v1_i)`
+//!
+//! (the last term is `-dK_hat u1 + dC h_c`, using the Newmark identity
+//! `v1 = a1 (u1 - u) - a4 v - a5 a`). The contact forces are linearised at the converged
+//! approach: `df = F' ddelta`, `F' = diag(1.5 C_H sqrt(delta))`, and from
+//! `delta = d - A f(delta)`: `(I + A F') ddelta = dd`, where `dd` is the sensitivity of the
+//! contact-free approach (`dd_j = dz_free_wj - N_j^T s_free`). This is the same as carrying
+//! `dA = dG = -N^T K_hat^{-1} dK_hat K_hat^{-1} N` explicitly, but needs no extra solve:
+//! `s1 = s_free + sum_j (K_hat^{-1} N_j) df_j`. The vehicle does not depend on gamma:
+//! `dz1 = dz_free - K_hat_V^{-1} P^T df`. Accelerations and velocities follow the Newmark
+//! updates, which are linear.
+//!
+//! The static start is differentiated too: `K u0 = sum_j N_j f_j` with loads that do not
+//! depend on gamma gives `K s0 = k_f u0_i e_i`; the wheels follow the rail under them and the
+//! sprung masses follow the wheels (`dz_r = -K_rr^{-1} K_rw dz_w`).
+//!
+//! All parameters are carried at once: every rail field is an `n x m` matrix stored row by
+//! row (`x[i * m + p]`), so each row operation is a contiguous loop over the parameters.
+//!
+//! Only full steps ([`Simulation::step`]) are differentiated; call [`Sensitivities::step`]
+//! after each of them.
+
+use nalgebra::{Dyn, Matrix4, OMatrix, Vector4, U10};
+
+use crate::banded::{BandedLdl, SymBanded, BAND};
+use crate::contact::HertzContact;
+use crate::error::ModelError;
+use crate::newmark::Newmark;
+use crate::rail::RailPoint;
+use crate::simulation::Simulation;
+use crate::vehicle::{wheel_dof, Mat10, VEHICLE_DOFS};
+
+/// A 10 x m matrix: one column of vehicle sensitivities per parameter.
+type VehicleMat = OMatrix<f64, U10, Dyn>;
+
+/// One parameter: the invalidation factor of one fastener.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Param {
+    /// Free displacement DOF of the fastener's node (None at a clamped end: no effect).
+    dof: Option<usize>,
+    /// Healthy fastener stiffness k_f, N/m.
+    kf_n_per_m: f64,
+    /// Healthy fastener damping c_f, N s/m.
+    cf_n_s_per_m: f64,
+}
+
+/// Forward sensitivities `d(state)/d(gamma_k)` for a list of fasteners, in step with a
+/// [`Simulation`] of the same scenario.
+#[derive(Debug, Clone)]
+pub struct Sensitivities {
+    params: Vec<Param>,
+    m: usize,
+    n: usize,
+    steps: u64,
+    nm: Newmark,
+    k_hat: BandedLdl,
+    mass_rows: Vec<[f64; 2 * BAND + 1]>,
+    damping_diag: Vec<f64>,
+    vehicle_mass: Mat10,
+    vehicle_damping: Mat10,
+    vehicle_inv: Mat10,
+    /// Wheel block of `K_hat_V^{-1}`.
+    h: Matrix4<f64>,
+    hertz: HertzContact,
+    cache_element: [usize; 4],
+    /// Per wheel, per element DOF: the column of `K_hat_T^{-1}`.
+    columns: [[Vec<f64>; 4]; 4],
+    /// Per wheel: `K_hat_T^{-1} N_j` at the current point.
+    wheel_response: [Vec<f64>; 4],
+    points: [RailPoint; 4],
+    sq: Vec<f64>,
+    sv: Vec<f64>,
+    sa: Vec<f64>,
+    work: Vec<f64>,
+    work2: Vec<f64>,
+    tz: VehicleMat,
+    tv: VehicleMat,
+    ta: VehicleMat,
+    /// Per wheel: contact force sensitivities, N per unit gamma.
+    df: [Vec<f64>; 4],
+}
+
+fn mismatch(reason: impl Into<String>) -> ModelError {
+    ModelError::StateMismatch {
+        reason: reason.into(),
+    }
+}
+
+/// Rows of a banded matrix as 7 coefficients for columns `i - 3 ..= i + 3` (0 off the matrix).
+fn band_rows(a: &SymBanded) -> Vec<[f64; 2 * BAND + 1]> {
+    let n = a.n();
+    (0..n)
+        .map(|i| {
+            let mut r = [0.0; 2 * BAND + 1];
+            for (c, v) in r.iter_mut().enumerate() {
+                let j = i as i64 - BAND as i64 + c as i64;
+                if j >= 0 && (j as usize) < n {
+                    *v = a.get(i, j as usize);
+                }
+            }
+            r
+        })
+        .collect()
+}
+
+/// `Y = A X` for a banded `A` given by [`band_rows`] and `n x m` row-major `X`, `Y`.
+fn band_mul_many(rows: &[[f64; 2 * BAND + 1]], x: &[f64], y: &mut [f64], m: usize) {
+    let n = rows.len();
+    for (i, row) in rows.iter().enumerate() {
+        let out = &mut y[i * m..(i + 1) * m];
+        out.iter_mut().for_each(|v| *v = 0.0);
+        for (c, &a) in row.iter().enumerate() {
+            let j = i as i64 - BAND as i64 + c as i64;
+            if a == 0.0 || j < 0 || j as usize >= n {
+                continue;
+            }
+            let xj = &x[j as usize * m..(j as usize + 1) * m];
+            for (o, v) in out.iter_mut().zip(xj) {
+                *o += a * v;
+            }
+        }
+    }
+}
+
+/// `sum_k N_k x[dof_k, p]` for column `p` of an `n x m` row-major field.
+#[inline]
+fn interpolate_col(pt: &RailPoint, x: &[f64], m: usize, p: usize) -> f64 {
+    let mut s = 0.0;
+    for k in 0..4 {
+        s += pt.weights[k] * x[pt.dofs[k] * m + p];
+    }
+    s
+}
+
+fn interpolate_all(pt: &RailPoint, x: &[f64], m: usize, out: &mut [f64]) {
+    assert_eq!(
+        out.len(),
+        m,
+        "read-out length must equal the number of parameters"
+    );
+    for (p, o) in out.iter_mut().enumerate() {
+        *o = interpolate_col(pt, x, m, p);
+    }
+}
+
+impl Sensitivities {
+    /// Starts the sensitivities of `sim` (which must be at its static start, t = 0) with
+    /// respect to the gamma of the fasteners `fasteners` (indices into
+    /// `sim.rail().fasteners`).
+    pub fn new(sim: &Simulation, fasteners: &[usize]) -> Result<Self, ModelError> {
+        let st = sim.state();
+        if st.steps_total != 0 {
+            return Err(mismatch(
+                "sensitivities start from the static start (no step taken yet)",
+            ));
+        }
+        let rail = sim.rail();
+        let sc = sim.scenario();
+        let n = rail.n_dofs();
+        let m = fasteners.len();
+        let mut params = Vec::with_capacity(m);
+        for &k in fasteners {
+            let f = rail
+                .fasteners
+                .get(k)
+                .ok_or_else(|| ModelError::InvalidParameter {
+                    key: "fastener index".into(),
+                    value: k.to_string(),
+                    allowed: format!("0 ..= {}", rail.fasteners.len().saturating_sub(1)),
+                })?;
+            params.push(Param {
+                dof: rail.u_dof(f.node),
+                kf_n_per_m: sc.track.fastener_stiffness_n_per_m,
+                cf_n_s_per_m: sc.track.fastener_damping_n_s_per_m,
+            });
+        }
+        let not_pd = |what: &str| ModelError::InvalidParameter {
+            key: "track".into(),
+            value: "the assembled rail".into(),
+            allowed: format!("a positive-definite {what}"),
+        };
+        // The same effective stiffness as the simulation's step operator.
+        let nm = Newmark::average_acceleration(sc.run.dt_s);
+        let mut k_hat = rail.stiffness.plus_scaled(nm.a0, &rail.mass);
+        for (i, c) in rail.damping_diag.iter().enumerate() {
+            k_hat.lower[i][0] += nm.a1 * c;
+        }
+        let k_hat = k_hat
+            .factor()
+            .ok_or_else(|| not_pd("effective stiffness"))?;
+        let veh = sim.vehicle();
+        let kv = veh.stiffness + veh.mass * nm.a0 + veh.damping * nm.a1;
+        let vehicle_inv = kv
+            .cholesky()
+            .ok_or_else(|| mismatch("the vehicle's effective stiffness is not positive definite"))?
+            .inverse();
+        let mut h = Matrix4::zeros();
+        for j in 0..4 {
+            for i in 0..4 {
+                h[(j, i)] = vehicle_inv[(wheel_dof(j), wheel_dof(i))];
+            }
+        }
+        let points = sim.wheelset_x_m().map(|x| rail.locate(x));
+        let col = || vec![0.0; n];
+        let mut s = Self {
+            params,
+            m,
+            n,
+            steps: 0,
+            nm,
+            k_hat,
+            mass_rows: band_rows(&rail.mass),
+            damping_diag: rail.damping_diag.clone(),
+            vehicle_mass: veh.mass,
+            vehicle_damping: veh.damping,
+            vehicle_inv,
+            h,
+            hertz: HertzContact {
+                constant_n_per_m1_5: sc.contact.hertz_constant_n_per_m1_5,
+            },
+            cache_element: [usize::MAX; 4],
+            columns: std::array::from_fn(|_| [col(), col(), col(), col()]),
+            wheel_response: std::array::from_fn(|_| col()),
+            points,
+            sq: vec![0.0; n * m],
+            sv: vec![0.0; n * m],
+            sa: vec![0.0; n * m],
+            work: vec![0.0; n * m],
+            work2: vec![0.0; n * m],
+            tz: VehicleMat::zeros(m),
+            tv: VehicleMat::zeros(m),
+            ta: VehicleMat::zeros(m),
+            df: std::array::from_fn(|_| vec![0.0; m]),
+        };
+        s.static_start(sim)?;
+        Ok(s)
+    }
+
+    /// Sensitivities of the static start (see the module doc).
+    fn static_start(&mut self, sim: &Simulation) -> Result<(), ModelError> {
+        let (n, m) = (self.n, self.m);
+        let rail = sim.rail();
+        let u0 = &sim.state().rail_q;
+        let k = rail
+            .stiffness
+            .factor()
+            .ok_or_else(|| ModelError::InvalidParameter {
+                key: "track".into(),
+                value: "the assembled rail".into(),
+                allowed: "a positive-definite static stiffness".into(),
+            })?;
+        // K s0 = k_f u0_i e_i
+        let mut forcing = vec![0.0; n * m];
+        for (p, par) in self.params.iter().enumerate() {
+            if let Some(i) = par.dof {
+                forcing[i * m + p] = par.kf_n_per_m * u0[i];
+            }
+        }
+        self.sq.copy_from_slice(&forcing);
+        k.solve_many_in_place(&mut self.sq, m);
+        // rail accelerations: M a = F - K u (v = 0): M da = k_f u0_i e_i - K s0 (~0)
+        band_mul_many(&band_rows(&rail.stiffness), &self.sq, &mut self.work, m);
+        for (a, (f, ks)) in self.sa.iter_mut().zip(forcing.iter().zip(&self.work)) {
+            *a = f - ks;
+        }
+        let mf = rail
+            .mass
+            .factor()
+            .ok_or_else(|| ModelError::InvalidParameter {
+                key: "track.rail_mass_kg_per_m".into(),
+                value: format!("{}", sim.scenario().track.rail_mass_kg_per_m),
+                allowed: "a value giving a positive-definite mass matrix".into(),
+            })?;
+        mf.solve_many_in_place(&mut self.sa, m);
+        // vehicle: wheels follow the rail; dz_r = -K_rr^{-1} K_rw dz_w
+        let veh = sim.vehicle();
+        let k_rr = veh.stiffness.fixed_view::<6, 6>(0, 0).into_owned();
+        let k_rw = veh.stiffness.fixed_view::<6, 4>(0, 6).into_owned();
+        let chol = k_rr
+            .cholesky()
+            .ok_or_else(|| mismatch("the sprung vehicle's stiffness is not positive definite"))?;
+        for p in 0..m {
+            let dzw = Vector4::from_fn(|j, _| interpolate_col(&self.points[j], &self.sq, m, p));
+            let dzr = chol.solve(&(-(k_rw * dzw)));
+            for r in 0..6 {
+                self.tz[(r, p)] = dzr[r];
+            }
+            for j in 0..4 {
+                self.tz[(wheel_dof(j), p)] = dzw[j];
+            }
+        }
+        // M_V a = F_g - K_V z - P^T f with f fixed: M_V da = -K_V dz
+        let kz = veh.stiffness * &self.tz;
+        for r in 0..VEHICLE_DOFS {
+            let mr = veh.mass[(r, r)];
+            for p in 0..m {
+                self.ta[(r, p)] = -kz[(r, p)] / mr;
+            }
+        }
+        Ok(())
+    }
+
+    /// Number of parameters (fasteners).
+    pub fn n_params(&self) -> usize {
+        self.m
+    }
+
+    fn ensure_columns(&mut self, w: usize) {
+        let p = self.points[w];
+        if self.cache_element[w] == p.element {
+            return;
+        }
+        for k in 0..4 {
+            let col = &mut self.columns[w][k];
+            col.iter_mut().for_each(|c| *c = 0.0);
+            col[p.dofs[k]] = 1.0;
+            self.k_hat.solve_in_place(col);
+        }
+        self.cache_element[w] = p.element;
+    }
+
+    /// Advances the sensitivities over the step that `sim` has just taken
+    /// ([`Simulation::step`], a full step).
+    pub fn step(&mut self, sim: &Simulation) -> Result<(), ModelError> {
+        let st = sim.state();
+        if st.steps_total != self.steps + 1 || st.anchor_time_s != 0.0 {
+            return Err(mismatch(format!(
+                "sensitivities follow full steps one at a time: at step {}, the model is at step {} (anchor {} s)",
+                self.steps, st.steps_total, st.anchor_time_s
+            )));
+        }
+        let (n, m, nm) = (self.n, self.m, self.nm);
+        // 1. R = M (a0 s + a2 v + a3 a) + C (a1 s + a4 v + a5 a) + e_i (k_f u1_i + c_f v1_i)
+        for (h, ((q, v), a)) in self
+            .work
+            .iter_mut()
+            .zip(self.sq.iter().zip(&self.sv).zip(&self.sa))
+        {
+            *h = nm.a0 * q + nm.a2 * v + nm.a3 * a;
+        }
+        band_mul_many(&self.mass_rows, &self.work, &mut self.work2, m);
+        let r = &mut self.work2;
+        for (i, &c) in self.damping_diag.iter().enumerate() {
+            if c == 0.0 {
+                continue;
+            }
+            let row = i * m..(i + 1) * m;
+            for (((ri, q), v), a) in r[row.clone()]
+                .iter_mut()
+                .zip(&self.sq[row.clone()])
+                .zip(&self.sv[row.clone()])
+                .zip(&self.sa[row])
+            {
+                *ri += c * (nm.a1 * q + nm.a4 * v + nm.a5 * a);
+            }
+        }
+        for (p, par) in self.params.iter().enumerate() {
+            if let Some(i) = par.dof {
+                r[i * m + p] += par.kf_n_per_m * st.rail_q[i] + par.cf_n_s_per_m * st.rail_v[i];
+            }
+        }
+        // s_free = K_hat^{-1} R
+        self.k_hat.solve_many_in_place(r, m);
+        // 2. vehicle free response
+        let hm = &self.tz * nm.a0 + &self.tv * nm.a2 + &self.ta * nm.a3;
+        let hc = &self.tz * nm.a1 + &self.tv * nm.a4 + &self.ta * nm.a5;
+        let z_free = self.vehicle_inv * (self.vehicle_mass * hm + self.vehicle_damping * hc);
+        // 3. linearised contact: (I + A F') ddelta = dd
+        let rail = sim.rail();
+        self.points = sim.wheelset_x_m().map(|x| rail.locate(x));
+        for w in 0..4 {
+            self.ensure_columns(w);
+            let pt = self.points[w];
+            let resp = &mut self.wheel_response[w];
+            resp.iter_mut().for_each(|v| *v = 0.0);
+            for b in 0..4 {
+                let wb = pt.weights[b];
+                if wb != 0.0 {
+                    for (o, c) in resp.iter_mut().zip(&self.columns[w][b]) {
+                        *o += wb * c;
+                    }
+                }
+            }
+        }
+        let mut a = self.h;
+        for i in 0..4 {
+            for j in 0..4 {
+                a[(j, i)] += self.points[j].interpolate(&self.wheel_response[i]);
+            }
+        }
+        let kc = Vector4::from_fn(|j, _| self.hertz.stiffness_n_per_m(st.approach_m[j]));
+        let jac = Matrix4::identity() + a * Matrix4::from_diagonal(&kc);
+        let lu = jac.lu();
+        let s_free = &self.work2;
+        for p in 0..m {
+            let dd = Vector4::from_fn(|j, _| {
+                z_free[(wheel_dof(j), p)] - interpolate_col(&self.points[j], s_free, m, p)
+            });
+            let ddelta = lu.solve(&dd).ok_or_else(|| ModelError::NonFinite {
+                time_s: sim.time_s(),
+                what: "the linearised contact problem of the sensitivities".into(),
+            })?;
+            for j in 0..4 {
+                self.df[j][p] = kc[j] * ddelta[j];
+            }
+        }
+        // 4. s1 = s_free + sum_j (K_hat^{-1} N_j) df_j ; z1 = z_free - K_hat_V^{-1} P^T df
+        let s1 = &mut self.work2;
+        for i in 0..n {
+            let row = &mut s1[i * m..(i + 1) * m];
+            for j in 0..4 {
+                let wij = self.wheel_response[j][i];
+                if wij != 0.0 {
+                    for (o, d) in row.iter_mut().zip(&self.df[j]) {
+                        *o += wij * d;
+                    }
+                }
+            }
+        }
+        let mut z1 = z_free;
+        for j in 0..4 {
+            let col = self.vehicle_inv.column(wheel_dof(j));
+            for p in 0..m {
+                let d = self.df[j][p];
+                for r in 0..VEHICLE_DOFS {
+                    z1[(r, p)] -= col[r] * d;
+                }
+            }
+        }
+        // Newmark updates: a1 = a0 (s1 - s) - a2 v - a3 a ; v1 = v + a6 a + a7 a1
+        for (((q, v), a), q1) in self
+            .sq
+            .iter_mut()
+            .zip(self.sv.iter_mut())
+            .zip(self.sa.iter_mut())
+            .zip(s1.iter())
+        {
+            let a_new = nm.a0 * (q1 - *q) - nm.a2 * *v - nm.a3 * *a;
+            *v += nm.a6 * *a + nm.a7 * a_new;
+            *a = a_new;
+            *q = *q1;
+        }
+        let a_new = (&z1 - &self.tz) * nm.a0 - &self.tv * nm.a2 - &self.ta * nm.a3;
+        self.tv += &self.ta * nm.a6 + &a_new * nm.a7;
+        self.ta = a_new;
+        self.tz = z1;
+        if !self.sq.iter().all(|v| v.is_finite()) {
+            return Err(ModelError::NonFinite {
+                time_s: sim.time_s(),
+                what: "the rail sensitivities".into(),
+            });
+        }
+        self.steps += 1;
+        Ok(())
+    }
+
+    // ----- read-outs: one value per parameter, in the order given to `new` -----
+
+    /// `d u(x) / d gamma_k` of the rail displacement at a point (from `rail().locate(x)`),
+    /// m per unit gamma.
+    pub fn rail_displacement(&self, point: &RailPoint, out: &mut [f64]) {
+        interpolate_all(point, &self.sq, self.m, out);
+    }
+
+    /// `d a(x) / d gamma_k` of the rail acceleration at a point, m/s^2 per unit gamma.
+    pub fn rail_acceleration(&self, point: &RailPoint, out: &mut [f64]) {
+        interpolate_all(point, &self.sa, self.m, out);
+    }
+
+    /// Sensitivity of the rail displacement under wheelset `w` (0-based), m per unit gamma.
+    pub fn rail_displacement_under_wheel(&self, w: usize, out: &mut [f64]) {
+        interpolate_all(&self.points[w], &self.sq, self.m, out);
+    }
+
+    /// Sensitivity of the contact force of wheelset `w` (0-based), N per unit gamma.
+    pub fn contact_force(&self, w: usize, out: &mut [f64]) {
+        out.copy_from_slice(&self.df[w]);
+    }
+
+    /// Sensitivity of the vertical acceleration of wheelset `w` (0-based),
+    /// m/s^2 per unit gamma.
+    pub fn wheelset_acceleration(&self, w: usize, out: &mut [f64]) {
+        for (p, o) in out.iter_mut().enumerate() {
+            *o = self.ta[(wheel_dof(w), p)];
+        }
+    }
+
+    /// Sensitivity of vehicle DOF `dof` (see `VEHICLE_DOF_NAMES`), m or rad per unit gamma.
+    pub fn vehicle_displacement(&self, dof: usize, out: &mut [f64]) {
+        for (p, o) in out.iter_mut().enumerate() {
+            *o = self.tz[(dof, p)];
+        }
+    }
+}
