@@ -1,0 +1,635 @@
+//! The experiment file (TOML) and its measurements (CSV).
+//!
+//! ```toml
+//! scenario = "scenario.toml"        # or an inline [scenario] table with the scenario's keys
+//!
+//! [measurements]
+//! file = "measurements.csv"         # relative to this file
+//! time_column = "time_s"            # s, from the start of the run (t = 0: the static start)
+//!
+//! [[sensors]]
+//! column = "u_40.000"
+//! quantity = "rail_displacement"    # rail_displacement | rail_acceleration | contact_force |
+//!                                   # wheelset_acceleration | rail_deflection_under_wheel
+//! x_m = 40.0                        # rail quantities: the sensor's position, m
+//! # wheelset = 1                    # on-board quantities: the wheelset, 1-4
+//! # noise_sigma = 2.8e-5            # optional, in the quantity's unit; else from the residual
+//!
+//! [search]
+//! x_min_m = 40.0                    # the fasteners to identify; all others are healthy
+//! x_max_m = 89.375
+//! # threshold = 0.2                 # detection threshold on gamma
+//! # method = "sparse"               # "sparse" (locate then fit, default) or "full"
+//!
+//! # [[experiments]]                 # optional further passes, fitted jointly
+//! # run = { speed_kmh = 60.0 }      # overrides of the scenario's [run] keys
+//! # measurements = { file = "pass2.csv", time_column = "time_s" }
+//! # [[experiments.sensors]] ...
+//! ```
+//!
+//! Units are those of the scenario: metres, seconds, newtons, positive downward. Every error
+//! names the file and the line and column or key.
+
+use std::path::{Path, PathBuf};
+
+use railtwin_model::rail::RailBeam;
+use railtwin_model::Scenario;
+use serde::{Deserialize, Serialize};
+use toml::Spanned;
+
+use crate::error::{line_column, IdentifyError};
+
+/// A measured quantity.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Quantity {
+    /// Rail displacement at a fixed position, m (downward positive).
+    RailDisplacement,
+    /// Rail acceleration at a fixed position, m/s^2.
+    RailAcceleration,
+    /// Wheel/rail contact force of a wheelset, N.
+    ContactForce,
+    /// Vertical acceleration of a wheelset, m/s^2.
+    WheelsetAcceleration,
+    /// Rail deflection under a wheelset (a moving-deflection measuring vehicle), m.
+    RailDeflectionUnderWheel,
+}
+
+impl Quantity {
+    /// Whether the quantity is measured at a fixed position on the rail (else on board).
+    pub fn is_wayside(self) -> bool {
+        matches!(
+            self,
+            Quantity::RailDisplacement | Quantity::RailAcceleration
+        )
+    }
+
+    /// The name used in files.
+    pub fn name(self) -> &'static str {
+        match self {
+            Quantity::RailDisplacement => "rail_displacement",
+            Quantity::RailAcceleration => "rail_acceleration",
+            Quantity::ContactForce => "contact_force",
+            Quantity::WheelsetAcceleration => "wheelset_acceleration",
+            Quantity::RailDeflectionUnderWheel => "rail_deflection_under_wheel",
+        }
+    }
+
+    /// The SI unit.
+    pub fn unit(self) -> &'static str {
+        match self {
+            Quantity::RailDisplacement | Quantity::RailDeflectionUnderWheel => "m",
+            Quantity::RailAcceleration | Quantity::WheelsetAcceleration => "m/s^2",
+            Quantity::ContactForce => "N",
+        }
+    }
+}
+
+/// Where a sensor is.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Place {
+    /// On the rail at `x_m`, m.
+    Rail { x_m: f64 },
+    /// On board, wheelset index 0-3 (the file's 1-4).
+    Wheelset(usize),
+}
+
+/// One measured signal.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Sensor {
+    /// CSV column.
+    pub column: String,
+    pub quantity: Quantity,
+    pub place: Place,
+    /// Noise standard deviation in the quantity's unit, if the file gives it.
+    pub noise_sigma: Option<f64>,
+}
+
+/// One pass of the vehicle: its scenario, sensors and measurements.
+#[derive(Debug, Clone)]
+pub struct Experiment {
+    /// The scenario with this pass's run keys and no failed fasteners.
+    pub scenario: Scenario,
+    pub sensors: Vec<Sensor>,
+    /// Sample times, s (strictly increasing, inside the run).
+    pub times_s: Vec<f64>,
+    /// Measured values, one vector per sensor (same length as `times_s`).
+    pub values: Vec<Vec<f64>>,
+    /// The CSV file.
+    pub file: PathBuf,
+}
+
+/// The identification method.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum Method {
+    /// Locate then fit: add the fastener with the largest significant score, fit the active
+    /// set, repeat (few fasteners fail).
+    #[default]
+    Sparse,
+    /// All fasteners of the search range at once (projected Levenberg-Marquardt from 0).
+    Full,
+}
+
+/// What to identify.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Search {
+    pub x_min_m: f64,
+    pub x_max_m: f64,
+    /// Detection threshold on gamma (default 0.2).
+    pub threshold: f64,
+    pub method: Method,
+}
+
+/// A fastener to identify.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Candidate {
+    /// Index in the rail's fastener list (`Simulation::rail().fasteners`).
+    pub index: usize,
+    /// Position, m.
+    pub x_m: f64,
+}
+
+/// An experiment file, loaded and checked.
+#[derive(Debug, Clone)]
+pub struct ExperimentSet {
+    pub path: PathBuf,
+    pub experiments: Vec<Experiment>,
+    pub search: Search,
+    /// The fasteners of the search range, in order along the track.
+    pub candidates: Vec<Candidate>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawFile<S> {
+    scenario: Option<S>,
+    measurements: Option<RawMeasurements>,
+    #[serde(default)]
+    sensors: Vec<Spanned<RawSensor>>,
+    search: Spanned<RawSearch>,
+    #[serde(default)]
+    experiments: Vec<Spanned<RawExperiment>>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawMeasurements {
+    file: Spanned<String>,
+    time_column: Spanned<String>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawSensor {
+    column: Spanned<String>,
+    quantity: Quantity,
+    x_m: Option<Spanned<f64>>,
+    wheelset: Option<Spanned<i64>>,
+    noise_sigma: Option<Spanned<f64>>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawSearch {
+    x_min_m: Spanned<f64>,
+    x_max_m: Spanned<f64>,
+    threshold: Option<Spanned<f64>>,
+    method: Option<Method>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawExperiment {
+    measurements: RawMeasurements,
+    sensors: Vec<Spanned<RawSensor>>,
+    run: Option<RunOverride>,
+}
+
+/// The run keys a pass may set (the scenario's `[run]` otherwise).
+#[derive(Debug, Deserialize, Default)]
+#[serde(deny_unknown_fields)]
+struct RunOverride {
+    speed_kmh: Option<f64>,
+    x_front_start_m: Option<f64>,
+    distance_m: Option<f64>,
+    dt_s: Option<f64>,
+}
+
+/// One pass as the file gives it: key prefix, measurements, sensors, run overrides.
+type PassSpec<'a> = (
+    String,
+    &'a RawMeasurements,
+    &'a [Spanned<RawSensor>],
+    Option<&'a RunOverride>,
+);
+
+/// Context for located errors in one text file.
+struct Src<'a> {
+    path: &'a Path,
+    text: &'a str,
+}
+
+impl Src<'_> {
+    fn at(
+        &self,
+        span: std::ops::Range<usize>,
+        key: &str,
+        message: impl Into<String>,
+    ) -> IdentifyError {
+        let (l, c) = line_column(self.text, span.start);
+        IdentifyError::bad(
+            self.path,
+            format!("line {l}, column {c}, key {key}"),
+            message,
+        )
+    }
+
+    fn toml(&self, e: toml::de::Error) -> IdentifyError {
+        let location = match e.span() {
+            Some(s) => {
+                let (l, c) = line_column(self.text, s.start);
+                format!("line {l}, column {c}")
+            }
+            None => "TOML".into(),
+        };
+        IdentifyError::bad(self.path, location, e.message().trim().to_string())
+    }
+}
+
+fn read(path: &Path) -> Result<String, IdentifyError> {
+    std::fs::read_to_string(path).map_err(|source| IdentifyError::Io {
+        path: path.to_path_buf(),
+        source,
+    })
+}
+
+impl ExperimentSet {
+    /// Loads an experiment file and its measurement files, and checks everything.
+    pub fn load(path: &Path) -> Result<Self, IdentifyError> {
+        let text = read(path)?;
+        Self::parse(&text, path)
+    }
+
+    /// Parses experiment text; `path` names it in messages and anchors relative paths.
+    pub fn parse(text: &str, path: &Path) -> Result<Self, IdentifyError> {
+        let src = Src { path, text };
+        let dir = path.parent().unwrap_or(Path::new("")).to_path_buf();
+        let table: toml::Table = toml::from_str(text).map_err(|e| src.toml(e))?;
+        let (base, raw): (Scenario, RawFile<()>) = match table.get("scenario") {
+            Some(toml::Value::String(_)) => {
+                let raw: RawFile<Spanned<String>> =
+                    toml::from_str(text).map_err(|e| src.toml(e))?;
+                let sp = raw.scenario.as_ref().expect("scenario is a string");
+                let sc_path = dir.join(sp.get_ref());
+                let sc_text = std::fs::read_to_string(&sc_path).map_err(|e| {
+                    src.at(
+                        sp.span(),
+                        "scenario",
+                        format!("cannot read scenario file {}: {e}", sc_path.display()),
+                    )
+                })?;
+                let sc_src = Src {
+                    path: &sc_path,
+                    text: &sc_text,
+                };
+                let sc: Scenario = toml::from_str(&sc_text).map_err(|e| sc_src.toml(e))?;
+                (sc, raw.without_scenario())
+            }
+            Some(toml::Value::Table(_)) | None => {
+                let raw: RawFile<Scenario> = toml::from_str(text).map_err(|e| src.toml(e))?;
+                let sc = raw.scenario.clone().unwrap_or_default();
+                (sc, raw.without_scenario())
+            }
+            Some(_) => {
+                return Err(IdentifyError::bad(
+                    path,
+                    "key scenario",
+                    "must be a path (string) or a [scenario] table",
+                ))
+            }
+        };
+        let mut base = base;
+        base.track.failed_fasteners.clear();
+        base.output.rail_sensors_x_m.clear();
+
+        // the passes: the top-level one (if any) then [[experiments]]
+        let mut passes: Vec<PassSpec> = Vec::new();
+        match (&raw.measurements, raw.sensors.is_empty()) {
+            (Some(m), _) => passes.push(("".into(), m, &raw.sensors, None)),
+            (None, false) => {
+                return Err(src.at(
+                    raw.sensors[0].span(),
+                    "sensors",
+                    "[[sensors]] without [measurements]: add [measurements] file and time_column",
+                ))
+            }
+            (None, true) => {}
+        }
+        for (i, e) in raw.experiments.iter().enumerate() {
+            let e = e.get_ref();
+            passes.push((
+                format!("experiments[{i}]."),
+                &e.measurements,
+                &e.sensors,
+                e.run.as_ref(),
+            ));
+        }
+        if passes.is_empty() {
+            return Err(IdentifyError::bad(
+                path,
+                "key measurements",
+                "no measurements: give [measurements] and [[sensors]], or [[experiments]]",
+            ));
+        }
+
+        let mut experiments = Vec::with_capacity(passes.len());
+        for (prefix, meas, sensors, run) in passes {
+            let mut sc = base.clone();
+            if let Some(r) = run {
+                let rr = &mut sc.run;
+                rr.speed_kmh = r.speed_kmh.unwrap_or(rr.speed_kmh);
+                rr.x_front_start_m = r.x_front_start_m.unwrap_or(rr.x_front_start_m);
+                rr.distance_m = r.distance_m.unwrap_or(rr.distance_m);
+                rr.dt_s = r.dt_s.unwrap_or(rr.dt_s);
+            }
+            sc.validate().map_err(|source| IdentifyError::BadScenario {
+                path: path.to_path_buf(),
+                context: if prefix.is_empty() {
+                    "scenario".into()
+                } else {
+                    format!("{prefix}run")
+                },
+                source,
+            })?;
+            experiments.push(load_pass(&src, &dir, &prefix, &sc, meas, sensors)?);
+        }
+
+        // the search range
+        let s = raw.search.get_ref();
+        let sc0 = &experiments[0].scenario;
+        let (x0, x1) = (*s.x_min_m.get_ref(), *s.x_max_m.get_ref());
+        let (t0, t1) = (sc0.track.x_start_m, sc0.track.x_end_m);
+        if !x0.is_finite() || !x1.is_finite() || x0 > x1 {
+            return Err(src.at(
+                s.x_min_m.span(),
+                "search.x_min_m",
+                format!("empty search range: x_min_m = {x0} m must be <= x_max_m = {x1} m"),
+            ));
+        }
+        if x0 < t0 || x1 > t1 {
+            let (sp, key, v) = if x0 < t0 {
+                (s.x_min_m.span(), "search.x_min_m", x0)
+            } else {
+                (s.x_max_m.span(), "search.x_max_m", x1)
+            };
+            return Err(src.at(
+                sp,
+                key,
+                format!(
+                    "search range {x0} .. {x1} m is wider than the track ({key} = {v}; allowed {t0} <= x <= {t1} m)"
+                ),
+            ));
+        }
+        let rail = RailBeam::new(sc0);
+        let tol = 1e-6 * sc0.track.fastener_spacing_m;
+        let candidates: Vec<Candidate> = rail
+            .fasteners
+            .iter()
+            .enumerate()
+            .filter(|(_, f)| f.x_m >= x0 - tol && f.x_m <= x1 + tol && rail.u_dof(f.node).is_some())
+            .map(|(index, f)| Candidate { index, x_m: f.x_m })
+            .collect();
+        if candidates.is_empty() {
+            return Err(src.at(
+                s.x_min_m.span(),
+                "search.x_min_m",
+                format!(
+                    "empty search range: no fastener (other than at the clamped rail ends) lies in {x0} .. {x1} m; fasteners sit every {} m from {} m",
+                    sc0.track.fastener_spacing_m, sc0.track.first_fastener_x_m
+                ),
+            ));
+        }
+        let threshold = match &s.threshold {
+            Some(t) if !(0.0..=1.0).contains(t.get_ref()) => {
+                return Err(src.at(
+                    t.span(),
+                    "search.threshold",
+                    format!("{} is not allowed: 0 <= threshold <= 1", t.get_ref()),
+                ))
+            }
+            Some(t) => *t.get_ref(),
+            None => 0.2,
+        };
+        Ok(Self {
+            path: path.to_path_buf(),
+            experiments,
+            search: Search {
+                x_min_m: x0,
+                x_max_m: x1,
+                threshold,
+                method: s.method.unwrap_or_default(),
+            },
+            candidates,
+        })
+    }
+
+    /// Total number of measured values (residuals).
+    pub fn n_values(&self) -> usize {
+        self.experiments
+            .iter()
+            .map(|e| e.sensors.len() * e.times_s.len())
+            .sum()
+    }
+}
+
+impl<S> RawFile<S> {
+    fn without_scenario(self) -> RawFile<()> {
+        RawFile {
+            scenario: None,
+            measurements: self.measurements,
+            sensors: self.sensors,
+            search: self.search,
+            experiments: self.experiments,
+        }
+    }
+}
+
+fn load_pass(
+    src: &Src,
+    dir: &Path,
+    prefix: &str,
+    sc: &Scenario,
+    meas: &RawMeasurements,
+    raw_sensors: &[Spanned<RawSensor>],
+) -> Result<Experiment, IdentifyError> {
+    let (x0, x1) = (sc.track.x_start_m, sc.track.x_end_m);
+    if raw_sensors.is_empty() {
+        return Err(src.at(
+            meas.file.span(),
+            &format!("{prefix}sensors"),
+            "no [[sensors]] for these measurements",
+        ));
+    }
+    let mut sensors = Vec::with_capacity(raw_sensors.len());
+    for (i, rs) in raw_sensors.iter().enumerate() {
+        let key = format!("{prefix}sensors[{i}]");
+        let r = rs.get_ref();
+        let place = if r.quantity.is_wayside() {
+            let Some(x) = &r.x_m else {
+                return Err(src.at(
+                    rs.span(),
+                    &key,
+                    format!(
+                        "{} needs x_m (the sensor's position on the rail, m)",
+                        r.quantity.name()
+                    ),
+                ));
+            };
+            let xv = *x.get_ref();
+            if !(xv.is_finite() && xv >= x0 && xv <= x1) {
+                return Err(src.at(
+                    x.span(),
+                    &format!("{key}.x_m"),
+                    format!("sensor off the rail: x_m = {xv} m, allowed {x0} <= x_m <= {x1} m"),
+                ));
+            }
+            Place::Rail { x_m: xv }
+        } else {
+            let Some(w) = &r.wheelset else {
+                return Err(src.at(
+                    rs.span(),
+                    &key,
+                    format!("{} needs wheelset (1-4)", r.quantity.name()),
+                ));
+            };
+            let wv = *w.get_ref();
+            if !(1..=4).contains(&wv) {
+                return Err(src.at(
+                    w.span(),
+                    &format!("{key}.wheelset"),
+                    format!("wheelset = {wv}: allowed 1, 2, 3 or 4"),
+                ));
+            }
+            Place::Wheelset(wv as usize - 1)
+        };
+        let noise_sigma = match &r.noise_sigma {
+            Some(s) if !(s.get_ref().is_finite() && *s.get_ref() > 0.0) => {
+                return Err(src.at(
+                    s.span(),
+                    &format!("{key}.noise_sigma"),
+                    format!("noise_sigma = {}: allowed a finite number > 0", s.get_ref()),
+                ))
+            }
+            Some(s) => Some(*s.get_ref()),
+            None => None,
+        };
+        sensors.push(Sensor {
+            column: r.column.get_ref().clone(),
+            quantity: r.quantity,
+            place,
+            noise_sigma,
+        });
+    }
+    let file = dir.join(meas.file.get_ref());
+    let duration_s = sc.run.n_steps() as f64 * sc.run.dt_s;
+    let (times_s, values) = read_csv(&file, meas.time_column.get_ref(), &sensors, duration_s)?;
+    Ok(Experiment {
+        scenario: sc.clone(),
+        sensors,
+        times_s,
+        values,
+        file,
+    })
+}
+
+/// Reads the time column and the sensor columns of a measurement CSV.
+fn read_csv(
+    path: &Path,
+    time_column: &str,
+    sensors: &[Sensor],
+    duration_s: f64,
+) -> Result<(Vec<f64>, Vec<Vec<f64>>), IdentifyError> {
+    let file = std::fs::File::open(path).map_err(|source| IdentifyError::Io {
+        path: path.to_path_buf(),
+        source,
+    })?;
+    let mut rd = csv::ReaderBuilder::new()
+        .trim(csv::Trim::All)
+        .from_reader(std::io::BufReader::new(file));
+    let csv_err = |e: csv::Error| {
+        let loc = e
+            .position()
+            .map_or("CSV".to_string(), |p| format!("line {}", p.line()));
+        IdentifyError::bad(path, loc, e.to_string())
+    };
+    let headers = rd.headers().map_err(csv_err)?.clone();
+    let find = |name: &str| {
+        headers.iter().position(|h| h == name).ok_or_else(|| {
+            IdentifyError::bad(
+                path,
+                format!("line 1, column '{name}'"),
+                format!(
+                    "missing column '{name}' (the header has: {})",
+                    headers.iter().collect::<Vec<_>>().join(", ")
+                ),
+            )
+        })
+    };
+    let t_col = find(time_column)?;
+    let cols: Vec<usize> = sensors
+        .iter()
+        .map(|s| find(&s.column))
+        .collect::<Result<_, _>>()?;
+    let mut times: Vec<f64> = Vec::new();
+    let mut values = vec![Vec::new(); sensors.len()];
+    let mut prev_line = 0;
+    for rec in rd.records() {
+        let rec = rec.map_err(csv_err)?;
+        let line = rec.position().map_or(0, |p| p.line());
+        let cell = |c: usize, name: &str| -> Result<f64, IdentifyError> {
+            let txt = rec.get(c).unwrap_or("");
+            let v: f64 = txt.parse().map_err(|_| {
+                IdentifyError::bad(
+                    path,
+                    format!("line {line}, column '{name}'"),
+                    format!("'{txt}' is not a number"),
+                )
+            })?;
+            if !v.is_finite() {
+                return Err(IdentifyError::bad(
+                    path,
+                    format!("line {line}, column '{name}'"),
+                    format!("{txt} is not a measurement: allowed a finite number"),
+                ));
+            }
+            Ok(v)
+        };
+        let t = cell(t_col, time_column)?;
+        if let Some(&tp) = times.last() {
+            if t <= tp {
+                return Err(IdentifyError::bad(
+                    path,
+                    format!("line {line}, column '{time_column}'"),
+                    format!("time {t} s is not after {tp} s at line {prev_line}: time must be strictly increasing"),
+                ));
+            }
+        }
+        if t < 0.0 || t > duration_s * (1.0 + 1e-12) {
+            return Err(IdentifyError::bad(
+                path,
+                format!("line {line}, column '{time_column}'"),
+                format!("time {t} s is outside the run, 0 <= t <= {duration_s} s (run.distance_m / speed)"),
+            ));
+        }
+        times.push(t);
+        for ((v, &c), s) in values.iter_mut().zip(&cols).zip(sensors) {
+            v.push(cell(c, &s.column)?);
+        }
+        prev_line = line;
+    }
+    if times.is_empty() {
+        return Err(IdentifyError::bad(path, "line 2", "no measurement rows"));
+    }
+    Ok((times, values))
+}

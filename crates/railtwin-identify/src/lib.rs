@@ -1,0 +1,27 @@
+//! # railtwin-identify
+//!
+//! Finds failed rail fasteners from measured responses of a passing train: the invalidation
+//! factor gamma (0 = healthy, 1 = no support) of every fastener in a stretch of track, with
+//! its standard deviation, fitted to wayside signals (rail displacement and acceleration at
+//! fixed positions) and on-board signals (contact force, wheelset acceleration, rail
+//! deflection under a wheel) of one or several passes.
+//!
+//! - [`experiment`]: the experiment file (TOML) and its measurements (CSV);
+//! - [`forward`]: the [`ForwardModel`] trait (gamma -> predicted measurements, optionally
+//!   with the Jacobian) and the in-process model with exact sensitivities;
+//! - [`solver`]: the least-squares problem and a projected Levenberg-Marquardt solver for
+//!   argmin (gamma stays in [0, 1]);
+//! - [`identify`]: locate-then-fit using the sparsity of failures, covariance, the result;
+//! - [`synth`]: synthetic measurements from a scenario with known gammas.
+
+pub mod error;
+pub mod experiment;
+pub mod forward;
+pub mod identify;
+pub mod solver;
+pub mod synth;
+
+pub use error::IdentifyError;
+pub use experiment::{ExperimentSet, Method, Quantity};
+pub use forward::{ForwardModel, InProcessModel};
+pub use identify::{identify, Identification, IdentifyResult, Options};

@@ -1,0 +1,62 @@
+//! The synthetic wayside case of the issue: rail displacement sensors at every 5th fastener
+//! over a 50 m stretch (81 fasteners, 17 sensors), one pass at 80 km/h sampled at 1 kHz.
+
+#![allow(dead_code)]
+
+use std::path::Path;
+
+use railtwin_identify::experiment::Sensor;
+use railtwin_identify::synth::{self, SynthSpec};
+use railtwin_identify::{ExperimentSet, Quantity};
+use railtwin_model::{FailedFastener, Scenario};
+
+/// First and last fastener of the stretch (on the paper's grid -39.8 + k 0.625 m).
+pub const X_FROM_M: f64 = 40.2;
+pub const X_TO_M: f64 = 90.2;
+
+/// The pass: the whole vehicle crosses the stretch.
+pub fn scenario(failed: &[(f64, f64)]) -> Scenario {
+    let mut sc = Scenario::default();
+    // 25 m of rail behind the rear wheelset at the start, 20.2 m ahead of the front one at
+    // the end (MODEL_NOTES: at least 20 m); the rear wheelset ends on the last fastener.
+    sc.track.x_start_m = -9.8;
+    sc.run.x_front_start_m = 30.0;
+    sc.run.distance_m = 75.0;
+    sc.track.failed_fasteners = failed
+        .iter()
+        .map(|&(x_m, gamma)| FailedFastener { x_m, gamma })
+        .collect();
+    sc
+}
+
+pub fn wayside(sc: &Scenario, every: usize) -> Vec<Sensor> {
+    synth::wayside_sensors(sc, Quantity::RailDisplacement, every, X_FROM_M, X_TO_M)
+}
+
+/// Synthesises the case into `dir` and loads it back through the experiment file.
+pub fn make(
+    dir: &Path,
+    sc: Scenario,
+    sensors: Vec<Sensor>,
+    noise: f64,
+    seed: u64,
+    rate_hz: f64,
+) -> ExperimentSet {
+    let spec = SynthSpec {
+        scenario: sc,
+        sensors,
+        rate_hz,
+        noise_fraction: noise,
+        seed,
+        search_x_m: (X_FROM_M, X_TO_M),
+        declare_noise: false,
+    };
+    let data = synth::synthesize(&spec).unwrap();
+    synth::write(dir, &spec, &data).unwrap();
+    ExperimentSet::load(&dir.join("experiment.toml")).unwrap()
+}
+
+/// Position of the fastener `k` of the stretch.
+pub fn fastener_x(k: usize) -> f64 {
+    X_FROM_M + k as f64 * 0.625
+}

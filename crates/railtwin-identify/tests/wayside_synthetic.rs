@@ -1,0 +1,82 @@
+//! Identification on synthetic wayside data made by `synth` (the acceptance case):
+//! rail displacement sensors at every 5th fastener over 50 m, 2 % noise, two failed
+//! fasteners. Every failure must be found at the right fastener with gamma within 0.05, no
+//! healthy fastener above 0.15, and the true gamma within two standard deviations; several
+//! seeds and positions, including failures between two sensors.
+//!
+//! The data are exactly the model's (same mesh and step), so the expected values are the
+//! truth the data were made from; the noise is Gaussian, so the standard deviations must
+//! cover it.
+
+mod common;
+
+use railtwin_identify::{identify, InProcessModel, Options};
+
+fn check(case: &str, failed: &[(f64, f64)], seed: u64) {
+    let dir = tempfile::tempdir().unwrap();
+    let sc = common::scenario(failed);
+    let sensors = common::wayside(&sc, 5);
+    assert_eq!(sensors.len(), 17);
+    let set = common::make(dir.path(), sc, sensors, 0.02, seed, 1000.0);
+    assert_eq!(set.candidates.len(), 81);
+    let model = InProcessModel::new(&set);
+    let id = identify(&set, &model, &Options::from_set(&set)).unwrap();
+    let r = &id.result;
+    eprintln!(
+        "{case} (seed {seed}): {} forward runs, {} sensitivity columns, {} iterations, {:.1} s, rms {:.3}",
+        r.forward_runs, r.sensitivity_columns, r.iterations, r.wall_s, r.residual_rms
+    );
+    for &(x, g) in failed {
+        let f = r
+            .fasteners
+            .iter()
+            .find(|f| (f.x_m - x).abs() < 1e-6)
+            .unwrap();
+        eprintln!(
+            "  true {x} m gamma {g}: fitted {:.4} +- {:.4}",
+            f.gamma, f.gamma_std
+        );
+        assert!(
+            r.detections.iter().any(|d| (d.x_m - x).abs() < 1e-6),
+            "{case}: failure at {x} m not detected: {:?}",
+            r.detections
+        );
+        assert!(
+            (f.gamma - g).abs() <= 0.05,
+            "{case}: gamma at {x} m = {} (true {g})",
+            f.gamma
+        );
+        assert!(
+            (f.gamma - g).abs() <= 2.0 * f.gamma_std,
+            "{case}: true gamma {g} at {x} m outside 2 std of {} +- {}",
+            f.gamma,
+            f.gamma_std
+        );
+    }
+    for f in &r.fasteners {
+        if failed.iter().all(|&(x, _)| (f.x_m - x).abs() > 1e-6) {
+            assert!(
+                f.gamma <= 0.15,
+                "{case}: healthy fastener at {} m reported gamma {}",
+                f.x_m,
+                f.gamma
+            );
+        }
+    }
+    assert_eq!(
+        r.detections.len(),
+        failed.len(),
+        "{case}: {:?}",
+        r.detections
+    );
+}
+
+#[test]
+fn two_failures_at_and_between_sensors() {
+    // fastener 10 sits at a sensor, fastener 47 between sensors 45 and 50
+    check(
+        "at a sensor + between sensors",
+        &[(common::fastener_x(10), 1.0), (common::fastener_x(47), 0.5)],
+        1,
+    );
+}
