@@ -24,6 +24,7 @@ pub mod rail;
 pub mod scenario;
 pub mod simulation;
 pub mod vehicle;
+pub mod verify;
 
 pub use error::ModelError;
 pub use scenario::{
