@@ -2,6 +2,7 @@ use railtwin_model::{Scenario, Simulation};
 fn main() {
     for (gamma, speed) in [(0.0, 80.0), (0.5, 80.0), (1.0, 80.0), (0.0, 62.0)] {
         let mut sc = Scenario::default();
+        sc.run.moving_window = std::env::var("WIN").is_ok();
         sc.track.failed_fasteners[0].gamma = gamma;
         sc.run.speed_kmh = speed;
         if let Some(n) = std::env::args().nth(1) {

@@ -55,80 +55,101 @@ impl SymBanded {
 
     /// `y = A x`.
     pub fn mul_vec(&self, x: &[f64], y: &mut [f64]) {
-        let n = self.n();
-        assert!(x.len() == n && y.len() == n, "mul_vec: length mismatch");
+        self.mul_vec_window(0, x, y);
+    }
+
+    /// `y = A_w x` for the principal sub-matrix `A_w` of rows and columns
+    /// `lo .. lo + x.len()` (the DOFs outside the window count as zero).
+    pub fn mul_vec_window(&self, lo: usize, x: &[f64], y: &mut [f64]) {
+        let m = x.len();
+        assert!(
+            y.len() == m && lo + m <= self.n(),
+            "mul_vec_window: length mismatch"
+        );
+        let rows = &self.lower[lo..lo + m];
         // y_i = sum_k A(i, i-k) x_{i-k} + sum_k A(i+k, i) x_{i+k}
-        for (i, (yi, row)) in y.iter_mut().zip(&self.lower).enumerate() {
+        for (i, (yi, row)) in y.iter_mut().zip(rows).enumerate() {
             let mut s = row[0] * x[i];
-            if i >= BAND && i + BAND < n {
+            if i >= BAND && i + BAND < m {
                 let w = &x[i - BAND..=i + BAND];
-                let below = &self.lower[i + 1..=i + BAND];
+                let below = &rows[i + 1..=i + BAND];
                 s += row[1] * w[2] + row[2] * w[1] + row[3] * w[0];
                 s += below[0][1] * w[4] + below[1][2] * w[5] + below[2][3] * w[6];
             } else {
                 for k in 1..=BAND.min(i) {
                     s += row[k] * x[i - k];
                 }
-                for k in 1..=BAND.min(n - 1 - i) {
-                    s += self.lower[i + k][k] * x[i + k];
+                for k in 1..=BAND.min(m - 1 - i) {
+                    s += rows[i + k][k] * x[i + k];
                 }
             }
             *yi = s;
         }
     }
 
+    /// Whether the principal sub-matrices of rows `lo_a ..` and `lo_b ..`, both of order `m`,
+    /// are equal entry for entry.
+    pub fn windows_equal(&self, lo_a: usize, lo_b: usize, m: usize) -> bool {
+        (0..m).all(|i| {
+            let (ra, rb) = (&self.lower[lo_a + i], &self.lower[lo_b + i]);
+            (0..=BAND.min(i)).all(|k| ra[k] == rb[k])
+        })
+    }
+
     /// The LDL^T factor; `None` if the matrix is not positive definite.
     pub fn factor(&self) -> Option<BandedLdl> {
-        let n = self.n();
-        let mut l = vec![[0.0; BAND + 1]; n];
-        let mut d = vec![0.0; n];
-        for i in 0..n {
-            // L(i, j) D(j) = A(i, j) - sum_{p < j} L(i, p) D(p) L(j, p), for j in i-BAND..i
+        let mut f = BandedLdl::default();
+        self.factor_window_into(0, self.n(), &mut f).then_some(f)
+    }
+
+    /// Factors the principal sub-matrix of rows and columns `lo .. hi` into `out`, reusing its
+    /// storage (no allocation once it has held a factor of that order). Returns `false` if
+    /// the sub-matrix is not positive definite.
+    pub fn factor_window_into(&self, lo: usize, hi: usize, out: &mut BandedLdl) -> bool {
+        let m = hi - lo;
+        for v in out.l.iter_mut().chain(out.u.iter_mut()) {
+            v.clear();
+            v.resize(m, 0.0);
+        }
+        out.inv_d.clear();
+        out.inv_d.resize(m, 0.0);
+        let a = &self.lower[lo..hi];
+        // With L(i, i-k) = l[k-1][i] and D(i) = 1 / inv_d[i]:
+        // L(i, j) D(j) = A(i, j) - sum_{p < j} L(i, p) D(p) L(j, p), j = i-BAND .. i-1
+        // D(i) = A(i, i) - sum_{p < i} L(i, p)^2 D(p)
+        for i in 0..m {
+            let lik = |l: &[Vec<f64>; BAND], k: usize| l[k - 1][i];
             for k in (1..=BAND.min(i)).rev() {
                 let j = i - k;
-                let mut s = self.lower[i][k];
+                let mut s = a[i][k];
                 for p in i.saturating_sub(BAND)..j {
-                    s -= l[i][i - p] * d[p] * l[j][j - p];
+                    s -= lik(&out.l, i - p) * (1.0 / out.inv_d[p]) * out.l[j - p - 1][j];
                 }
-                l[i][k] = s / d[j];
+                out.l[k - 1][i] = s * out.inv_d[j];
             }
-            let mut s = self.lower[i][0];
+            let mut s = a[i][0];
             for p in i.saturating_sub(BAND)..i {
-                s -= l[i][i - p] * l[i][i - p] * d[p];
+                let l = out.l[i - p - 1][i];
+                s -= l * l / out.inv_d[p];
             }
             if s.partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater) {
-                return None;
+                return false;
             }
-            d[i] = s;
-            l[i][0] = 1.0;
-        }
-        let col = |k: usize| l.iter().map(|r| r[k]).collect::<Vec<f64>>();
-        let mut l_below = [col(1), col(2), col(3)];
-        for (k, lk) in l_below.iter_mut().enumerate() {
-            // zero the entries that point above the first row
-            for v in lk.iter_mut().take(k + 1) {
-                *v = 0.0;
-            }
+            out.inv_d[i] = 1.0 / s;
         }
         // The same entries indexed by column: u[k - 1][i] = L(i + k, i) (zero past the end).
-        let mut l_right = [vec![0.0; n], vec![0.0; n], vec![0.0; n]];
-        for (k, lk) in l_below.iter().enumerate() {
-            for i in 0..n.saturating_sub(k + 1) {
-                l_right[k][i] = lk[i + k + 1];
+        for k in 0..BAND {
+            for i in 0..m.saturating_sub(k + 1) {
+                out.u[k][i] = out.l[k][i + k + 1];
             }
         }
-        let inv_d = d.iter().map(|x| 1.0 / x).collect();
-        Some(BandedLdl {
-            l: l_below,
-            u: l_right,
-            inv_d,
-        })
+        true
     }
 }
 
 /// `A = L D L^T` of a [`SymBanded`] matrix, stored by sub-diagonals:
 /// `l[k - 1][i] = L(i, i - k)` (zero where `i < k`).
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Default)]
 pub struct BandedLdl {
     l: [Vec<f64>; BAND],
     /// `u[k - 1][i] = L(i + k, i)` (zero where `i + k >= n`).
@@ -149,23 +170,24 @@ impl BandedLdl {
     /// lies on the critical path.
     pub fn solve_in_place(&self, b: &mut [f64]) {
         assert_eq!(b.len(), self.n(), "solve_in_place: length mismatch");
-        let [l1, l2, l3] = &self.l;
+        let n = b.len();
+        let (l1, l2, l3) = (&self.l[0][..n], &self.l[1][..n], &self.l[2][..n]);
+        let (u1, u2, u3) = (&self.u[0][..n], &self.u[1][..n], &self.u[2][..n]);
+        let inv_d = &self.inv_d[..n];
         // y := L^{-1} b :  y_i = b_i - L(i,i-3) y_{i-3} - L(i,i-2) y_{i-2} - L(i,i-1) y_{i-1}
         let (mut y1, mut y2, mut y3) = (0.0, 0.0, 0.0);
-        for (((bi, a1), a2), a3) in b.iter_mut().zip(l1).zip(l2).zip(l3) {
-            let t = *bi - a3 * y3 - a2 * y2;
-            let y = t - a1 * y1;
-            *bi = y;
+        for i in 0..n {
+            let t = b[i] - l3[i] * y3 - l2[i] * y2;
+            let y = t - l1[i] * y1;
+            b[i] = y;
             (y3, y2, y1) = (y2, y1, y);
         }
         // x := L^{-T} D^{-1} y :  x_i = y_i / D_i - L(i+1,i) x_{i+1} - L(i+2,i) x_{i+2} - L(i+3,i) x_{i+3}
-        let [u1, u2, u3] = &self.u;
         let (mut x1, mut x2, mut x3) = (0.0, 0.0, 0.0);
-        let rows = b.iter_mut().zip(&self.inv_d).zip(u1).zip(u2).zip(u3);
-        for ((((bi, di), c1), c2), c3) in rows.rev() {
-            let t = *bi * di - c3 * x3 - c2 * x2;
-            let x = t - c1 * x1;
-            *bi = x;
+        for i in (0..n).rev() {
+            let t = b[i] * inv_d[i] - u3[i] * x3 - u2[i] * x2;
+            let x = t - u1[i] * x1;
+            b[i] = x;
             (x3, x2, x1) = (x2, x1, x);
         }
     }

@@ -30,4 +30,4 @@ pub use error::ModelError;
 pub use scenario::{
     ContactParams, FailedFastener, OutputParams, RunParams, Scenario, TrackParams, VehicleParams,
 };
-pub use simulation::{ModelState, Simulation, StepInfo, STATE_VERSION};
+pub use simulation::{ModelState, Simulation, SolverStats, StepInfo, STATE_VERSION};

@@ -31,6 +31,18 @@ impl RailPoint {
         s
     }
 
+    /// The same point with DOF indices relative to a window starting at DOF `lo` (the
+    /// point's DOFs must lie in the window; clamped DOFs have weight 0 and stay at 0).
+    #[inline]
+    pub fn shifted(&self, lo: usize) -> RailPoint {
+        let mut p = *self;
+        for k in 0..4 {
+            debug_assert!(p.dofs[k] >= lo || p.weights[k] == 0.0);
+            p.dofs[k] = p.dofs[k].saturating_sub(lo);
+        }
+        p
+    }
+
     /// `q[dof_k] += N_k f`: spreads a point force `f` to the nodes.
     #[inline]
     pub fn spread(&self, f: f64, q: &mut [f64]) {
@@ -64,6 +76,9 @@ pub struct RailBeam {
     pub n_elements: usize,
     /// Consistent mass matrix (Eq. 15), free DOFs.
     pub mass: SymBanded,
+    /// The same mass matrix by its node blocks: the mesh is uniform, so `M` is block
+    /// Toeplitz with 2 x 2 blocks.
+    pub mass_blocks: NodeBlocks,
     /// Stiffness: rail bending (Eq. 15) plus the fastener springs.
     pub stiffness: SymBanded,
     /// Damping: the fastener dashpots, on the displacement DOFs (diagonal), N s/m.
@@ -146,6 +161,7 @@ impl RailBeam {
             x_end_m: t.x_end_m,
             element_length_m: le,
             n_elements,
+            mass_blocks: NodeBlocks::of_element(&m_e),
             mass,
             stiffness,
             damping_diag: vec![0.0; n_free],
@@ -208,6 +224,60 @@ impl RailBeam {
     }
 }
 
+/// A symmetric block-tridiagonal matrix with the same 2 x 2 blocks on every node:
+/// row block `i` is `[lower, diag, upper]` acting on nodes `i-1, i, i+1`, with
+/// `lower = upper^T`. It is what a uniform mesh of identical elements assembles to.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct NodeBlocks {
+    /// Block of a node with itself: the end block of one element plus the start block of the
+    /// next.
+    pub diag: [[f64; 2]; 2],
+    /// Block coupling a node to the next one.
+    pub upper: [[f64; 2]; 2],
+}
+
+impl NodeBlocks {
+    /// The blocks assembled from a 4 x 4 element matrix (DOFs `u_j, th_j, u_j+1, th_j+1`).
+    pub fn of_element(e: &[[f64; 4]; 4]) -> Self {
+        Self {
+            diag: [
+                [e[2][2] + e[0][0], e[2][3] + e[0][1]],
+                [e[3][2] + e[1][0], e[3][3] + e[1][1]],
+            ],
+            upper: [[e[0][2], e[0][3]], [e[1][2], e[1][3]]],
+        }
+    }
+
+    /// `y = A x + add` on a window of whole nodes (`x.len()` even); the nodes outside the
+    /// window count as zero.
+    pub fn mul_vec_add(&self, x: &[f64], add: &[f64], y: &mut [f64]) {
+        let nodes = x.len() / 2;
+        assert!(
+            x.len().is_multiple_of(2) && add.len() == x.len() && y.len() == x.len(),
+            "mul_vec_add: lengths"
+        );
+        let (d, u) = (self.diag, self.upper);
+        for i in 0..nodes {
+            let (x0, x1) = (x[2 * i], x[2 * i + 1]);
+            let mut y0 = add[2 * i] + d[0][0] * x0 + d[0][1] * x1;
+            let mut y1 = add[2 * i + 1] + d[1][0] * x0 + d[1][1] * x1;
+            if i > 0 {
+                // lower = upper^T
+                let (p0, p1) = (x[2 * i - 2], x[2 * i - 1]);
+                y0 += u[0][0] * p0 + u[1][0] * p1;
+                y1 += u[0][1] * p0 + u[1][1] * p1;
+            }
+            if i + 1 < nodes {
+                let (q0, q1) = (x[2 * i + 2], x[2 * i + 3]);
+                y0 += u[0][0] * q0 + u[0][1] * q1;
+                y1 += u[1][0] * q0 + u[1][1] * q1;
+            }
+            y[2 * i] = y0;
+            y[2 * i + 1] = y1;
+        }
+    }
+}
+
 /// Free-DOF indices of element `e`'s `[u_e, th_e, u_e+1, th_e+1]` (None where clamped).
 fn element_dofs(e: usize, n_nodes: usize) -> [Option<usize>; 4] {
     let node_dofs = |n: usize| -> [Option<usize>; 2] {
@@ -244,4 +314,37 @@ pub fn element_stiffness(ei_n_m2: f64, l: f64) -> [[f64; 4]; 4] {
         [6.0 * l, 2.0 * l * l, -6.0 * l, 4.0 * l * l],
     ];
     k.map(|row| row.map(|v| c * v))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The node-block product equals the banded product of the assembled matrix, on the
+    /// whole rail and on a window.
+    #[test]
+    fn node_blocks_match_the_assembled_mass_matrix() {
+        let mut sc = Scenario::default();
+        sc.track.elements_per_spacing = 2;
+        let rail = RailBeam::new(&sc);
+        let n = rail.n_dofs();
+        let x: Vec<f64> = (0..n).map(|i| ((i * 7919) % 113) as f64 - 56.0).collect();
+        let add: Vec<f64> = (0..n).map(|i| (i % 5) as f64).collect();
+        for (lo, hi) in [(0, n), (40, 140)] {
+            let m = hi - lo;
+            let mut y_band = vec![0.0; m];
+            rail.mass.mul_vec_window(lo, &x[lo..hi], &mut y_band);
+            let mut y_block = vec![0.0; m];
+            rail.mass_blocks
+                .mul_vec_add(&x[lo..hi], &add[lo..hi], &mut y_block);
+            for i in 0..m {
+                let expect = y_band[i] + add[lo + i];
+                assert!(
+                    (y_block[i] - expect).abs() <= 1e-12 * expect.abs().max(1.0),
+                    "row {i}: {} vs {expect}",
+                    y_block[i]
+                );
+            }
+        }
+    }
 }

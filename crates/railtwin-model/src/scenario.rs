@@ -40,6 +40,16 @@ pub struct RunParams {
     pub max_iterations: u32,
     /// Gravitational acceleration, m/s^2 (MODEL_NOTES.md: 9.8).
     pub gravity_m_s2: f64,
+    /// Solve only a window of rail that moves with the vehicle instead of the whole rail
+    /// (the reference). The rail outside the window is held at its last state.
+    pub moving_window: bool,
+    /// How far the moving window reaches beyond the front and the rear wheelset, m. The
+    /// default is the paper's distance from the vehicle to the clamped rail ends (MODEL_NOTES:
+    /// "at least 20 m, 25 m is safe"): the window's edges then act like the paper's rail ends.
+    /// The static influence of a wheel load decays as `exp(-beta x)` (`beta ~ 1 /m` with
+    /// Table 2), 1.6e-11 at 25 m; what is left is flexural waves reflected at the edges,
+    /// as they are at the paper's rail ends.
+    pub window_margin_m: f64,
 }
 
 impl Default for RunParams {
@@ -52,6 +62,8 @@ impl Default for RunParams {
             tolerance_m: 1.0e-6,
             max_iterations: 50,
             gravity_m_s2: 9.8,
+            moving_window: false,
+            window_margin_m: 25.0,
         }
     }
 }
@@ -263,6 +275,14 @@ impl Scenario {
         self.track.fastener_spacing_m / f64::from(self.track.elements_per_spacing.max(1))
     }
 
+    /// Decay rate of a static wheel load's influence along the healthy rail,
+    /// `beta = (k / (4 E I))^(1/4)` with `k = k_f / l_s`, 1/m.
+    pub fn rail_decay_rate_per_m(&self) -> f64 {
+        let t = &self.track;
+        let k = t.fastener_stiffness_n_per_m / t.fastener_spacing_m;
+        (k / (4.0 * t.rail_youngs_modulus_pa * t.rail_second_moment_m4)).powf(0.25)
+    }
+
     /// Checks every value against its allowed range, and the geometry of the run (grids, the
     /// vehicle staying on the rail, sensors on the rail). The error names the key.
     pub fn validate(&self) -> Result<(), ModelError> {
@@ -279,6 +299,12 @@ impl Scenario {
         check("run.dt_s", r.dt_s, r.dt_s <= 0.01, "0 < dt_s <= 0.01")?;
         positive("run.tolerance_m", r.tolerance_m)?;
         positive("run.gravity_m_s2", r.gravity_m_s2)?;
+        check(
+            "run.window_margin_m",
+            r.window_margin_m,
+            r.window_margin_m >= 5.0,
+            "a finite number >= 5 m",
+        )?;
         if r.max_iterations == 0 {
             return Err(ModelError::InvalidParameter {
                 key: "run.max_iterations".into(),

@@ -2,8 +2,10 @@
 //! four Hertz contacts (Section 3 of the paper, solved in condensed form).
 //!
 //! One step from `t` to `t + dt`:
-//! 1. Track, free of contact forces: `K_hat_T u_free = M_T h_m + C_T h_c` (banded LDL^T,
-//!    factored once), with the Newmark history terms `h_m, h_c` of [`Newmark::history`].
+//! 1. Track, free of contact forces: `K_hat_T u_free = M_T h_m + C_T h_c`, with the Newmark
+//!    history terms `h_m, h_c` of [`Newmark::history`]; only `u_free` under the wheels is
+//!    needed, `N_j^T K_hat_T^{-1} rhs`, a few dot products with cached columns of
+//!    `K_hat_T^{-1}`.
 //! 2. Vehicle, free of contact forces: `z_free = K_hat_V^{-1} (F_g + M_V h_m + C_V h_c)`.
 //! 3. The contact forces `f` enter both linearly, so under wheel `j`
 //!    `delta_j = Zw_j - u_j - r_j = d_j - sum_i A_ji f_i`, with `d_j` from the free
@@ -16,12 +18,13 @@
 //!    then the Newmark updates of accelerations and velocities.
 //!
 //! The columns of `K_hat_T^{-1}` at the DOFs of each wheel's element are cached and computed
-//! again only when the wheel enters another element, so a step costs two banded solves.
+//! again only when the wheel enters another element, so a step costs one banded solve
+//! (step 4) of the rail DOFs solved: the whole rail, or a window that moves with the vehicle.
 
 use nalgebra::{Matrix4, Vector4};
 use serde::{Deserialize, Serialize};
 
-use crate::banded::BandedLdl;
+use crate::banded::{BandedLdl, SymBanded};
 use crate::contact::HertzContact;
 use crate::error::ModelError;
 use crate::newmark::Newmark;
@@ -74,10 +77,15 @@ pub struct StepInfo {
     pub residual_m: f64,
 }
 
-/// The constant operators of a step of one size.
+/// The operators of a step of one size, on the current window of rail DOFs.
 #[derive(Debug, Clone)]
 struct StepOperator {
     nm: Newmark,
+    /// `K_hat_T = K_T + a0 M_T + a1 C_T` of the whole rail.
+    k_hat: SymBanded,
+    /// The rail DOFs solved in this step: `window.0 .. window.1`; the others are held.
+    window: (usize, usize),
+    /// LDL^T of the window's principal sub-matrix of `K_hat_T`.
     track: BandedLdl,
     /// `K_hat_V^{-1}`.
     vehicle_inv: Mat10,
@@ -85,8 +93,13 @@ struct StepOperator {
     h: Matrix4<f64>,
     /// Per wheel: the element whose DOF columns of `K_hat_T^{-1}` are cached.
     cache_element: [usize; 4],
-    /// Per wheel, per element DOF: the column of `K_hat_T^{-1}`.
+    /// Per wheel, per element DOF: the column of the window's `K_hat_T^{-1}`.
     columns: [[Vec<f64>; 4]; 4],
+    /// Per column: the index range outside which its entries are below `1e-18` of its
+    /// largest (the columns of `K_hat_T^{-1}` decay fast: the mass term dominates `K_hat`).
+    column_range: [[(usize, usize); 4]; 4],
+    /// Number of factorisations of the window so far.
+    factorizations: u64,
 }
 
 impl StepOperator {
@@ -96,12 +109,6 @@ impl StepOperator {
         for (i, c) in rail.damping_diag.iter().enumerate() {
             k_hat.lower[i][0] += nm.a1 * c;
         }
-        let track = k_hat.factor().ok_or_else(|| ModelError::InvalidParameter {
-            key: "track".into(),
-            value: "the assembled rail".into(),
-            allowed: "a positive-definite effective stiffness (check masses and stiffnesses)"
-                .into(),
-        })?;
         let kv = vehicle.stiffness + vehicle.mass * nm.a0 + vehicle.damping * nm.a1;
         let vehicle_inv = kv
             .cholesky()
@@ -118,29 +125,79 @@ impl StepOperator {
             }
         }
         let n = rail.n_dofs();
-        let col = || vec![0.0; n];
+        let col = || Vec::with_capacity(n);
         Ok(Self {
             nm,
-            track,
+            k_hat,
+            window: (0, 0),
+            track: BandedLdl::default(),
             vehicle_inv,
             h,
             cache_element: [usize::MAX; 4],
             columns: std::array::from_fn(|_| [col(), col(), col(), col()]),
+            column_range: [[(0, 0); 4]; 4],
+            factorizations: 0,
         })
     }
 
-    /// Makes sure wheel `w`'s cached columns belong to `p.element`.
+    /// Moves the solved window to `lo .. hi` (DOFs). The factor is computed again only if the
+    /// window's effective stiffness differs from the one factored (a window shifted by whole
+    /// fastener spacings over healthy track keeps its factor).
+    fn set_window(&mut self, lo: usize, hi: usize) -> Result<(), ModelError> {
+        if (lo, hi) == self.window {
+            return Ok(());
+        }
+        let (old_lo, old_hi) = self.window;
+        let same = hi - lo == old_hi - old_lo
+            && old_hi > old_lo
+            && self.k_hat.windows_equal(lo, old_lo, hi - lo);
+        if !same {
+            if !self.k_hat.factor_window_into(lo, hi, &mut self.track) {
+                return Err(ModelError::InvalidParameter {
+                    key: "track".into(),
+                    value: "the assembled rail".into(),
+                    allowed:
+                        "a positive-definite effective stiffness (check masses and stiffnesses)"
+                            .into(),
+                });
+            }
+            self.factorizations += 1;
+        }
+        self.window = (lo, hi);
+        self.cache_element = [usize::MAX; 4];
+        Ok(())
+    }
+
+    /// Makes sure wheel `w`'s cached columns belong to `p.element` (`p` in window-local DOFs).
     fn ensure_columns(&mut self, w: usize, p: &RailPoint) {
         if self.cache_element[w] == p.element {
             return;
         }
+        let m = self.window.1 - self.window.0;
         for k in 0..4 {
             let col = &mut self.columns[w][k];
-            col.iter_mut().for_each(|c| *c = 0.0);
+            col.clear();
+            col.resize(m, 0.0);
             col[p.dofs[k]] = 1.0;
             self.track.solve_in_place(col);
+            let big = col.iter().fold(0.0_f64, |a, c| a.max(c.abs()));
+            let significant = |c: &f64| c.abs() > 1e-18 * big;
+            let first = col.iter().position(significant).unwrap_or(0);
+            let last = col.iter().rposition(significant).map_or(0, |i| i + 1);
+            self.column_range[w][k] = (first, last.max(first));
         }
         self.cache_element[w] = p.element;
+    }
+
+    /// `N_j^T K_hat_T^{-1} r` for wheel `j` at `p`, from the cached columns (`K_hat_T^{-1}` is
+    /// symmetric): `sum_b N_j[b] (col_jb . r)`, each dot over the column's significant range.
+    fn response_at_wheel(&self, j: usize, p: &RailPoint, r: &[f64]) -> f64 {
+        let mut s = 0.0;
+        for b in 0..4 {
+            let (lo, hi) = self.column_range[j][b];
+            s += p.weights[b] * dot(&self.columns[j][b][lo..hi], &r[lo..hi]);
+        }
+        s
     }
 
     /// `G_ji = N_j^T K_hat_T^{-1} N_i` from the cached columns.
@@ -169,9 +226,41 @@ struct Structure {
     hertz: HertzContact,
     speed_m_s: f64,
     offsets_m: [f64; 4],
+    /// Rail solved ahead of the front and behind the rear wheelset, m; `None`: whole rail.
+    window_margin_m: Option<f64>,
+    /// Extra rail solved ahead so that the window moves only every so many metres, m.
+    window_slack_m: f64,
 }
 
 impl Structure {
+    /// The DOF window `lo .. hi` to solve with the wheels at `wheel_x_m`: `current` if it
+    /// still covers the margins, else a new one reaching `window_slack_m` further ahead.
+    fn window_for(&self, current: (usize, usize), wheel_x_m: [f64; 4]) -> (usize, usize) {
+        let n = self.rail.n_dofs();
+        let Some(margin) = self.window_margin_m else {
+            return (0, n);
+        };
+        let le = self.rail.element_length_m;
+        let last = self.rail.n_nodes() - 2; // last interior node
+        let node_at = |x: f64| (x - self.rail.x_start_m) / le;
+        let clamp = |node: f64| (node.max(1.0) as usize).clamp(1, last);
+        let need_lo = clamp(node_at(wheel_x_m[3] - margin).floor());
+        let need_hi = clamp(node_at(wheel_x_m[0] + margin).ceil());
+        if current.1 > current.0 {
+            let (lo_node, hi_node) = (current.0 / 2 + 1, (current.1 - 2) / 2 + 1);
+            if lo_node <= need_lo && hi_node >= need_hi {
+                return current;
+            }
+        }
+        // Snap to whole fastener spacings so that shifted windows over healthy track are
+        // equal and keep their factor.
+        let per = self.scenario.track.elements_per_spacing.max(1) as usize;
+        let lo_node = (need_lo / per * per).max(1);
+        let hi_node = clamp(node_at(wheel_x_m[0] + margin + self.window_slack_m).ceil());
+        let hi_node = (hi_node.div_ceil(per) * per).min(last);
+        (2 * (lo_node - 1), 2 * (hi_node - 1) + 2)
+    }
+
     fn locate_wheels(&self, time_s: f64) -> Result<[RailPoint; 4], ModelError> {
         let x_front = self.scenario.run.x_front_start_m + self.speed_m_s * time_s;
         let mut pts = [self.rail.locate(self.rail.x_start_m); 4];
@@ -198,6 +287,17 @@ struct Scratch {
     rhs: Vec<f64>,
     free: Vec<f64>,
     hist_m: Vec<f64>,
+}
+
+/// Counters of the solver, for tests and benchmarks.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct SolverStats {
+    /// Factorisations of the rail's effective stiffness (full steps).
+    pub factorizations: u64,
+    /// Rail DOFs solved in the last full step.
+    pub window_dofs: usize,
+    /// Rail DOFs in all.
+    pub rail_dofs: usize,
 }
 
 /// The coupled vehicle/track model of one scenario, as a stepper.
@@ -233,6 +333,11 @@ impl Simulation {
             speed_m_s: scenario.run.speed_m_s(),
             offsets_m: scenario.vehicle.wheelset_offsets_m(),
             scenario: scenario.clone(),
+            window_margin_m: scenario
+                .run
+                .moving_window
+                .then_some(scenario.run.window_margin_m),
+            window_slack_m: 4.0 * scenario.track.fastener_spacing_m,
             vehicle,
             rail,
             hertz,
@@ -482,6 +587,15 @@ impl Simulation {
         }
     }
 
+    /// Counters of the solver.
+    pub fn solver_stats(&self) -> SolverStats {
+        SolverStats {
+            factorizations: self.full.factorizations,
+            window_dofs: self.full.window.1 - self.full.window.0,
+            rail_dofs: self.s.rail.n_dofs(),
+        }
+    }
+
     /// Coupling iterations of the last step.
     pub fn iterations(&self) -> u32 {
         self.state.iterations
@@ -538,6 +652,30 @@ impl Simulation {
     }
 }
 
+/// `a . b` with four partial sums (so that it vectorises).
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    let mut acc = [0.0; 4];
+    let (ca, cb) = (a.chunks_exact(4), b.chunks_exact(4));
+    let tail: f64 = ca
+        .remainder()
+        .iter()
+        .zip(cb.remainder())
+        .map(|(x, y)| x * y)
+        .sum();
+    for (x, y) in ca.zip(cb) {
+        for k in 0..4 {
+            acc[k] += x[k] * y[k];
+        }
+    }
+    (acc[0] + acc[1]) + (acc[2] + acc[3]) + tail
+}
+
+/// Positions of the four wheelsets at `time_s`, m.
+fn points_x(s: &Structure, time_s: f64) -> [f64; 4] {
+    let x_front = s.scenario.run.x_front_start_m + s.speed_m_s * time_s;
+    s.offsets_m.map(|o| x_front + o)
+}
+
 /// The step itself, with the operator of its size. On error nothing but the operator's
 /// column cache has changed.
 fn advance(
@@ -549,22 +687,25 @@ fn advance(
     t_new: f64,
 ) -> Result<StepInfo, ModelError> {
     let points = s.locate_wheels(t_new)?;
-    for (w, p) in points.iter().enumerate() {
+    let wheel_x = points_x(s, t_new);
+    let (lo, hi) = s.window_for(op.window, wheel_x);
+    op.set_window(lo, hi)?;
+    let m = hi - lo;
+    let local = points.map(|p| p.shifted(lo));
+    for (w, p) in local.iter().enumerate() {
         op.ensure_columns(w, p);
     }
     let nm = op.nm;
-    let n = s.rail.n_dofs();
-    // 1. track history load: rhs = M_T h_m + C_T h_c ; free = K_hat_T^{-1} rhs
-    for i in 0..n {
-        buf.hist_m[i] = nm.history(st.rail_q[i], st.rail_v[i], st.rail_a[i]).0;
+    let (rhs, damp, hist_m) = (&mut buf.rhs[..m], &mut buf.free[..m], &mut buf.hist_m[..m]);
+    let (q, v, acc) = (&st.rail_q[lo..hi], &st.rail_v[lo..hi], &st.rail_a[lo..hi]);
+    let c = &s.rail.damping_diag[lo..hi];
+    // 1. track history load over the window: rhs = M_T h_m + C_T h_c
+    for i in 0..m {
+        let (hm, hc) = nm.history(q[i], v[i], acc[i]);
+        hist_m[i] = hm;
+        damp[i] = c[i] * hc;
     }
-    s.rail.mass.mul_vec(&buf.hist_m, &mut buf.rhs);
-    for i in 0..n {
-        let hc = nm.history(st.rail_q[i], st.rail_v[i], st.rail_a[i]).1;
-        buf.rhs[i] += s.rail.damping_diag[i] * hc;
-    }
-    buf.free.copy_from_slice(&buf.rhs);
-    op.track.solve_in_place(&mut buf.free);
+    s.rail.mass_blocks.mul_vec_add(hist_m, damp, rhs);
     // 2. vehicle free response: z_free = K_hat_V^{-1} (F_g + M_V h_m + C_V h_c)
     let mut hm = Vec10::zeros();
     let mut hc = Vec10::zeros();
@@ -574,10 +715,12 @@ fn advance(
     let rhs_v = s.vehicle.gravity_load_n + s.vehicle.mass * hm + s.vehicle.damping * hc;
     let z_free = op.vehicle_inv * rhs_v;
     // 3. condensed contact problem: delta = d - A f(delta)
-    let a = op.h + op.track_flexibility(&points);
+    let a = op.h + op.track_flexibility(&local);
     let mut d = Vector4::zeros();
     for j in 0..4 {
-        d[j] = z_free[wheel_dof(j)] - points[j].interpolate(&buf.free) - st.irregularity_m[j];
+        // N_j^T u_free with u_free = K_hat_T^{-1} rhs, the track free of contact forces
+        let u_free = op.response_at_wheel(j, &local[j], rhs);
+        d[j] = z_free[wheel_dof(j)] - u_free - st.irregularity_m[j];
     }
     let tol = s.scenario.run.tolerance_m;
     let max_it = s.scenario.run.max_iterations;
@@ -604,7 +747,7 @@ fn advance(
             break;
         }
     }
-    if !(residual <= tol) {
+    if residual.is_nan() || residual > tol {
         return Err(ModelError::CouplingNotConverged {
             time_s: t_new,
             residual_m: residual,
@@ -614,25 +757,30 @@ fn advance(
     }
     let force = [0, 1, 2, 3].map(|j| s.hertz.force_n(delta[j]));
     // 4. final displacements, then the Newmark updates
-    for (p, f) in points.iter().zip(force) {
-        p.spread(f, &mut buf.rhs);
+    for (p, f) in local.iter().zip(force) {
+        p.spread(f, rhs);
     }
-    op.track.solve_in_place(&mut buf.rhs);
+    op.track.solve_in_place(rhs);
     let mut z_new = z_free;
     for (j, f) in force.iter().enumerate() {
         z_new -= op.vehicle_inv.column(wheel_dof(j)) * *f;
     }
-    if !z_new.iter().all(|v| v.is_finite()) || !buf.rhs.iter().all(|v| v.is_finite()) {
+    if !z_new.iter().all(|v| v.is_finite()) || !rhs.iter().all(|v| v.is_finite()) {
         return Err(ModelError::NonFinite {
             time_s: t_new,
             what: "the displacement field".into(),
         });
     }
-    for i in 0..n {
-        let a_new = nm.acceleration(buf.rhs[i], st.rail_q[i], st.rail_v[i], st.rail_a[i]);
-        st.rail_v[i] = nm.velocity(st.rail_v[i], st.rail_a[i], a_new);
-        st.rail_a[i] = a_new;
-        st.rail_q[i] = buf.rhs[i];
+    let (q, v, acc) = (
+        &mut st.rail_q[lo..hi],
+        &mut st.rail_v[lo..hi],
+        &mut st.rail_a[lo..hi],
+    );
+    for i in 0..m {
+        let a_new = nm.acceleration(rhs[i], q[i], v[i], acc[i]);
+        v[i] = nm.velocity(v[i], acc[i], a_new);
+        acc[i] = a_new;
+        q[i] = rhs[i];
     }
     for i in 0..VEHICLE_DOFS {
         let a_new = nm.acceleration(z_new[i], st.vehicle_z[i], st.vehicle_v[i], st.vehicle_a[i]);
