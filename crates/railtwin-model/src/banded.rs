@@ -7,7 +7,7 @@
 pub const BAND: usize = 3;
 
 /// A symmetric banded matrix stored by its lower band: `lower[i][k] = A(i, i - k)`.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Default)]
 pub struct SymBanded {
     pub lower: Vec<[f64; BAND + 1]>,
 }
@@ -163,18 +163,37 @@ impl BandedLdl {
         self.inv_d.len()
     }
 
+    /// `1 / D(i)`.
+    #[inline]
+    pub fn inv_d(&self, i: usize) -> f64 {
+        self.inv_d[i]
+    }
+
+    /// The sub-diagonals of L by row: `[L(i, i-1), L(i, i-2), L(i, i-3)]`.
+    pub fn sub_diagonals(&self) -> [&[f64]; BAND] {
+        [&self.l[0], &self.l[1], &self.l[2]]
+    }
+
+    /// The sub-diagonals of L by column, `[L(i+1, i), L(i+2, i), L(i+3, i)]`, and `1 / D`.
+    pub fn super_diagonals(&self) -> ([&[f64]; BAND], &[f64]) {
+        ([&self.u[0], &self.u[1], &self.u[2]], &self.inv_d)
+    }
+
     /// Solves `A x = b` in place (`b` becomes `x`). No allocation.
     ///
     /// Both sweeps are recurrences; the three previous values are kept in registers and the
     /// term of the nearest one is subtracted last, so that only one multiply-subtract per row
     /// lies on the critical path.
     pub fn solve_in_place(&self, b: &mut [f64]) {
-        assert_eq!(b.len(), self.n(), "solve_in_place: length mismatch");
+        self.forward_in_place(b);
+        self.backward_in_place(b);
+    }
+
+    /// `b := L^{-1} b`:  `y_i = b_i - L(i,i-3) y_{i-3} - L(i,i-2) y_{i-2} - L(i,i-1) y_{i-1}`.
+    pub fn forward_in_place(&self, b: &mut [f64]) {
+        assert_eq!(b.len(), self.n(), "forward_in_place: length mismatch");
         let n = b.len();
         let (l1, l2, l3) = (&self.l[0][..n], &self.l[1][..n], &self.l[2][..n]);
-        let (u1, u2, u3) = (&self.u[0][..n], &self.u[1][..n], &self.u[2][..n]);
-        let inv_d = &self.inv_d[..n];
-        // y := L^{-1} b :  y_i = b_i - L(i,i-3) y_{i-3} - L(i,i-2) y_{i-2} - L(i,i-1) y_{i-1}
         let (mut y1, mut y2, mut y3) = (0.0, 0.0, 0.0);
         for i in 0..n {
             let t = b[i] - l3[i] * y3 - l2[i] * y2;
@@ -182,7 +201,15 @@ impl BandedLdl {
             b[i] = y;
             (y3, y2, y1) = (y2, y1, y);
         }
-        // x := L^{-T} D^{-1} y :  x_i = y_i / D_i - L(i+1,i) x_{i+1} - L(i+2,i) x_{i+2} - L(i+3,i) x_{i+3}
+    }
+
+    /// `b := L^{-T} D^{-1} b`:
+    /// `x_i = y_i / D_i - L(i+1,i) x_{i+1} - L(i+2,i) x_{i+2} - L(i+3,i) x_{i+3}`.
+    pub fn backward_in_place(&self, b: &mut [f64]) {
+        assert_eq!(b.len(), self.n(), "backward_in_place: length mismatch");
+        let n = b.len();
+        let (u1, u2, u3) = (&self.u[0][..n], &self.u[1][..n], &self.u[2][..n]);
+        let inv_d = &self.inv_d[..n];
         let (mut x1, mut x2, mut x3) = (0.0, 0.0, 0.0);
         for i in (0..n).rev() {
             let t = b[i] * inv_d[i] - u3[i] * x3 - u2[i] * x2;

@@ -23,6 +23,7 @@ pub mod newmark;
 pub mod rail;
 pub mod scenario;
 pub mod simulation;
+pub mod split_ldl;
 pub mod vehicle;
 pub mod verify;
 

@@ -24,12 +24,13 @@
 use nalgebra::{Matrix4, Vector4};
 use serde::{Deserialize, Serialize};
 
-use crate::banded::{BandedLdl, SymBanded};
+use crate::banded::SymBanded;
 use crate::contact::HertzContact;
 use crate::error::ModelError;
 use crate::newmark::Newmark;
 use crate::rail::{RailBeam, RailPoint};
 use crate::scenario::Scenario;
+use crate::split_ldl::SplitLdl;
 use crate::vehicle::{wheel_dof, Mat10, Vec10, Vehicle, VEHICLE_DOFS, ZV};
 
 /// Version of the [`ModelState`] layout; bumped whenever it changes.
@@ -85,8 +86,8 @@ struct StepOperator {
     k_hat: SymBanded,
     /// The rail DOFs solved in this step: `window.0 .. window.1`; the others are held.
     window: (usize, usize),
-    /// LDL^T of the window's principal sub-matrix of `K_hat_T`.
-    track: BandedLdl,
+    /// LDL^T of the window's principal sub-matrix of `K_hat_T`, in two halves.
+    track: SplitLdl,
     /// `K_hat_V^{-1}`.
     vehicle_inv: Mat10,
     /// Wheel block of `K_hat_V^{-1}`.
@@ -130,7 +131,7 @@ impl StepOperator {
             nm,
             k_hat,
             window: (0, 0),
-            track: BandedLdl::default(),
+            track: SplitLdl::default(),
             vehicle_inv,
             h,
             cache_element: [usize::MAX; 4],
@@ -152,7 +153,7 @@ impl StepOperator {
             && old_hi > old_lo
             && self.k_hat.windows_equal(lo, old_lo, hi - lo);
         if !same {
-            if !self.k_hat.factor_window_into(lo, hi, &mut self.track) {
+            if !self.track.factor_window(&self.k_hat, lo, hi) {
                 return Err(ModelError::InvalidParameter {
                     key: "track".into(),
                     value: "the assembled rail".into(),
