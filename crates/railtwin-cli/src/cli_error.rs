@@ -1,4 +1,8 @@
 //! Errors of the command line, with their exit codes (2 = bad input, 1 = failure of a run).
+//!
+//! Each variant's `Display` says only its own level (the file, the context); the cause is its
+//! `source()`. `main` prints the whole chain on one line, joined by ": ", so no message is
+//! printed twice (see [`CliError::chain`]).
 
 use std::path::PathBuf;
 
@@ -9,24 +13,24 @@ use thiserror::Error;
 #[derive(Debug, Error)]
 pub enum CliError {
     /// A file could not be read or written.
-    #[error("{path}: {source}")]
+    #[error("{}", path.display())]
     Io {
         path: PathBuf,
         #[source]
         source: std::io::Error,
     },
     /// A file's content is invalid (parse error, with line and column where known).
-    #[error("{path}: {message}")]
+    #[error("{}: {message}", path.display())]
     BadFile { path: PathBuf, message: String },
     /// A scenario value is outside its range, or the run cannot start.
-    #[error("{context}: {source}")]
+    #[error("{context}")]
     Model {
         context: String,
         #[source]
         source: ModelError,
     },
     /// The simulation failed while running (coupling divergence, vehicle off the rail).
-    #[error("the run failed: {0}")]
+    #[error("the run failed")]
     RunFailed(#[source] ModelError),
     /// Anything else.
     #[error("{0}")]
@@ -40,6 +44,22 @@ impl CliError {
             CliError::BadFile { .. } | CliError::Model { .. } => 2,
             CliError::Io { .. } | CliError::RunFailed(_) | CliError::Other(_) => 1,
         }
+    }
+
+    /// The message and all its causes on one line, joined by ": ", each said once.
+    pub fn chain(&self) -> String {
+        let mut out = self.to_string();
+        let mut src = std::error::Error::source(self);
+        while let Some(s) = src {
+            let msg = s.to_string();
+            // A cause whose text is already said (some wrappers repeat their source) is skipped.
+            if !out.contains(&msg) {
+                out.push_str(": ");
+                out.push_str(&msg);
+            }
+            src = s.source();
+        }
+        out
     }
 
     /// An I/O error on `path`.

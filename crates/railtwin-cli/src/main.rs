@@ -1,7 +1,16 @@
 //! `railtwin`: simulate a metro vehicle over a direct-fixation track with failed fasteners.
 
+mod atomic_file;
 mod cli_error;
+mod cmd_bench;
+mod cmd_paper;
+mod cmd_simulate;
+mod history;
+mod plots;
+mod runner;
+mod sample;
 mod scenario_file;
+mod summary;
 
 use std::process::ExitCode;
 
@@ -12,7 +21,23 @@ pub use cli_error::CliError;
 /// Simulate a metro vehicle running over a direct-fixation track whose rail fasteners may
 /// have failed (the model of Wang, Mao & Hu 2015), reproduce the paper, verify the model.
 #[derive(Debug, Parser)]
-#[command(name = "railtwin", version, about, long_about = None)]
+#[command(
+    name = "railtwin",
+    version,
+    about,
+    long_about = "Simulate a metro vehicle running over a direct-fixation track whose rail \
+        fasteners may have failed: the vertical vehicle/track model of Wang, Mao & Hu (2015), \
+        a 10-DOF vehicle on an Euler-Bernoulli rail on discrete fasteners with Hertz contact.\n\n\
+        A run is described by a scenario file (TOML) whose every key carries its unit in its \
+        name and defaults to the paper's value; no file at all is the paper's gamma = 1 case \
+        at 80 km/h. Bad input exits with code 2 and a message naming the key, the value and \
+        the allowed range; a run that fails exits with code 1.",
+    after_help = "Start here:\n  \
+        railtwin paper                       # reproduce the paper's Section 5 into out/paper\n  \
+        railtwin simulate --out run.csv      # one run (the paper's gamma = 1 case) as CSV\n  \
+        railtwin simulate --help             # scenario keys and CSV columns\n  \
+        railtwin bench                       # time per step"
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -26,6 +51,12 @@ enum Command {
         #[arg(long)]
         scenario: Option<std::path::PathBuf>,
     },
+    /// Run one scenario and write its time history (CSV) and, optionally, plots.
+    Simulate(cmd_simulate::SimulateArgs),
+    /// Reproduce the paper's Section 5 (four cases) and compare with its numbers.
+    Paper(cmd_paper::PaperArgs),
+    /// Time the model's step (microseconds per step, whole-run time).
+    Bench(cmd_bench::BenchArgs),
 }
 
 fn run(cli: Cli) -> Result<(), CliError> {
@@ -41,6 +72,9 @@ fn run(cli: Cli) -> Result<(), CliError> {
             );
             Ok(())
         }
+        Command::Simulate(args) => cmd_simulate::run(args),
+        Command::Paper(args) => cmd_paper::run(args),
+        Command::Bench(args) => cmd_bench::run(args),
     }
 }
 
@@ -49,16 +83,7 @@ fn main() -> ExitCode {
     match run(cli) {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
-            let top = e.to_string();
-            eprintln!("error: {top}");
-            let mut src = std::error::Error::source(&e);
-            while let Some(s) = src {
-                let msg = s.to_string();
-                if !top.contains(&msg) {
-                    eprintln!("  caused by: {msg}");
-                }
-                src = s.source();
-            }
+            eprintln!("error: {}", e.chain());
             ExitCode::from(e.exit_code())
         }
     }

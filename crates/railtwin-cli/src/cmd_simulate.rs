@@ -1,0 +1,178 @@
+//! `railtwin simulate`: run one scenario, write its time history (CSV) and, if asked, plots.
+
+use std::path::{Path, PathBuf};
+
+use clap::Args;
+
+use crate::history;
+use crate::plots::{self, Chart, Curve, FinishedTraces};
+use crate::runner::{self, RunOptions};
+use crate::scenario_file;
+use crate::summary::RunSummary;
+use crate::CliError;
+
+/// Arguments of `railtwin simulate`.
+#[derive(Debug, Args)]
+#[command(
+    long_about = "Run one scenario and write its time history as CSV.\n\n\
+        The scenario is a TOML file whose every key has its unit in its name and whose every \
+        default is the paper's value: without --scenario (or with an empty file) the run is \
+        the paper's gamma = 1 case at 80 km/h (fastener at x = 65.2 m fully failed, 100 m run, \
+        dt = 1e-4 s, one beam element per fastener spacing).\n\n\
+        The CSV has one row at t = 0 (static equilibrium) and one every output.every_n_steps \
+        steps, with the columns: time_s, x_front_m, contact_force_w1_n..contact_force_w4_n, \
+        carbody_z_m, carbody_pitch_rad, carbody_acc_m_s2, bogie1_z_m, bogie1_pitch_rad, \
+        bogie2_z_m, bogie2_pitch_rad, wheelset1_z_m..wheelset4_z_m, rail_u_w1_m..rail_u_w4_m \
+        (rail under each wheel), rail_u_x<pos>_m (each sensor of output.rail_sensors_x_m), \
+        rail_u_ff_x<pos>_m (each failed fastener), iterations (coupling iterations of the \
+        step). Displacements are positive downward, pitch positive front-down. Floats are \
+        written at full round-trip precision.\n\n\
+        Exit codes: 0 success, 2 bad input (the message names the file, the key, the value \
+        and the allowed range), 1 a run that failed (coupling not converged, vehicle off the \
+        rail). On failure no output file is left behind (an existing one is kept as it was).",
+    after_help = "Examples:\n  \
+        railtwin simulate                                  # paper case gamma = 1, 80 km/h -> run.csv\n  \
+        railtwin simulate --scenario my.toml --out out/my.csv --plots out/plots\n\n\
+        A scenario file (any key left out keeps the paper's value):\n  \
+        [run]\n  speed_kmh = 62.0\n  distance_m = 50.0\n  \
+        [[track.failed_fasteners]]\n  x_m = 65.2\n  gamma = 0.5\n  \
+        [output]\n  every_n_steps = 10\n  rail_sensors_x_m = [60.2, 65.2]\n\n\
+        Load the CSV with pandas: pandas.read_csv(\"run.csv\")"
+)]
+pub struct SimulateArgs {
+    /// Scenario file (TOML). Without it: the paper's gamma = 1 case at 80 km/h.
+    #[arg(long, value_name = "FILE")]
+    pub scenario: Option<PathBuf>,
+    /// Time-history CSV to write (its directory is created if missing).
+    #[arg(long, value_name = "FILE", default_value = "run.csv")]
+    pub out: PathBuf,
+    /// Also draw PNG plots into this directory: contact force vs position, rail displacement
+    /// vs time (at each sensor and failed fastener), car body acceleration vs time.
+    #[arg(long, value_name = "DIR")]
+    pub plots: Option<PathBuf>,
+}
+
+/// Runs `railtwin simulate`.
+pub fn run(args: SimulateArgs) -> Result<(), CliError> {
+    let sc = scenario_file::load(args.scenario.as_deref())?;
+    let pb = runner::progress_bar(sc.run.n_steps(), "simulate");
+    let out = runner::run(
+        &sc,
+        RunOptions {
+            csv: Some(&args.out),
+            traces: args.plots.is_some(),
+            progress: pb,
+        },
+    )?;
+    let rows = out.summary.steps / u64::from(sc.output.every_n_steps) + 1;
+    println!(
+        "wrote {} ({} rows of {} columns, {} steps of {} s in {:.2} s)",
+        out.csv.as_deref().unwrap_or(&args.out).display(),
+        rows,
+        history::columns(&sc).len(),
+        out.summary.steps,
+        sc.run.dt_s,
+        out.wall_s
+    );
+    print_summary(&out.summary);
+    if let (Some(dir), Some(tr)) = (args.plots.as_deref(), out.traces.as_ref()) {
+        for p in draw_plots(dir, tr, &out.summary)? {
+            println!("wrote {}", p.display());
+        }
+    }
+    Ok(())
+}
+
+/// Prints the extremes of a run, one per line, with units.
+pub fn print_summary(s: &RunSummary) {
+    println!(
+        "contact force: wheelset 1 {:.3} - {:.3} kN; all wheelsets {:.3} - {:.3} kN",
+        s.contact_force_w1_min_n * 1e-3,
+        s.contact_force_w1_max_n * 1e-3,
+        s.contact_force_min_n * 1e-3,
+        s.contact_force_max_n * 1e-3
+    );
+    println!(
+        "max |car body acceleration|: {:.5e} m/s^2 at t = {:.4} s",
+        s.carbody_acc_max_m_s2, s.carbody_acc_max_time_s
+    );
+    for &(x, u) in &s.rail_u_failed_max_m {
+        println!(
+            "max rail displacement at failed fastener x = {x} m: {:.4} mm",
+            u * 1e3
+        );
+    }
+    for &(x, u) in &s.rail_u_sensor_max_m {
+        println!(
+            "max rail displacement at sensor x = {x} m: {:.4} mm",
+            u * 1e3
+        );
+    }
+    println!(
+        "coupling iterations per step: mean {:.2}, max {}",
+        s.iterations_mean(),
+        s.iterations_max
+    );
+}
+
+fn draw_plots(dir: &Path, tr: &FinishedTraces, s: &RunSummary) -> Result<Vec<PathBuf>, CliError> {
+    let mut written = Vec::new();
+    let forces = Chart {
+        title: "Wheel/rail contact force".into(),
+        x_label: "position of the wheelset x (m)",
+        y_label: "contact force (kN)",
+        curves: tr
+            .contact_force_kn_vs_x
+            .iter()
+            .enumerate()
+            .map(|(j, p)| Curve {
+                label: format!("wheelset {}", j + 1),
+                points: p,
+            })
+            .collect(),
+    };
+    written.push(plots::draw(&dir.join("contact_force.png"), &forces)?);
+    let mut curves: Vec<Curve> = s
+        .rail_u_failed_max_m
+        .iter()
+        .zip(&tr.rail_u_failed_mm_vs_t)
+        .map(|(&(x, _), p)| Curve {
+            label: format!("failed fastener x = {x} m"),
+            points: p,
+        })
+        .collect();
+    curves.extend(
+        s.rail_u_sensor_max_m
+            .iter()
+            .zip(&tr.rail_u_sensor_mm_vs_t)
+            .map(|(&(x, _), p)| Curve {
+                label: format!("sensor x = {x} m"),
+                points: p,
+            }),
+    );
+    if curves.is_empty() {
+        eprintln!(
+            "note: no rail displacement plot (the scenario has no failed fastener and no \
+             output.rail_sensors_x_m)"
+        );
+    } else {
+        let rail = Chart {
+            title: "Rail displacement".into(),
+            x_label: "time (s)",
+            y_label: "rail displacement, downward + (mm)",
+            curves,
+        };
+        written.push(plots::draw(&dir.join("rail_displacement.png"), &rail)?);
+    }
+    let acc = Chart {
+        title: "Car body vertical acceleration".into(),
+        x_label: "time (s)",
+        y_label: "acceleration (m/s^2)",
+        curves: vec![Curve {
+            label: String::new(),
+            points: &tr.carbody_acc_vs_t,
+        }],
+    };
+    written.push(plots::draw(&dir.join("carbody_acceleration.png"), &acc)?);
+    Ok(written)
+}

@@ -1,0 +1,283 @@
+//! PNG line charts (plotters) of a run's traces, and the traces themselves: decimated copies
+//! of the plotted quantities that keep each bucket's minimum and maximum, so peaks survive
+//! and memory stays bounded (a few thousand points per curve whatever the run length).
+
+use std::path::{Path, PathBuf};
+
+use plotters::prelude::*;
+
+use crate::atomic_file;
+use crate::sample::Sample;
+use crate::CliError;
+
+/// Points kept per curve, about (two per bucket).
+const TARGET_POINTS: u64 = 4000;
+
+/// A curve decimated by min/max buckets: of every `bucket` consecutive points, the lowest
+/// and the highest are kept, in their original order.
+#[derive(Debug, Clone)]
+pub struct Envelope {
+    bucket: u64,
+    count: u64,
+    lo: (f64, f64),
+    hi: (f64, f64),
+    points: Vec<(f64, f64)>,
+}
+
+impl Envelope {
+    /// A curve expected to receive about `n_points` points.
+    pub fn new(n_points: u64) -> Self {
+        let bucket = (n_points / (TARGET_POINTS / 2)).max(1);
+        Self {
+            bucket,
+            count: 0,
+            lo: (0.0, 0.0),
+            hi: (0.0, 0.0),
+            points: Vec::with_capacity((2 * n_points / bucket + 4) as usize),
+        }
+    }
+
+    /// Adds the point `(x, y)`.
+    pub fn push(&mut self, x: f64, y: f64) {
+        if self.count == 0 {
+            self.lo = (x, y);
+            self.hi = (x, y);
+        } else {
+            if y < self.lo.1 {
+                self.lo = (x, y);
+            }
+            if y > self.hi.1 {
+                self.hi = (x, y);
+            }
+        }
+        self.count += 1;
+        if self.count == self.bucket {
+            self.flush();
+        }
+    }
+
+    fn flush(&mut self) {
+        if self.count == 0 {
+            return;
+        }
+        let (a, b) = if self.lo.0 <= self.hi.0 {
+            (self.lo, self.hi)
+        } else {
+            (self.hi, self.lo)
+        };
+        self.points.push(a);
+        if b != a {
+            self.points.push(b);
+        }
+        self.count = 0;
+    }
+
+    /// The kept points.
+    pub fn into_points(mut self) -> Vec<(f64, f64)> {
+        self.flush();
+        self.points
+    }
+}
+
+/// The plotted quantities of one run.
+#[derive(Debug, Clone)]
+pub struct Traces {
+    /// Contact force of each wheelset (kN) against that wheelset's position (m).
+    pub contact_force_kn_vs_x: [Envelope; 4],
+    /// Car body vertical acceleration (m/s^2) against time (s).
+    pub carbody_acc_vs_t: Envelope,
+    /// Rail displacement (mm, downward +) at each sensor against time (s).
+    pub rail_u_sensor_mm_vs_t: Vec<Envelope>,
+    /// Rail displacement (mm, downward +) at each failed fastener against time (s).
+    pub rail_u_failed_mm_vs_t: Vec<Envelope>,
+}
+
+impl Traces {
+    /// Empty traces for a run of `n_steps` steps with the watch points of `s`.
+    pub fn new(s: &Sample, n_steps: u64) -> Self {
+        let n = n_steps + 1;
+        Self {
+            contact_force_kn_vs_x: std::array::from_fn(|_| Envelope::new(n)),
+            carbody_acc_vs_t: Envelope::new(n),
+            rail_u_sensor_mm_vs_t: s.sensor_x_m.iter().map(|_| Envelope::new(n)).collect(),
+            rail_u_failed_mm_vs_t: s
+                .failed_fastener_x_m
+                .iter()
+                .map(|_| Envelope::new(n))
+                .collect(),
+        }
+    }
+
+    /// Records one time point.
+    pub fn push(&mut self, s: &Sample) {
+        for (j, e) in self.contact_force_kn_vs_x.iter_mut().enumerate() {
+            e.push(s.wheelset_x_m(j), s.contact_force_n[j] * 1e-3);
+        }
+        self.carbody_acc_vs_t.push(s.time_s, s.carbody_acc_m_s2);
+        for (e, &u) in self
+            .rail_u_sensor_mm_vs_t
+            .iter_mut()
+            .zip(&s.rail_u_sensors_m)
+        {
+            e.push(s.time_s, u * 1e3);
+        }
+        for (e, &u) in self
+            .rail_u_failed_mm_vs_t
+            .iter_mut()
+            .zip(&s.rail_u_failed_m)
+        {
+            e.push(s.time_s, u * 1e3);
+        }
+    }
+
+    /// The finished curves.
+    pub fn finish(self) -> FinishedTraces {
+        FinishedTraces {
+            contact_force_kn_vs_x: self.contact_force_kn_vs_x.map(Envelope::into_points),
+            carbody_acc_vs_t: self.carbody_acc_vs_t.into_points(),
+            rail_u_sensor_mm_vs_t: self
+                .rail_u_sensor_mm_vs_t
+                .into_iter()
+                .map(Envelope::into_points)
+                .collect(),
+            rail_u_failed_mm_vs_t: self
+                .rail_u_failed_mm_vs_t
+                .into_iter()
+                .map(Envelope::into_points)
+                .collect(),
+        }
+    }
+}
+
+/// The curves of a finished run (same meaning and units as [`Traces`]).
+#[derive(Debug, Clone)]
+pub struct FinishedTraces {
+    pub contact_force_kn_vs_x: [Vec<(f64, f64)>; 4],
+    pub carbody_acc_vs_t: Vec<(f64, f64)>,
+    pub rail_u_sensor_mm_vs_t: Vec<Vec<(f64, f64)>>,
+    pub rail_u_failed_mm_vs_t: Vec<Vec<(f64, f64)>>,
+}
+
+/// One labelled curve of a chart.
+pub struct Curve<'a> {
+    pub label: String,
+    pub points: &'a [(f64, f64)],
+}
+
+/// A line chart: title, axis descriptions and curves.
+pub struct Chart<'a> {
+    pub title: String,
+    pub x_label: &'a str,
+    pub y_label: &'a str,
+    pub curves: Vec<Curve<'a>>,
+}
+
+const COLOURS: [RGBColor; 5] = [
+    RGBColor(0, 90, 181),
+    RGBColor(220, 50, 32),
+    RGBColor(0, 140, 60),
+    RGBColor(120, 60, 160),
+    RGBColor(0, 0, 0),
+];
+
+/// Draws `chart` to the PNG `path`, through a temporary file renamed on success.
+pub fn draw(path: &Path, chart: &Chart) -> Result<PathBuf, CliError> {
+    let tmp = atomic_file::temp_beside(path, ".png")?;
+    render(tmp.path(), chart)
+        .map_err(|e| CliError::Other(format!("{}: drawing failed: {e}", path.display())))?;
+    atomic_file::persist(tmp, path)
+}
+
+fn render(path: &Path, chart: &Chart) -> Result<(), Box<dyn std::error::Error>> {
+    let (mut x0, mut x1, mut y0, mut y1) = (
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+    );
+    for c in &chart.curves {
+        for &(x, y) in c.points {
+            x0 = x0.min(x);
+            x1 = x1.max(x);
+            y0 = y0.min(y);
+            y1 = y1.max(y);
+        }
+    }
+    if !(x0.is_finite() && x1.is_finite() && y0.is_finite() && y1.is_finite()) {
+        (x0, x1, y0, y1) = (0.0, 1.0, 0.0, 1.0);
+    }
+    if x1 <= x0 {
+        x1 = x0 + 1.0;
+    }
+    let pad = if y1 > y0 {
+        0.05 * (y1 - y0)
+    } else {
+        0.5 * y0.abs().max(1e-12)
+    };
+    let (y0, y1) = (y0 - pad, y1 + pad);
+
+    let root = BitMapBackend::new(path, (1000, 600)).into_drawing_area();
+    root.fill(&WHITE)?;
+    let mut ctx = ChartBuilder::on(&root)
+        .caption(&chart.title, ("sans-serif", 22))
+        .margin(15)
+        .x_label_area_size(45)
+        .y_label_area_size(80)
+        .build_cartesian_2d(x0..x1, y0..y1)?;
+    ctx.configure_mesh()
+        .x_desc(chart.x_label)
+        .y_desc(chart.y_label)
+        .label_style(("sans-serif", 15))
+        .draw()?;
+    for (i, c) in chart.curves.iter().enumerate() {
+        let colour = COLOURS[i % COLOURS.len()];
+        ctx.draw_series(LineSeries::new(
+            c.points.iter().copied(),
+            colour.stroke_width(1),
+        ))?
+        .label(c.label.clone())
+        .legend(move |(x, y)| PathElement::new([(x, y), (x + 20, y)], colour.stroke_width(2)));
+    }
+    if chart.curves.len() > 1 || chart.curves.iter().any(|c| !c.label.is_empty()) {
+        ctx.configure_series_labels()
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK)
+            .label_font(("sans-serif", 15))
+            .draw()?;
+    }
+    root.present()?;
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn envelope_keeps_extremes_of_each_bucket() {
+        let n = 100_000u64;
+        let mut e = Envelope::new(n);
+        for i in 0..n {
+            // A spike at i = 51_234 must survive the decimation.
+            let y = if i == 51_234 {
+                10.0
+            } else {
+                (i as f64 * 0.01).sin()
+            };
+            e.push(i as f64, y);
+        }
+        let p = e.into_points();
+        assert!(p.len() as u64 <= TARGET_POINTS + 2, "{} points", p.len());
+        assert!(p.contains(&(51_234.0, 10.0)));
+        assert!(p.windows(2).all(|w| w[0].0 < w[1].0), "kept in x order");
+    }
+
+    #[test]
+    fn short_curves_are_kept_whole() {
+        let mut e = Envelope::new(10);
+        for i in 0..10 {
+            e.push(i as f64, (i * i) as f64);
+        }
+        assert_eq!(e.into_points().len(), 10);
+    }
+}

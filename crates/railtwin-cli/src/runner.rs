@@ -1,0 +1,110 @@
+//! Running one scenario to its end: the loop shared by `simulate` and `paper` (the CSV
+//! writer, the summary, the plot traces and the progress bar are all fed from here).
+
+use std::io::IsTerminal;
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use indicatif::{ProgressBar, ProgressStyle};
+use railtwin_model::{Scenario, Simulation};
+
+use crate::history::{self, HistoryCsv};
+use crate::plots::{FinishedTraces, Traces};
+use crate::sample::Sample;
+use crate::summary::RunSummary;
+use crate::CliError;
+
+/// Steps between two updates of the progress bar.
+const PROGRESS_EVERY: u64 = 1000;
+
+/// What a run writes besides its summary.
+pub struct RunOptions<'a> {
+    /// Time-history CSV to write (through a temporary file), if any.
+    pub csv: Option<&'a Path>,
+    /// Whether to keep decimated traces for plots.
+    pub traces: bool,
+    /// Progress bar to advance (hidden when stderr is not a terminal).
+    pub progress: ProgressBar,
+}
+
+/// The results of a finished run.
+pub struct RunOutput {
+    /// Extremes over the run.
+    pub summary: RunSummary,
+    /// Traces for plots, if asked for.
+    pub traces: Option<FinishedTraces>,
+    /// The CSV written, if any.
+    pub csv: Option<PathBuf>,
+    /// Wall-clock time of the run (model build, steps and CSV), s.
+    pub wall_s: f64,
+}
+
+/// A progress bar of `len` steps on stderr, or a hidden one when stderr is not a terminal.
+pub fn progress_bar(len: u64, prefix: &str) -> ProgressBar {
+    if !std::io::stderr().is_terminal() {
+        return ProgressBar::hidden();
+    }
+    let pb = ProgressBar::new(len);
+    pb.set_style(
+        ProgressStyle::with_template(
+            "{prefix:>22} [{bar:40}] {percent:>3}% {human_pos}/{human_len} steps, {elapsed} (eta {eta})",
+        )
+        .expect("valid progress template")
+        .progress_chars("=> "),
+    );
+    pb.set_prefix(prefix.to_string());
+    pb
+}
+
+/// Builds the model of `sc` (an invalid scenario is bad input, exit 2) and runs it to its end
+/// (a failure while stepping is a failed run, exit 1). On failure no CSV is left behind.
+pub fn run(sc: &Scenario, opts: RunOptions) -> Result<RunOutput, CliError> {
+    let t0 = Instant::now();
+    history::check_unique_columns(sc)?;
+    let mut sim = Simulation::new(sc).map_err(|source| CliError::Model {
+        context: "scenario".into(),
+        source,
+    })?;
+    let n_steps = sc.run.n_steps();
+    let mut csv = match opts.csv {
+        Some(p) => Some(HistoryCsv::create(p, sc)?),
+        None => None,
+    };
+    let mut sample = Sample::new(sc);
+    sample.read(&sim);
+    let mut summary = RunSummary::new(&sample);
+    let mut traces = opts.traces.then(|| Traces::new(&sample, n_steps));
+    if let Some(t) = traces.as_mut() {
+        t.push(&sample);
+    }
+    if let Some(w) = csv.as_mut() {
+        w.write(&sample)?;
+    }
+    let pb = opts.progress;
+    pb.set_length(n_steps);
+    for step in 1..=n_steps {
+        let info = sim.step().map_err(CliError::RunFailed)?;
+        summary.count_step(info.iterations);
+        sample.read(&sim);
+        summary.observe(&sample);
+        if let Some(t) = traces.as_mut() {
+            t.push(&sample);
+        }
+        if let Some(w) = csv.as_mut() {
+            if w.wants(step) {
+                w.write(&sample)?;
+            }
+        }
+        if step.is_multiple_of(PROGRESS_EVERY) {
+            pb.set_position(step);
+        }
+    }
+    let csv = csv.map(HistoryCsv::finish).transpose()?;
+    pb.finish();
+    Ok(RunOutput {
+        summary,
+        traces: traces.map(Traces::finish),
+        csv,
+        wall_s: t0.elapsed().as_secs_f64(),
+    })
+}
