@@ -61,7 +61,7 @@ pub struct PaperArgs {
     #[arg(long, value_name = "DIR", default_value = "out/paper")]
     pub out_dir: PathBuf,
     /// Time step of every case, s (the paper's: 1e-4).
-    #[arg(long, value_name = "SECONDS")]
+    #[arg(long, value_name = "SECONDS", allow_hyphen_values = true)]
     pub dt: Option<f64>,
     /// Beam elements per fastener spacing (the paper's mesh: 1).
     #[arg(long, value_name = "N")]
@@ -223,15 +223,23 @@ pub fn run(args: PaperArgs) -> Result<(), CliError> {
             .map(|(c, sc)| {
                 let pb = mp.add(runner::progress_bar(sc.run.n_steps(), c.name));
                 let csv = args.out_dir.join(format!("{}.csv", c.name));
+                let context = format!("paper case {}", c.label());
                 let out = runner::run(
                     sc,
                     RunOptions {
+                        context: &context,
                         csv: Some(&csv),
                         traces: true,
                         progress: pb,
                     },
                 )
-                .map_err(|e| CliError::Other(format!("paper case {}: {}", c.label(), e.chain())))?;
+                .map_err(|e| match e {
+                    // Say which case failed; bad input already names its case.
+                    CliError::RunFailed(m) => {
+                        CliError::Other(format!("paper case {}: the run failed: {m}", c.label()))
+                    }
+                    other => other,
+                })?;
                 if !terminal {
                     eprintln!(
                         "  done: {} ({} steps) in {:.2} s -> {}",

@@ -56,9 +56,14 @@ pub struct SimulateArgs {
 pub fn run(args: SimulateArgs) -> Result<(), CliError> {
     let sc = scenario_file::load(args.scenario.as_deref())?;
     let pb = runner::progress_bar(sc.run.n_steps(), "simulate");
+    let context = match &args.scenario {
+        Some(p) => p.display().to_string(),
+        None => "the default scenario".to_string(),
+    };
     let out = runner::run(
         &sc,
         RunOptions {
+            context: &context,
             csv: Some(&args.out),
             traces: args.plots.is_some(),
             progress: pb,

@@ -27,7 +27,7 @@
 use std::path::{Path, PathBuf};
 
 use railtwin_model::vehicle::VEHICLE_DOF_NAMES;
-use railtwin_model::Scenario;
+use railtwin_model::{ModelError, Scenario};
 use tempfile::NamedTempFile;
 
 use crate::atomic_file;
@@ -67,19 +67,16 @@ pub fn columns(sc: &Scenario) -> Vec<String> {
 
 /// Checks that no two columns share a name (two sensors at one position would give pandas
 /// a mangled `.1` column): the error names the key.
-pub fn check_unique_columns(sc: &Scenario) -> Result<(), CliError> {
+pub fn check_unique_columns(sc: &Scenario) -> Result<(), ModelError> {
     let xs = &sc.output.rail_sensors_x_m;
     for (i, &x) in xs.iter().enumerate() {
         if let Some(j) = xs[..i].iter().position(|&y| y == x) {
-            return Err(CliError::Model {
-                context: "scenario".into(),
-                source: railtwin_model::ModelError::InvalidParameter {
-                    key: format!("output.rail_sensors_x_m[{i}]"),
-                    value: format!("{x}"),
-                    allowed: format!(
-                        "a position not already listed (output.rail_sensors_x_m[{j}] = {x})"
-                    ),
-                },
+            return Err(ModelError::InvalidParameter {
+                key: format!("output.rail_sensors_x_m[{i}]"),
+                value: format!("{x}"),
+                allowed: format!(
+                    "a position not already listed (output.rail_sensors_x_m[{j}] = {x})"
+                ),
             });
         }
     }

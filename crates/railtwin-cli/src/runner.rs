@@ -19,6 +19,8 @@ const PROGRESS_EVERY: u64 = 1000;
 
 /// What a run writes besides its summary.
 pub struct RunOptions<'a> {
+    /// Where the scenario came from (a file name, a paper case), for messages.
+    pub context: &'a str,
     /// Time-history CSV to write (through a temporary file), if any.
     pub csv: Option<&'a Path>,
     /// Whether to keep decimated traces for plots.
@@ -60,11 +62,12 @@ pub fn progress_bar(len: u64, prefix: &str) -> ProgressBar {
 /// (a failure while stepping is a failed run, exit 1). On failure no CSV is left behind.
 pub fn run(sc: &Scenario, opts: RunOptions) -> Result<RunOutput, CliError> {
     let t0 = Instant::now();
-    history::check_unique_columns(sc)?;
-    let mut sim = Simulation::new(sc).map_err(|source| CliError::Model {
-        context: "scenario".into(),
+    let bad_input = |source| CliError::Model {
+        context: opts.context.to_string(),
         source,
-    })?;
+    };
+    history::check_unique_columns(sc).map_err(bad_input)?;
+    let mut sim = Simulation::new(sc).map_err(bad_input)?;
     let n_steps = sc.run.n_steps();
     let mut csv = match opts.csv {
         Some(p) => Some(HistoryCsv::create(p, sc)?),

@@ -25,7 +25,11 @@ pub fn load(path: Option<&Path>) -> Result<Scenario, CliError> {
     match path {
         None => Ok(Scenario::default()),
         Some(p) => {
-            let text = std::fs::read_to_string(p).map_err(|e| CliError::io(p, e))?;
+            // A scenario that cannot be read is bad input (exit 2), like one that cannot be parsed.
+            let text = std::fs::read_to_string(p).map_err(|e| CliError::BadFile {
+                path: p.to_path_buf(),
+                message: format!("cannot read the scenario file: {e}"),
+            })?;
             parse(&text, p)
         }
     }
