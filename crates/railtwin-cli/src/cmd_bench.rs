@@ -78,11 +78,11 @@ pub fn run(args: BenchArgs) -> Result<(), CliError> {
         let steps_s = t1.elapsed().as_secs_f64();
         std::hint::black_box(sim.contact_force_n());
         println!(
-            "  run {}: {:8.3} us/step, {:7.3} s for the run (+ {:.3} s build), {:9.0} steps/s, {:.2} coupling iterations/step",
+            "  run {}: {:8.3} us/step, {:7.3} s for the run (+ {:.2} ms build), {:9.0} steps/s, {:.2} coupling iterations/step",
             i + 1,
             steps_s / n as f64 * 1e6,
             steps_s,
-            build_s,
+            build_s * 1e3,
             n as f64 / steps_s,
             iterations as f64 / n as f64
         );
@@ -108,6 +108,9 @@ pub fn run(args: BenchArgs) -> Result<(), CliError> {
             n as f64 / t
         );
     }
-    println!("model build and static start: {build_min:.4} s (min)");
+    println!(
+        "model build and static start: {:.2} ms (min)",
+        build_min * 1e3
+    );
     Ok(())
 }

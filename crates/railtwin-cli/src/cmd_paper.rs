@@ -69,6 +69,15 @@ pub struct PaperArgs {
     /// Write a CSV row every N steps (the summary uses every step whatever N).
     #[arg(long, value_name = "N", default_value_t = 10)]
     pub every_n_steps: u32,
+    /// Leave the first M metres of travel out of the extremes (table and paper.json): the
+    /// start-up transient from the static start; the CSVs and figures hold the whole run.
+    #[arg(
+        long,
+        value_name = "M",
+        default_value_t = 0.0,
+        allow_hyphen_values = true
+    )]
+    pub settle_m: f64,
     /// Cases run at once (default: the number of cores).
     #[arg(long, value_name = "N")]
     pub jobs: Option<usize>,
@@ -169,6 +178,8 @@ pub struct PaperJson {
     pub dt_s: f64,
     /// Beam elements per fastener spacing.
     pub elements_per_spacing: u32,
+    /// Metres of travel left out of the extremes (`--settle-m`), m.
+    pub settle_m: f64,
     pub cases: Vec<CaseJson>,
 }
 
@@ -193,6 +204,7 @@ pub fn run(args: PaperArgs) -> Result<(), CliError> {
             ),
             source,
         })?;
+        runner::check_settle(args.settle_m, sc)?;
     }
     std::fs::create_dir_all(&args.out_dir).map_err(|e| CliError::io(&args.out_dir, e))?;
     let jobs = args
@@ -228,6 +240,7 @@ pub fn run(args: PaperArgs) -> Result<(), CliError> {
                     sc,
                     RunOptions {
                         context: &context,
+                        settle_m: args.settle_m,
                         csv: Some(&csv),
                         traces: true,
                         progress: pb,
@@ -261,14 +274,21 @@ pub fn run(args: PaperArgs) -> Result<(), CliError> {
 
     let table = comparison_table(&results.iter().map(|r| &r.summary).collect::<Vec<_>>());
     println!(
-        "\nrailtwin vs Wang, Mao & Hu (2015), Section 5 (dt = {} s, {} element(s) per fastener spacing)\n",
-        scenarios[0].run.dt_s, scenarios[0].track.elements_per_spacing
+        "\nrailtwin vs Wang, Mao & Hu (2015), Section 5 (dt = {} s, {} element(s) per fastener spacing, {})\n",
+        scenarios[0].run.dt_s,
+        scenarios[0].track.elements_per_spacing,
+        if args.settle_m > 0.0 {
+            format!("extremes after the first {} m of travel", args.settle_m)
+        } else {
+            "extremes over the whole run".to_string()
+        }
     );
     print!("{table}");
 
     let json = PaperJson {
         dt_s: scenarios[0].run.dt_s,
         elements_per_spacing: scenarios[0].track.elements_per_spacing,
+        settle_m: args.settle_m,
         cases: CASES
             .iter()
             .zip(&results)

@@ -50,6 +50,15 @@ pub struct SimulateArgs {
     /// vs time (at each sensor and failed fastener), car body acceleration vs time.
     #[arg(long, value_name = "DIR")]
     pub plots: Option<PathBuf>,
+    /// Leave the first M metres of travel out of the printed extremes (the start-up transient
+    /// from the static start); the CSV always holds the whole run.
+    #[arg(
+        long,
+        value_name = "M",
+        default_value_t = 0.0,
+        allow_hyphen_values = true
+    )]
+    pub settle_m: f64,
 }
 
 /// Runs `railtwin simulate`.
@@ -64,6 +73,7 @@ pub fn run(args: SimulateArgs) -> Result<(), CliError> {
         &sc,
         RunOptions {
             context: &context,
+            settle_m: args.settle_m,
             csv: Some(&args.out),
             traces: args.plots.is_some(),
             progress: pb,

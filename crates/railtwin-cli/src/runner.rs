@@ -23,6 +23,9 @@ pub struct RunOptions<'a> {
     pub context: &'a str,
     /// Time-history CSV to write (through a temporary file), if any.
     pub csv: Option<&'a Path>,
+    /// Distance the vehicle travels before the summary counts time points, m (0: the whole
+    /// run; see [`RunSummary`]). The CSV and the plots always hold the whole run.
+    pub settle_m: f64,
     /// Whether to keep decimated traces for plots.
     pub traces: bool,
     /// Progress bar to advance (hidden when stderr is not a terminal).
@@ -58,6 +61,27 @@ pub fn progress_bar(len: u64, prefix: &str) -> ProgressBar {
     pb
 }
 
+/// Checks the `--settle-m` option against the run: a finite distance, `0 <= M < distance_m`.
+pub fn check_settle(settle_m: f64, sc: &Scenario) -> Result<(), CliError> {
+    if settle_m.is_finite()
+        && settle_m >= 0.0
+        && settle_m < sc.run.distance_m.max(f64::MIN_POSITIVE)
+    {
+        return Ok(());
+    }
+    Err(CliError::Model {
+        context: "command line".into(),
+        source: railtwin_model::ModelError::InvalidParameter {
+            key: "--settle-m".into(),
+            value: format!("{settle_m}"),
+            allowed: format!(
+                "0 <= M < run.distance_m = {} m (M metres of travel left out of the extremes)",
+                sc.run.distance_m
+            ),
+        },
+    })
+}
+
 /// Builds the model of `sc` (an invalid scenario is bad input, exit 2) and runs it to its end
 /// (a failure while stepping is a failed run, exit 1). On failure no CSV is left behind.
 pub fn run(sc: &Scenario, opts: RunOptions) -> Result<RunOutput, CliError> {
@@ -66,6 +90,7 @@ pub fn run(sc: &Scenario, opts: RunOptions) -> Result<RunOutput, CliError> {
         context: opts.context.to_string(),
         source,
     };
+    check_settle(opts.settle_m, sc)?;
     history::check_unique_columns(sc).map_err(bad_input)?;
     let mut sim = Simulation::new(sc).map_err(bad_input)?;
     let n_steps = sc.run.n_steps();
@@ -75,7 +100,7 @@ pub fn run(sc: &Scenario, opts: RunOptions) -> Result<RunOutput, CliError> {
     };
     let mut sample = Sample::new(sc);
     sample.read(&sim);
-    let mut summary = RunSummary::new(&sample);
+    let mut summary = RunSummary::new(&sample, opts.settle_m);
     let mut traces = opts.traces.then(|| Traces::new(&sample, n_steps));
     if let Some(t) = traces.as_mut() {
         t.push(&sample);

@@ -4,10 +4,20 @@
 
 use crate::sample::Sample;
 
-/// Minima and maxima over every time point of a run (the static start included, every step
-/// counted whether or not it is written to the CSV).
+/// Minima and maxima over the time points of a run at which the vehicle has travelled at
+/// least `settle_m` (0: every time point, the static start included), every step counted
+/// whether or not it is written to the CSV.
+///
+/// The static start is the equilibrium under a standing vehicle; once moving, the system
+/// settles to its moving-load state within a few metres. On refined meshes that start-up
+/// transient, not the sleeper-passing ripple, sets the gamma = 0 extremes of the whole run:
+/// `settle_m` leaves it out.
 #[derive(Debug, Clone, PartialEq)]
 pub struct RunSummary {
+    /// Distance travelled before time points count, m.
+    pub settle_m: f64,
+    /// Position of the leading wheelset at the start, m.
+    pub x_front_start_m: f64,
     /// Smallest contact force of wheelset 1, N.
     pub contact_force_w1_min_n: f64,
     /// Largest contact force of wheelset 1, N.
@@ -33,10 +43,12 @@ pub struct RunSummary {
 }
 
 impl RunSummary {
-    /// An empty summary for the watch points of `first` (sensors and failed fasteners),
-    /// which is then observed as the static start.
-    pub fn new(first: &Sample) -> Self {
+    /// An empty summary for the watch points of `first` (sensors and failed fasteners), the
+    /// static start, which is then observed (counted only if `settle_m` is 0).
+    pub fn new(first: &Sample, settle_m: f64) -> Self {
         let mut s = Self {
+            settle_m,
+            x_front_start_m: first.x_front_m,
             contact_force_w1_min_n: f64::INFINITY,
             contact_force_w1_max_n: f64::NEG_INFINITY,
             contact_force_min_n: f64::INFINITY,
@@ -61,8 +73,11 @@ impl RunSummary {
         s
     }
 
-    /// Takes one time point into account.
+    /// Takes one time point into account (if the vehicle has travelled `settle_m`).
     pub fn observe(&mut self, s: &Sample) {
+        if s.x_front_m - self.x_front_start_m < self.settle_m {
+            return;
+        }
         let f = s.contact_force_n;
         self.contact_force_w1_min_n = self.contact_force_w1_min_n.min(f[0]);
         self.contact_force_w1_max_n = self.contact_force_w1_max_n.max(f[0]);
@@ -127,7 +142,7 @@ mod tests {
 
     #[test]
     fn extremes_over_observed_points() {
-        let mut sum = RunSummary::new(&sample(0.0, [5.0, 6.0, 7.0, 8.0], 0.1, 1e-3));
+        let mut sum = RunSummary::new(&sample(0.0, [5.0, 6.0, 7.0, 8.0], 0.1, 1e-3), 0.0);
         sum.observe(&sample(1.0, [4.0, 9.0, 7.0, 8.0], -0.3, 2e-3));
         sum.observe(&sample(2.0, [6.0, 6.0, 0.0, 8.0], 0.2, 1.5e-3));
         assert_eq!(sum.contact_force_w1_min_n, 4.0);
@@ -138,5 +153,20 @@ mod tests {
         assert_eq!(sum.carbody_acc_max_time_s, 1.0);
         assert_eq!(sum.rail_u_max_at_m(65.2), Some(2e-3));
         assert_eq!(sum.rail_u_max_at_m(10.0), None);
+    }
+
+    #[test]
+    fn settling_distance_leaves_the_start_out() {
+        let at = |x: f64, f: f64| {
+            let mut s = sample(x, [f; 4], f * 1e-5, 0.0);
+            s.x_front_m = x;
+            s
+        };
+        let mut sum = RunSummary::new(&at(2.0, 80.0), 5.0);
+        sum.observe(&at(6.9, 90.0));
+        sum.observe(&at(7.0, 70.0));
+        sum.observe(&at(8.0, 72.0));
+        assert_eq!(sum.contact_force_w1_min_n, 70.0);
+        assert_eq!(sum.contact_force_w1_max_n, 72.0);
     }
 }

@@ -247,3 +247,18 @@ fn help_texts_show_examples() {
         assert!(text.contains(cmd), "{text}");
     }
 }
+
+#[test]
+fn settling_distance_beyond_the_run_is_bad_input() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = railtwin(
+        &["simulate", "--settle-m", "200", "--out", "run.csv"],
+        dir.path(),
+    );
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{stderr}");
+    for e in ["--settle-m", "200", "run.distance_m = 100 m"] {
+        assert!(stderr.contains(e), "lacks {e:?}: {stderr}");
+    }
+    assert_eq!(outputs(dir.path()), Vec::<String>::new());
+}
