@@ -174,8 +174,11 @@ impl InProcessModel {
         }
     }
 
+    /// The pass's scenario with these gammas, on the whole rail (the sensitivities
+    /// differentiate the whole-rail step, so the moving window is switched off).
     fn scenario_for(&self, pass: &Pass, gamma: &[f64]) -> Scenario {
         let mut sc = pass.scenario.clone();
+        sc.run.moving_window = false;
         sc.track.failed_fasteners = self
             .candidates
             .iter()

@@ -25,11 +25,13 @@ pub mod rail;
 pub mod scenario;
 pub mod sensitivity;
 pub mod simulation;
+pub mod split_ldl;
 pub mod vehicle;
+pub mod verify;
 
 pub use error::ModelError;
 pub use scenario::{
     ContactParams, FailedFastener, OutputParams, RunParams, Scenario, TrackParams, VehicleParams,
 };
 pub use sensitivity::Sensitivities;
-pub use simulation::{ModelState, Simulation, StepInfo, STATE_VERSION};
+pub use simulation::{ModelState, Simulation, SolverStats, StepInfo, STATE_VERSION};

@@ -28,8 +28,8 @@
 //! All parameters are carried at once: every rail field is an `n x m` matrix stored row by
 //! row (`x[i * m + p]`), so each row operation is a contiguous loop over the parameters.
 //!
-//! Only full steps ([`Simulation::step`]) are differentiated; call [`Sensitivities::step`]
-//! after each of them.
+//! Only full steps ([`Simulation::step`]) on the whole rail (`run.moving_window = false`) are
+//! differentiated; call [`Sensitivities::step`] after each of them.
 
 use nalgebra::{Dyn, Matrix4, OMatrix, Vector4, U10};
 
@@ -167,6 +167,13 @@ impl Sensitivities {
         }
         let rail = sim.rail();
         let sc = sim.scenario();
+        if sc.run.moving_window {
+            return Err(ModelError::InvalidParameter {
+                key: "run.moving_window".into(),
+                value: "true".into(),
+                allowed: "false: the sensitivities differentiate the step on the whole rail".into(),
+            });
+        }
         let n = rail.n_dofs();
         let m = fasteners.len();
         let mut params = Vec::with_capacity(m);
