@@ -3,8 +3,10 @@
 mod atomic_file;
 mod cli_error;
 mod cmd_bench;
+mod cmd_identify;
 mod cmd_paper;
 mod cmd_simulate;
+mod cmd_synth;
 mod history;
 mod plots;
 mod runner;
@@ -57,6 +59,10 @@ enum Command {
     Paper(cmd_paper::PaperArgs),
     /// Time the model's step (microseconds per step, whole-run time).
     Bench(cmd_bench::BenchArgs),
+    /// Identify failed fasteners (gamma per fastener, with its std) from measured responses.
+    Identify(cmd_identify::IdentifyArgs),
+    /// Make synthetic measurements (and a matching experiment file) from a scenario.
+    Synth(cmd_synth::SynthArgs),
 }
 
 fn run(cli: Cli) -> Result<(), CliError> {
@@ -75,6 +81,8 @@ fn run(cli: Cli) -> Result<(), CliError> {
         Command::Simulate(args) => cmd_simulate::run(args),
         Command::Paper(args) => cmd_paper::run(args),
         Command::Bench(args) => cmd_bench::run(args),
+        Command::Identify(args) => cmd_identify::run(args),
+        Command::Synth(args) => cmd_synth::run(args),
     }
 }
 

@@ -71,12 +71,40 @@ fn check(case: &str, failed: &[(f64, f64)], seed: u64) {
     );
 }
 
+// Sensors sit on fasteners 0, 5, 10, ..., 80 of the stretch (x = 40.2 + 0.625 k m).
+
 #[test]
-fn two_failures_at_and_between_sensors() {
-    // fastener 10 sits at a sensor, fastener 47 between sensors 45 and 50
+fn seed1_failure_at_a_sensor_and_one_between_sensors() {
     check(
-        "at a sensor + between sensors",
+        "k=10 (at a sensor) gamma 1.0, k=47 (between) gamma 0.5",
         &[(common::fastener_x(10), 1.0), (common::fastener_x(47), 0.5)],
         1,
+    );
+}
+
+#[test]
+fn seed2_two_failures_midway_between_sensors() {
+    check(
+        "k=22 gamma 0.3, k=63 gamma 0.8 (both between sensors)",
+        &[(common::fastener_x(22), 0.3), (common::fastener_x(63), 0.8)],
+        2,
+    );
+}
+
+#[test]
+fn seed3_failures_near_the_ends_of_the_stretch() {
+    check(
+        "k=3 gamma 0.7, k=76 gamma 0.4",
+        &[(common::fastener_x(3), 0.7), (common::fastener_x(76), 0.4)],
+        3,
+    );
+}
+
+#[test]
+fn seed4_two_failures_three_fasteners_apart() {
+    check(
+        "k=30 (at a sensor) gamma 0.6, k=33 (between) gamma 1.0",
+        &[(common::fastener_x(30), 0.6), (common::fastener_x(33), 1.0)],
+        4,
     );
 }

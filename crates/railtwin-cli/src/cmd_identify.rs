@@ -1,0 +1,258 @@
+//! `railtwin identify`: which fasteners have failed, and how badly, from measured responses.
+
+use std::io::IsTerminal;
+use std::path::PathBuf;
+use std::sync::Arc;
+use std::time::Duration;
+
+use indicatif::{ProgressBar, ProgressStyle};
+use railtwin_identify::experiment::Place;
+use railtwin_identify::{identify, ExperimentSet, IdentifyError, InProcessModel, Options};
+
+use crate::plots::{self, Chart, Curve};
+use crate::{atomic_file, CliError};
+
+/// Identify the invalidation factor gamma (0 healthy .. 1 no support) of every fastener of a
+/// stretch of track from rail and vehicle responses measured as a train passed.
+#[derive(Debug, clap::Args)]
+#[command(after_long_help = EXPERIMENT_HELP)]
+pub struct IdentifyArgs {
+    /// Experiment file (TOML): the scenario, the measurement CSV, the sensors and the search
+    /// range (see below). `railtwin synth` writes one from synthetic data.
+    #[arg(long, value_name = "FILE.toml")]
+    pub experiment: PathBuf,
+    /// Result file (JSON): gamma and its standard deviation per fastener, detections,
+    /// residual statistics, forward runs, iterations, wall time.
+    #[arg(long, value_name = "FILE.json", default_value = "result.json")]
+    pub out: PathBuf,
+    /// Directory for plots: gamma along the track with its +-2 std band, and measured vs
+    /// fitted signals (PNG).
+    #[arg(long, value_name = "DIR")]
+    pub plots: Option<PathBuf>,
+}
+
+const EXPERIMENT_HELP: &str = "\
+Experiment file (units: m, s, N, positive downward):
+
+  scenario = \"scenario.toml\"      # or an inline [scenario] table (the simulate keys)
+
+  [measurements]
+  file = \"measurements.csv\"       # relative to the experiment file
+  time_column = \"time_s\"          # s since the start of the run (the static start)
+
+  [[sensors]]                      # one per measured column
+  column = \"u_40\"
+  quantity = \"rail_displacement\"  # rail_displacement | rail_acceleration (need x_m)
+                                   # contact_force | wheelset_acceleration |
+                                   # rail_deflection_under_wheel (need wheelset = 1..4)
+  x_m = 40.2
+  noise_sigma = 2.8e-5             # optional; else estimated from the residual
+
+  [search]
+  x_min_m = 40.2                   # the fasteners identified; all others are healthy
+  x_max_m = 90.2
+  threshold = 0.2                  # optional: detection threshold on gamma
+  method = \"sparse\"                # optional: sparse (locate then fit) | full
+
+  [[experiments]]                  # optional further passes, fitted jointly:
+  run = { speed_kmh = 60.0 }       #   run keys of this pass
+  measurements = { file = \"pass2.csv\", time_column = \"time_s\" }
+  [[experiments.sensors]]          #   its sensors, as above
+
+Bad input (a missing column, a non-numeric or NaN cell, time not strictly increasing, a
+sensor off the rail, an empty search range or one wider than the track) exits with code 2
+and names the file and the line and column or key. Example:
+  railtwin synth --out synth && railtwin identify --experiment synth/experiment.toml";
+
+/// The CLI's error for an identification error.
+pub fn cli_error(e: IdentifyError) -> CliError {
+    match e {
+        IdentifyError::Io { path, source } => CliError::Io { path, source },
+        IdentifyError::BadInput {
+            path,
+            location,
+            message,
+        } => CliError::BadFile {
+            path,
+            message: format!("{location}: {message}"),
+        },
+        IdentifyError::BadScenario {
+            path,
+            context,
+            source,
+        } => CliError::Model {
+            context: format!("{}: {context}", path.display()),
+            source,
+        },
+        IdentifyError::Forward { source, .. } => CliError::RunFailed(source),
+        other => CliError::Other(other.to_string()),
+    }
+}
+
+fn spinner() -> ProgressBar {
+    if !std::io::stderr().is_terminal() {
+        return ProgressBar::hidden();
+    }
+    let pb = ProgressBar::new_spinner();
+    pb.set_style(
+        ProgressStyle::with_template("{spinner} {elapsed:>4} {msg}").expect("valid template"),
+    );
+    pb.enable_steady_tick(Duration::from_millis(120));
+    pb
+}
+
+pub fn run(args: IdentifyArgs) -> Result<(), CliError> {
+    let set = ExperimentSet::load(&args.experiment).map_err(cli_error)?;
+    let n_sensors: usize = set.experiments.iter().map(|e| e.sensors.len()).sum();
+    eprintln!(
+        "{}: {} pass(es), {} sensors, {} values; {} fasteners from {} to {} m",
+        args.experiment.display(),
+        set.experiments.len(),
+        n_sensors,
+        set.n_values(),
+        set.candidates.len(),
+        set.search.x_min_m,
+        set.search.x_max_m
+    );
+    let model = InProcessModel::new(&set);
+    let pb = spinner();
+    let mut opts = Options::from_set(&set);
+    let pb2 = pb.clone();
+    opts.progress = Some(Arc::new(move |m: &str| pb2.set_message(m.to_string())));
+    let id = identify(&set, &model, &opts);
+    pb.finish_and_clear();
+    let id = id.map_err(cli_error)?;
+    let r = &id.result;
+
+    let json = serde_json::to_string_pretty(r)
+        .map_err(|e| CliError::Other(format!("cannot encode the result: {e}")))?;
+    let mut tmp = atomic_file::temp_beside(&args.out, ".json")?;
+    std::io::Write::write_all(&mut tmp, json.as_bytes()).map_err(|e| CliError::io(&args.out, e))?;
+    atomic_file::persist(tmp, &args.out)?;
+
+    println!(
+        "{} detection(s) (gamma > {}):",
+        r.detections.len(),
+        r.threshold
+    );
+    for d in &r.detections {
+        println!(
+            "  x = {:9.3} m   gamma = {:.3} +- {:.3}",
+            d.x_m, d.gamma, d.gamma_std
+        );
+    }
+    println!(
+        "residual rms {:.3} (in noise sigmas), {} forward runs ({} sensitivity columns), {} iterations, {} rounds, {:.1} s",
+        r.residual_rms, r.forward_runs, r.sensitivity_columns, r.iterations, r.rounds, r.wall_s
+    );
+    println!("result: {}", args.out.display());
+    if let Some(dir) = &args.plots {
+        let written = draw_plots(dir, &set, &id)?;
+        println!("plots: {} files in {}", written, dir.display());
+    }
+    Ok(())
+}
+
+/// Most signals plotted (measured vs fitted), in file order.
+const MAX_SIGNAL_PLOTS: usize = 40;
+
+fn draw_plots(
+    dir: &std::path::Path,
+    set: &ExperimentSet,
+    id: &railtwin_identify::Identification,
+) -> Result<usize, CliError> {
+    std::fs::create_dir_all(dir).map_err(|e| CliError::io(dir, e))?;
+    let f = &id.result.fasteners;
+    let g: Vec<(f64, f64)> = f.iter().map(|e| (e.x_m, e.gamma)).collect();
+    let hi: Vec<(f64, f64)> = f
+        .iter()
+        .map(|e| (e.x_m, (e.gamma + 2.0 * e.gamma_std).min(1.5)))
+        .collect();
+    let lo: Vec<(f64, f64)> = f
+        .iter()
+        .map(|e| (e.x_m, (e.gamma - 2.0 * e.gamma_std).max(-0.5)))
+        .collect();
+    let (x0, x1) = (set.search.x_min_m, set.search.x_max_m);
+    let thr = [(x0, id.result.threshold), (x1, id.result.threshold)];
+    plots::draw(
+        &dir.join("gamma.png"),
+        &Chart {
+            title: format!(
+                "Invalidation factor along the track ({} fasteners)",
+                f.len()
+            ),
+            x_label: "x (m)",
+            y_label: "gamma (-)",
+            curves: vec![
+                Curve {
+                    label: "gamma".into(),
+                    points: &g,
+                },
+                Curve {
+                    label: "gamma + 2 std".into(),
+                    points: &hi,
+                },
+                Curve {
+                    label: "gamma - 2 std".into(),
+                    points: &lo,
+                },
+                Curve {
+                    label: format!("threshold {}", id.result.threshold),
+                    points: &thr,
+                },
+            ],
+        },
+    )?;
+    let mut written = 1;
+    let mut offset = 0;
+    for (ei, e) in set.experiments.iter().enumerate() {
+        for s in &e.sensors {
+            let n = e.times_s.len();
+            if written <= MAX_SIGNAL_PLOTS {
+                let meas: Vec<(f64, f64)> = (0..n)
+                    .map(|k| (e.times_s[k], id.measured[offset + k]))
+                    .collect();
+                let fit: Vec<(f64, f64)> = (0..n)
+                    .map(|k| (e.times_s[k], id.fitted[offset + k]))
+                    .collect();
+                let place = match s.place {
+                    Place::Rail { x_m } => format!("x = {x_m} m"),
+                    Place::Wheelset(w) => format!("wheelset {}", w + 1),
+                };
+                let safe: String = s
+                    .column
+                    .chars()
+                    .map(|c| {
+                        if c.is_ascii_alphanumeric() || c == '.' || c == '-' {
+                            c
+                        } else {
+                            '_'
+                        }
+                    })
+                    .collect();
+                let y_label = format!("{} ({})", s.quantity.name(), s.quantity.unit());
+                plots::draw(
+                    &dir.join(format!("fit_{ei}_{safe}.png")),
+                    &Chart {
+                        title: format!("pass {}: {} at {place}", ei + 1, s.column),
+                        x_label: "t (s)",
+                        y_label: &y_label,
+                        curves: vec![
+                            Curve {
+                                label: "measured".into(),
+                                points: &meas,
+                            },
+                            Curve {
+                                label: "fitted".into(),
+                                points: &fit,
+                            },
+                        ],
+                    },
+                )?;
+                written += 1;
+            }
+            offset += n;
+        }
+    }
+    Ok(written)
+}
