@@ -1,0 +1,113 @@
+//! The black-box path of [`ForwardModel`] (predictions only; the Jacobian from the trait's
+//! default finite differences, as an FMU would be used) gives the same detections as the
+//! in-process model with exact sensitivities, on a small case.
+//!
+//! The black box here wraps the in-process model and hides its Jacobian: the FMU importer
+//! (`railtwin-host`) was not on main when this was written, so the FMU itself is not tested.
+
+use nalgebra::DVector;
+use railtwin_identify::experiment::{Place, Quantity, Sensor};
+use railtwin_identify::synth::{self, SynthSpec};
+use railtwin_identify::{
+    identify, ExperimentSet, ForwardModel, IdentifyError, InProcessModel, Options,
+};
+use railtwin_model::{FailedFastener, Scenario};
+
+struct BlackBox(InProcessModel);
+
+impl ForwardModel for BlackBox {
+    fn n_params(&self) -> usize {
+        self.0.n_params()
+    }
+    fn n_outputs(&self) -> usize {
+        self.0.n_outputs()
+    }
+    fn predict(&self, gamma: &[f64]) -> Result<DVector<f64>, IdentifyError> {
+        self.0.predict(gamma)
+    }
+    fn forward_runs(&self) -> u64 {
+        self.0.forward_runs()
+    }
+}
+
+/// 50 m of rail, the vehicle over 10.2 .. 20.2 m (17 fasteners); 5 wayside sensors (every
+/// 4th fastener) and the contact force of wheelset 1; failures at 13.325 m (gamma 0.6) and
+/// 18.95 m (gamma 1), both between sensors.
+fn small_set(dir: &std::path::Path) -> ExperimentSet {
+    let mut sc = Scenario::default();
+    sc.track.x_start_m = -9.8;
+    sc.track.x_end_m = 40.2;
+    sc.run.x_front_start_m = 10.0;
+    sc.run.distance_m = 20.0;
+    sc.track.failed_fasteners = vec![
+        FailedFastener {
+            x_m: 13.325,
+            gamma: 0.6,
+        },
+        FailedFastener {
+            x_m: 18.95,
+            gamma: 1.0,
+        },
+    ];
+    let mut sensors = synth::wayside_sensors(&sc, Quantity::RailDisplacement, 4, 10.2, 20.2);
+    sensors.push(Sensor {
+        column: "contact_force_w1".into(),
+        quantity: Quantity::ContactForce,
+        place: Place::Wheelset(0),
+        noise_sigma: None,
+    });
+    let spec = SynthSpec {
+        scenario: sc,
+        sensors,
+        rate_hz: 1000.0,
+        noise_fraction: 0.02,
+        seed: 7,
+        search_x_m: (10.2, 20.2),
+        declare_noise: false,
+    };
+    let data = synth::synthesize(&spec).unwrap();
+    synth::write(dir, &spec, &data).unwrap();
+    ExperimentSet::load(&dir.join("experiment.toml")).unwrap()
+}
+
+#[test]
+fn finite_difference_black_box_finds_the_same_fasteners() {
+    let dir = tempfile::tempdir().unwrap();
+    let set = small_set(dir.path());
+    assert_eq!(set.candidates.len(), 17);
+    let opts = Options::from_set(&set);
+    let exact = identify(&set, &InProcessModel::new(&set), &opts)
+        .unwrap()
+        .result;
+    let bb_model = BlackBox(InProcessModel::new(&set));
+    let bb = identify(&set, &bb_model, &opts).unwrap().result;
+    eprintln!(
+        "in-process: {:?}\nblack box: {:?}",
+        exact.detections, bb.detections
+    );
+    eprintln!(
+        "forward runs: in-process {} ({} sensitivity columns), black box {}",
+        exact.forward_runs, exact.sensitivity_columns, bb.forward_runs
+    );
+    let xs = |r: &railtwin_identify::IdentifyResult| {
+        r.detections.iter().map(|d| d.x_m).collect::<Vec<_>>()
+    };
+    let close = |a: &[f64], b: &[f64]| {
+        a.len() == b.len() && a.iter().zip(b).all(|(x, y)| (x - y).abs() < 1e-6)
+    };
+    assert!(close(&xs(&exact), &[13.325, 18.95]), "{:?}", xs(&exact));
+    assert!(
+        close(&xs(&exact), &xs(&bb)),
+        "{:?} vs {:?}",
+        xs(&exact),
+        xs(&bb)
+    );
+    for (a, b) in exact.detections.iter().zip(&bb.detections) {
+        assert!((a.gamma - b.gamma).abs() < 2e-3, "{a:?} vs {b:?}");
+        assert!(
+            (a.gamma_std - b.gamma_std).abs() < 0.05 * a.gamma_std,
+            "{a:?} vs {b:?}"
+        );
+    }
+    assert_eq!(bb.sensitivity_columns, 0);
+}
