@@ -29,6 +29,9 @@ pub struct IdentifyArgs {
     /// fitted signals (PNG).
     #[arg(long, value_name = "DIR")]
     pub plots: Option<PathBuf>,
+    /// Print every step of the fit (rounds, fasteners added, iterations) on stderr.
+    #[arg(long, short)]
+    pub verbose: bool,
 }
 
 const EXPERIMENT_HELP: &str = "\
@@ -118,7 +121,14 @@ pub fn run(args: IdentifyArgs) -> Result<(), CliError> {
     let pb = spinner();
     let mut opts = Options::from_set(&set);
     let pb2 = pb.clone();
-    opts.progress = Some(Arc::new(move |m: &str| pb2.set_message(m.to_string())));
+    let verbose = args.verbose;
+    let t0 = std::time::Instant::now();
+    opts.progress = Some(Arc::new(move |m: &str| {
+        if verbose {
+            pb2.suspend(|| eprintln!("{:7.1} s  {m}", t0.elapsed().as_secs_f64()));
+        }
+        pb2.set_message(m.to_string());
+    }));
     let id = identify(&set, &model, &opts);
     pb.finish_and_clear();
     let id = id.map_err(cli_error)?;

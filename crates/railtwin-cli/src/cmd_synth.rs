@@ -22,8 +22,8 @@ use crate::{scenario_file, CliError};
     railtwin identify --experiment synth/experiment.toml --plots synth/plots"
 )]
 pub struct SynthArgs {
-    /// Scenario file (TOML). Without it, the paper's case with the run set by --x-front-start
-    /// and --distance.
+    /// Scenario file (TOML). Without it, the paper's vehicle and rail at 80 km/h with the rail
+    /// from -9.8 m and the vehicle from x_front = 30 m for 75 m (it crosses 40.2 .. 90.2 m).
     #[arg(long)]
     pub scenario: Option<PathBuf>,
     /// A failed fastener, `X_M:GAMMA` (repeatable); replaces the scenario's failed fasteners.
@@ -33,10 +33,10 @@ pub struct SynthArgs {
     #[arg(long, value_name = "N")]
     pub wayside_every: Option<usize>,
     /// Start of the instrumented stretch and default search range, m.
-    #[arg(long, value_name = "X_M", default_value_t = 40.2)]
+    #[arg(long, value_name = "X_M", default_value_t = synth::STRETCH_FROM_M)]
     pub from: f64,
     /// End of the instrumented stretch and default search range, m.
-    #[arg(long, value_name = "X_M", default_value_t = 90.2)]
+    #[arg(long, value_name = "X_M", default_value_t = synth::STRETCH_TO_M)]
     pub to: f64,
     /// Quantity of the --wayside-every sensors: rail_displacement or rail_acceleration.
     #[arg(long, default_value = "rail_displacement", value_parser = parse_quantity)]
@@ -124,14 +124,7 @@ fn parse_sensor(s: &str) -> Result<Sensor, String> {
 pub fn run(args: SynthArgs) -> Result<(), CliError> {
     let mut sc = match &args.scenario {
         Some(p) => scenario_file::load(Some(p))?,
-        None => {
-            // the paper's rail and vehicle, run so that the whole vehicle crosses 40.2..90.2 m
-            let mut sc = railtwin_model::Scenario::default();
-            sc.track.x_start_m = -9.8;
-            sc.run.x_front_start_m = 30.0;
-            sc.run.distance_m = 75.0;
-            sc
-        }
+        None => synth::stretch_scenario(),
     };
     if !args.failed.is_empty() {
         sc.track.failed_fasteners = args.failed.clone();

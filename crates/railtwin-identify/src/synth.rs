@@ -18,6 +18,24 @@ use crate::experiment::{
 };
 use crate::forward::{ForwardModel, InProcessModel};
 
+/// First fastener of the default instrumented stretch (on the paper's grid -39.8 + k 0.625), m.
+pub const STRETCH_FROM_M: f64 = 40.2;
+/// Last fastener of the default stretch: 50 m, 81 fasteners, m.
+pub const STRETCH_TO_M: f64 = 90.2;
+
+/// The default synthetic pass: the paper's vehicle and rail at 80 km/h, no failures, the
+/// rail from -9.8 m (25 m behind the rear wheelset at the start) and the vehicle from
+/// x_front = 30 m for 75 m (20.2 m of rail ahead at the end): the whole vehicle crosses
+/// the stretch [`STRETCH_FROM_M`] .. [`STRETCH_TO_M`].
+pub fn stretch_scenario() -> Scenario {
+    let mut sc = Scenario::default();
+    sc.track.x_start_m = -9.8;
+    sc.track.failed_fasteners.clear();
+    sc.run.x_front_start_m = 30.0;
+    sc.run.distance_m = 75.0;
+    sc
+}
+
 /// What to synthesise.
 #[derive(Debug, Clone)]
 pub struct SynthSpec {

@@ -10,18 +10,12 @@ use railtwin_identify::synth::{self, SynthSpec};
 use railtwin_identify::{ExperimentSet, Quantity};
 use railtwin_model::{FailedFastener, Scenario};
 
-/// First and last fastener of the stretch (on the paper's grid -39.8 + k 0.625 m).
-pub const X_FROM_M: f64 = 40.2;
-pub const X_TO_M: f64 = 90.2;
+pub const X_FROM_M: f64 = synth::STRETCH_FROM_M;
+pub const X_TO_M: f64 = synth::STRETCH_TO_M;
 
-/// The pass: the whole vehicle crosses the stretch.
+/// The pass over the stretch with these `(x_m, gamma)` failures.
 pub fn scenario(failed: &[(f64, f64)]) -> Scenario {
-    let mut sc = Scenario::default();
-    // 25 m of rail behind the rear wheelset at the start, 20.2 m ahead of the front one at
-    // the end (MODEL_NOTES: at least 20 m); the rear wheelset ends on the last fastener.
-    sc.track.x_start_m = -9.8;
-    sc.run.x_front_start_m = 30.0;
-    sc.run.distance_m = 75.0;
+    let mut sc = synth::stretch_scenario();
     sc.track.failed_fasteners = failed
         .iter()
         .map(|&(x_m, gamma)| FailedFastener { x_m, gamma })
