@@ -12,6 +12,9 @@
 //! 3. If the best score exceeds the threshold (25, "5 sigma"), that fastener joins `A`, `A` is
 //!    fitted by projected Levenberg-Marquardt (cheap: its few sensitivities only), fasteners
 //!    of `A` driven back to 0 leave it, and the loop returns to 1. Otherwise it stops.
+//!    When none is significant, active fasteners whose gamma is not significant (Wald
+//!    statistic `gamma^2 / var < 25`) leave for good, the weakest first, one at a time with a
+//!    refit of the others, and the loop goes on (this undoes picks made on the way, e.g. between two close failures).
 //!    Other significant local maxima of the score at least 8 fasteners (5 m) away from every
 //!    fastener taken join in the same round (failures far apart need one round together).
 //!
@@ -293,6 +296,7 @@ pub fn identify<M: ForwardModel + ?Sized>(
     let mut iterations = 0;
     let mut rounds = 0;
     let mut active: Vec<usize> = Vec::new();
+    let mut eliminated: Vec<usize> = Vec::new();
 
     let (pred, sigmas, w, g, b) = match opts.method {
         Method::Sparse => loop {
@@ -309,13 +313,62 @@ pub fn identify<M: ForwardModel + ?Sized>(
             let (sigmas, w) = noise(&blocks, &resid, active.len());
             let r = resid.component_mul(&w);
             let (g, b) = normal_equations(&jac, &w, &r);
-            let sc = scores(&g, &b, &active);
+            let mut sc = scores(&g, &b, &active);
+            for &k in &eliminated {
+                sc[k].0 = 0.0;
+            }
             let (best, &(score, step, _)) = sc
                 .iter()
                 .enumerate()
                 .max_by(|x, y| x.1 .0.total_cmp(&y.1 .0))
                 .expect("at least one candidate");
             if score < opts.score_threshold || active.len() >= opts.max_active {
+                // Backward elimination: active fasteners whose Wald statistic
+                // gamma^2 / var(gamma) is not significant leave (a pick made on the way to
+                // the right ones, e.g. between two close failures); the rest are refitted and
+                // the locate loop goes on. It cannot come back.
+                // One at a time, the weakest first, with the refitted gamma and this round's
+                // J^T J (close to the optimum, it changes little): correlated neighbours may
+                // both look weak until one of them has gone.
+                let mut removed = false;
+                loop {
+                    let a = active.len();
+                    let gaa = DMatrix::from_fn(a, a, |i, j| g[(active[i], active[j])]);
+                    let weakest = gaa.try_inverse().and_then(|cov| {
+                        (0..a)
+                            .map(|i| (i, gamma[active[i]].powi(2) / cov[(i, i)]))
+                            .min_by(|x, y| x.1.total_cmp(&y.1))
+                    });
+                    let Some((i, wald)) = weakest.filter(|&(_, wd)| wd < opts.score_threshold)
+                    else {
+                        break;
+                    };
+                    let k = active.remove(i);
+                    say(
+                        opts,
+                        &format!(
+                            "round {rounds}: removing fastener at {:.3} m (gamma {:.3}, Wald {wald:.1})",
+                            set.candidates[k].x_m, gamma[k]
+                        ),
+                    );
+                    gamma[k] = 0.0;
+                    eliminated.push(k);
+                    removed = true;
+                    if !active.is_empty() {
+                        iterations += fit(
+                            model,
+                            &measured,
+                            &w,
+                            &mut gamma,
+                            &active,
+                            opts,
+                            format!("round {rounds}, refit of {} fasteners", active.len()),
+                        )?;
+                    }
+                }
+                if removed {
+                    continue;
+                }
                 say(
                     opts,
                     &format!("round {rounds}: best remaining score {score:.1}: done"),
