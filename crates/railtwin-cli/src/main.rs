@@ -5,6 +5,7 @@ mod cli_error;
 mod cmd_bench;
 mod cmd_paper;
 mod cmd_simulate;
+mod cmd_verify;
 mod history;
 mod plots;
 mod runner;
@@ -57,6 +58,8 @@ enum Command {
     Paper(cmd_paper::PaperArgs),
     /// Time the model's step (microseconds per step, whole-run time).
     Bench(cmd_bench::BenchArgs),
+    /// Run the analytic and convergence checks of the model (pass/fail table).
+    Verify(cmd_verify::VerifyArgs),
 }
 
 fn run(cli: Cli) -> Result<(), CliError> {
@@ -75,6 +78,7 @@ fn run(cli: Cli) -> Result<(), CliError> {
         Command::Simulate(args) => cmd_simulate::run(args),
         Command::Paper(args) => cmd_paper::run(args),
         Command::Bench(args) => cmd_bench::run(args),
+        Command::Verify(args) => cmd_verify::run(args),
     }
 }
 

@@ -540,5 +540,39 @@ pub fn all_checks() -> Vec<Check> {
     v.extend(vehicle_static_wheel_loads());
     v.extend(vehicle_matrices_match_paper());
     v.extend(static_start_zero_acceleration());
+    v.extend(coupled_model_time_step_order());
     v
+}
+
+/// The coupled model converges at the order of its integrator: the rail deflection under
+/// wheelset 1 at t = 2.4 s of the paper's gamma = 1 run, for dt = 4e-4, 2e-4, 1e-4 s
+/// (average-acceleration Newmark: order 2).
+pub fn coupled_model_time_step_order() -> Vec<Check> {
+    let t_end = 2.4;
+    let u_at = |dt: f64| -> f64 {
+        let mut sc = Scenario::default();
+        sc.run.dt_s = dt;
+        let Ok(mut sim) = Simulation::new(&sc) else {
+            return f64::NAN;
+        };
+        for _ in 0..(t_end / dt).round() as usize {
+            if sim.step().is_err() {
+                return f64::NAN;
+            }
+        }
+        sim.rail_displacement_under_wheels_m()[0]
+    };
+    let (u1, u2, u3) = (u_at(4e-4), u_at(2e-4), u_at(1e-4));
+    let observed = ((u1 - u2) / (u2 - u3)).abs().log2();
+    vec![Check::absolute(
+        "coupled_model_time_step_order",
+        format!(
+            "observed order of the rail deflection under wheelset 1 at t = 2.4 s, dt = 4e-4, 2e-4, 1e-4 s (differences {:.2e}, {:.2e} m)",
+            (u1 - u2).abs(),
+            (u2 - u3).abs()
+        ),
+        observed,
+        2.0,
+        0.15,
+    )]
 }

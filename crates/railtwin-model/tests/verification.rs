@@ -56,6 +56,11 @@ fn static_start_has_zero_acceleration() {
 }
 
 #[test]
+fn coupled_model_converges_at_second_order_in_dt() {
+    assert_all(verify::coupled_model_time_step_order());
+}
+
+#[test]
 fn forced_sdof_closed_form_satisfies_initial_conditions() {
     // The closed form used as reference must start from rest: u(0) = 0, and u'(0) = 0 by a
     // central difference.
