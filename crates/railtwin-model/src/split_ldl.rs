@@ -144,10 +144,8 @@ impl SplitLdl {
                 r[s] -= self.e_b[i][s] * self.b.inv_d(jb) * xb[nb - 1 - jb];
             }
         }
-        let mut x_s = [0.0; BAND];
-        for s in 0..BAND {
-            x_s[s] = (0..BAND).map(|t| self.sigma_inv[s][t] * r[t]).sum();
-        }
+        let x_s: [f64; BAND] =
+            std::array::from_fn(|s| (0..BAND).map(|t| self.sigma_inv[s][t] * r[t]).sum());
         for i in 0..BAND {
             let corr_a: f64 = (0..BAND).map(|s| self.e_a[i][s] * x_s[s]).sum();
             xa[na - BAND + i] -= corr_a;
