@@ -65,6 +65,11 @@ fn assert_bad_input(toml: &str, expect: &[&str]) {
         1,
         "one error line: {stderr}"
     );
+    assert_eq!(
+        stderr.matches(expect[0]).count(),
+        1,
+        "the message is said once: {stderr}"
+    );
     assert!(!stderr.contains("panicked"), "{stderr}");
     assert_eq!(outputs(dir.path()), Vec::<String>::new(), "no output file");
 }
