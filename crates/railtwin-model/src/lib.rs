@@ -23,10 +23,12 @@ pub mod newmark;
 pub mod rail;
 pub mod scenario;
 pub mod simulation;
+pub mod split_ldl;
 pub mod vehicle;
+pub mod verify;
 
 pub use error::ModelError;
 pub use scenario::{
     ContactParams, FailedFastener, OutputParams, RunParams, Scenario, TrackParams, VehicleParams,
 };
-pub use simulation::{ModelState, Simulation, StepInfo, STATE_VERSION};
+pub use simulation::{ModelState, Simulation, SolverStats, StepInfo, STATE_VERSION};
