@@ -204,7 +204,7 @@ pub fn run(args: PaperArgs) -> Result<(), CliError> {
             ),
             source,
         })?;
-        runner::check_settle(args.settle_m, sc)?;
+        runner::check(sc, args.settle_m, &format!("paper case {}", c.label()))?;
     }
     std::fs::create_dir_all(&args.out_dir).map_err(|e| CliError::io(&args.out_dir, e))?;
     let jobs = args

@@ -64,11 +64,16 @@ pub struct SimulateArgs {
 /// Runs `railtwin simulate`.
 pub fn run(args: SimulateArgs) -> Result<(), CliError> {
     let sc = scenario_file::load(args.scenario.as_deref())?;
-    let pb = runner::progress_bar(sc.run.n_steps(), "simulate");
     let context = match &args.scenario {
         Some(p) => p.display().to_string(),
         None => "the default scenario".to_string(),
     };
+    runner::check(&sc, args.settle_m, &context)?;
+    if let Some(dir) = &args.plots {
+        // Fail before the run, not after it, if the plot directory cannot be made.
+        std::fs::create_dir_all(dir).map_err(|e| CliError::io(dir, e))?;
+    }
+    let pb = runner::progress_bar(sc.run.n_steps(), "simulate");
     let out = runner::run(
         &sc,
         RunOptions {

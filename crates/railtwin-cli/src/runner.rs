@@ -82,6 +82,16 @@ pub fn check_settle(settle_m: f64, sc: &Scenario) -> Result<(), CliError> {
     })
 }
 
+/// The checks of [`run`] that need no model: `--settle-m` and unique CSV columns. Commands
+/// call it before creating any output directory.
+pub fn check(sc: &Scenario, settle_m: f64, context: &str) -> Result<(), CliError> {
+    check_settle(settle_m, sc)?;
+    history::check_unique_columns(sc).map_err(|source| CliError::Model {
+        context: context.to_string(),
+        source,
+    })
+}
+
 /// Builds the model of `sc` (an invalid scenario is bad input, exit 2) and runs it to its end
 /// (a failure while stepping is a failed run, exit 1). On failure no CSV is left behind.
 pub fn run(sc: &Scenario, opts: RunOptions) -> Result<RunOutput, CliError> {
@@ -90,8 +100,7 @@ pub fn run(sc: &Scenario, opts: RunOptions) -> Result<RunOutput, CliError> {
         context: opts.context.to_string(),
         source,
     };
-    check_settle(opts.settle_m, sc)?;
-    history::check_unique_columns(sc).map_err(bad_input)?;
+    check(sc, opts.settle_m, opts.context)?;
     let mut sim = Simulation::new(sc).map_err(bad_input)?;
     let n_steps = sc.run.n_steps();
     let mut csv = match opts.csv {

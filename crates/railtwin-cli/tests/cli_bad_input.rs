@@ -13,7 +13,7 @@ fn railtwin(args: &[&str], dir: &Path) -> Output {
         .expect("the railtwin binary runs")
 }
 
-/// Files in `dir` other than the scenario itself, sorted.
+/// Files and directories in `dir` other than the scenario itself, sorted.
 fn outputs(dir: &Path) -> Vec<String> {
     let mut names: Vec<String> = walk(dir)
         .into_iter()
@@ -29,6 +29,8 @@ fn walk(dir: &Path) -> Vec<String> {
         let e = e.unwrap();
         let name = e.file_name().to_string_lossy().into_owned();
         if e.file_type().unwrap().is_dir() {
+            // A directory counts too: bad input creates none (not even an empty one).
+            out.push(format!("{name}/"));
             out.extend(walk(&e.path()).into_iter().map(|n| format!("{name}/{n}")));
         } else {
             out.push(name);
