@@ -29,6 +29,11 @@ pub struct BenchArgs {
     /// Scenario file (TOML). Without it: the paper's gamma = 1 case at 80 km/h.
     #[arg(long, value_name = "FILE")]
     pub scenario: Option<PathBuf>,
+    /// The speed-and-scale table instead: paper case, 1 km and 10 km of track, with the
+    /// moving window and with the whole rail; cost per metre; a batch of 16 runs on one core
+    /// and on all cores. Takes about a minute.
+    #[arg(long, conflicts_with = "scenario")]
+    pub suite: bool,
 }
 
 /// Timing of one run.
@@ -40,6 +45,9 @@ struct Timing {
 
 /// Runs `railtwin bench`.
 pub fn run(args: BenchArgs) -> Result<(), CliError> {
+    if args.suite {
+        return crate::bench_suite::run(args.runs);
+    }
     let sc = scenario_file::load(args.scenario.as_deref())?;
     let n = sc.run.n_steps();
     if n == 0 {

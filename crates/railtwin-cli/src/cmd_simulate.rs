@@ -40,12 +40,20 @@ use crate::CliError;
         Load the CSV with pandas: pandas.read_csv(\"run.csv\")"
 )]
 pub struct SimulateArgs {
-    /// Scenario file (TOML). Without it: the paper's gamma = 1 case at 80 km/h.
+    /// Scenario file (TOML). Without it: the paper's gamma = 1 case at 80 km/h. Give it
+    /// several times to run a batch in parallel (one CSV per scenario in --out-dir).
     #[arg(long, value_name = "FILE")]
-    pub scenario: Option<PathBuf>,
-    /// Time-history CSV to write (its directory is created if missing).
+    pub scenario: Vec<PathBuf>,
+    /// Time-history CSV to write (its directory is created if missing); one scenario only.
     #[arg(long, value_name = "FILE", default_value = "run.csv")]
     pub out: PathBuf,
+    /// With several --scenario: the directory of the CSVs, one `<scenario file stem>.csv`
+    /// each.
+    #[arg(long, value_name = "DIR", default_value = "out/batch")]
+    pub out_dir: PathBuf,
+    /// With several --scenario: how many runs at once (default: one per core).
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..))]
+    pub jobs: Option<u32>,
     /// Also draw PNG plots into this directory: contact force vs position, rail displacement
     /// vs time (at each sensor and failed fastener), car body acceleration vs time.
     #[arg(long, value_name = "DIR")]
@@ -63,8 +71,12 @@ pub struct SimulateArgs {
 
 /// Runs `railtwin simulate`.
 pub fn run(args: SimulateArgs) -> Result<(), CliError> {
-    let sc = scenario_file::load(args.scenario.as_deref())?;
-    let context = match &args.scenario {
+    if args.scenario.len() > 1 {
+        return run_batch(&args);
+    }
+    let scenario = args.scenario.first();
+    let sc = scenario_file::load(scenario.map(PathBuf::as_path))?;
+    let context = match scenario {
         Some(p) => p.display().to_string(),
         None => "the default scenario".to_string(),
     };
@@ -95,10 +107,92 @@ pub fn run(args: SimulateArgs) -> Result<(), CliError> {
         out.wall_s
     );
     print_summary(&out.summary);
+    if let Some(mb) = runner::peak_memory_mb() {
+        println!("peak memory: {mb:.1} MB");
+    }
     if let (Some(dir), Some(tr)) = (args.plots.as_deref(), out.traces.as_ref()) {
         for p in draw_plots(dir, tr, &out.summary)? {
             println!("wrote {}", p.display());
         }
+    }
+    Ok(())
+}
+
+/// Several scenarios in parallel: every file is read and checked before any run starts (bad
+/// input: exit 2, nothing written); each run writes its own CSV; a failed run is reported
+/// and does not stop the others (exit 1 at the end if any failed).
+fn run_batch(args: &SimulateArgs) -> Result<(), CliError> {
+    use rayon::prelude::*;
+    let mut jobs = Vec::with_capacity(args.scenario.len());
+    for path in &args.scenario {
+        let sc = scenario_file::load(Some(path))?;
+        let context = path.display().to_string();
+        runner::check(&sc, args.settle_m, &context)?;
+        let stem = path
+            .file_stem()
+            .map_or_else(|| "run".to_string(), |s| s.to_string_lossy().into_owned());
+        jobs.push((sc, context, args.out_dir.join(format!("{stem}.csv"))));
+    }
+    for (i, (_, _, csv)) in jobs.iter().enumerate() {
+        if let Some(j) = jobs[..i].iter().position(|(_, _, c)| c == csv) {
+            return Err(CliError::BadFile {
+                path: args.scenario[i].clone(),
+                message: format!(
+                    "its CSV {} would overwrite that of {} (scenario files need distinct names)",
+                    csv.display(),
+                    args.scenario[j].display()
+                ),
+            });
+        }
+    }
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(args.jobs.map_or(0, |j| j as usize))
+        .build()
+        .map_err(|e| CliError::Other(format!("cannot start the worker threads: {e}")))?;
+    let t0 = std::time::Instant::now();
+    let results: Vec<Result<runner::RunOutput, CliError>> = pool.install(|| {
+        jobs.par_iter()
+            .map(|(sc, context, csv)| {
+                runner::run(
+                    sc,
+                    RunOptions {
+                        context,
+                        settle_m: args.settle_m,
+                        csv: Some(csv),
+                        traces: false,
+                        progress: indicatif::ProgressBar::hidden(),
+                    },
+                )
+            })
+            .collect()
+    });
+    let mut failed = 0;
+    for ((_, context, csv), r) in jobs.iter().zip(&results) {
+        match r {
+            Ok(out) => println!(
+                "{context}: wrote {} ({} steps in {:.2} s); max contact force {:.3} kN",
+                csv.display(),
+                out.summary.steps,
+                out.wall_s,
+                out.summary.contact_force_max_n * 1e-3
+            ),
+            Err(e) => {
+                failed += 1;
+                eprintln!("{context}: FAILED: {}", e.chain());
+            }
+        }
+    }
+    println!(
+        "batch: {} runs, {failed} failed, {:.2} s wall time on {} thread(s)",
+        jobs.len(),
+        t0.elapsed().as_secs_f64(),
+        pool.current_num_threads()
+    );
+    if failed > 0 {
+        return Err(CliError::Other(format!(
+            "{failed} of {} runs failed",
+            jobs.len()
+        )));
     }
     Ok(())
 }

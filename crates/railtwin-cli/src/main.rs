@@ -1,6 +1,7 @@
 //! `railtwin`: simulate a metro vehicle over a direct-fixation track with failed fasteners.
 
 mod atomic_file;
+mod bench_suite;
 mod cli_error;
 mod cmd_bench;
 mod cmd_paper;

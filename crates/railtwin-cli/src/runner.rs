@@ -145,3 +145,11 @@ pub fn run(sc: &Scenario, opts: RunOptions) -> Result<RunOutput, CliError> {
         wall_s: t0.elapsed().as_secs_f64(),
     })
 }
+
+/// Peak resident memory of this process so far (Linux `VmHWM`), MB; `None` elsewhere.
+pub fn peak_memory_mb() -> Option<f64> {
+    let status = std::fs::read_to_string("/proc/self/status").ok()?;
+    let line = status.lines().find(|l| l.starts_with("VmHWM:"))?;
+    let kb: f64 = line.split_whitespace().nth(1)?.parse().ok()?;
+    Some(kb / 1024.0)
+}

@@ -17,6 +17,7 @@
 //! whole [`ModelState`]).
 
 pub mod banded;
+pub mod batch;
 pub mod contact;
 pub mod error;
 pub mod newmark;

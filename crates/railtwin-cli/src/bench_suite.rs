@@ -1,0 +1,192 @@
+//! `railtwin bench --suite`: the speed-and-scale table (paper case, 1 km and 10 km of track,
+//! moving window and whole rail), the peak memory of a 10 km run with sensors every 100 m,
+//! and a batch of 16 paper-sized scenarios on one core and on all cores.
+
+use std::time::Instant;
+
+use railtwin_model::batch::{run_batch, run_to_end};
+use railtwin_model::{Scenario, Simulation};
+
+use crate::CliError;
+
+/// The paper's rail reaches this far beyond the vehicle at both ends, m.
+const END_MARGIN_M: f64 = 25.2;
+
+/// The paper's gamma = 1 case on a rail of `length_m` (rounded to whole fastener spacings),
+/// the vehicle running as far as the rail allows (or `distance_m`).
+pub fn long_track(length_m: f64, distance_m: Option<f64>, window: bool) -> Scenario {
+    let mut sc = Scenario::default();
+    let ls = sc.track.fastener_spacing_m;
+    let k = (length_m / ls).round();
+    sc.track.x_end_m = sc.track.x_start_m + k * ls;
+    sc.run.distance_m = distance_m.unwrap_or(sc.track.x_end_m - END_MARGIN_M);
+    sc.run.moving_window = window;
+    sc
+}
+
+struct Row {
+    case: String,
+    rail_dofs: usize,
+    solved_dofs: usize,
+    steps: u64,
+    step_s: f64,
+    distance_m: f64,
+}
+
+/// Times `steps` steps of `sc` (best of `runs`).
+fn time_case(case: &str, sc: &Scenario, runs: u32) -> Result<Row, CliError> {
+    let model_err = |source| CliError::Model {
+        context: case.to_string(),
+        source,
+    };
+    let mut best = f64::INFINITY;
+    let mut stats = None;
+    for _ in 0..runs {
+        let mut sim = Simulation::new(sc).map_err(model_err)?;
+        let t = Instant::now();
+        run_to_end(&mut sim).map_err(CliError::RunFailed)?;
+        best = best.min(t.elapsed().as_secs_f64());
+        std::hint::black_box(sim.contact_force_n());
+        stats = Some(sim.solver_stats());
+    }
+    let stats = stats.ok_or_else(|| CliError::Other("no run".into()))?;
+    Ok(Row {
+        case: case.to_string(),
+        rail_dofs: stats.rail_dofs,
+        solved_dofs: stats.window_dofs,
+        steps: sc.run.n_steps(),
+        step_s: best / sc.run.n_steps() as f64,
+        distance_m: sc.run.distance_m,
+    })
+}
+
+/// Runs the suite and prints its tables.
+pub fn run(runs: u32) -> Result<(), CliError> {
+    let paper = Scenario::default();
+    let mut paper_win = paper.clone();
+    paper_win.run.moving_window = true;
+    let cases: Vec<(String, Scenario, u32)> = vec![
+        ("paper, 165 m rail, whole rail".into(), paper.clone(), runs),
+        ("paper, 165 m rail, window".into(), paper_win, runs),
+        (
+            "1 km rail, window".into(),
+            long_track(1000.0, None, true),
+            runs.min(3),
+        ),
+        (
+            "1 km rail, whole rail (10 m run)".into(),
+            long_track(1000.0, Some(10.0), false),
+            1,
+        ),
+        (
+            "10 km rail, window".into(),
+            long_track(10000.0, None, true),
+            1,
+        ),
+        (
+            "10 km rail, whole rail (1 m run)".into(),
+            long_track(10000.0, Some(1.0), false),
+            1,
+        ),
+    ];
+    println!(
+        "{:<36} {:>9} {:>8} {:>9} {:>9} {:>11} {:>13} {:>12}",
+        "case", "rail DOF", "solved", "steps", "us/step", "steps/s", "DOF-steps/s", "us/m travel"
+    );
+    let mut rows = Vec::new();
+    for (name, sc, r) in &cases {
+        let row = time_case(name, sc, *r)?;
+        let per_m = row.step_s * row.steps as f64 / row.distance_m * 1e6;
+        println!(
+            "{:<36} {:>9} {:>8} {:>9} {:>9.3} {:>11.0} {:>13.3e} {:>12.1}",
+            row.case,
+            row.rail_dofs,
+            row.solved_dofs,
+            row.steps,
+            row.step_s * 1e6,
+            1.0 / row.step_s,
+            row.solved_dofs as f64 / row.step_s,
+            per_m
+        );
+        rows.push((row, per_m));
+    }
+    let per_m = |i: usize| rows[i].1;
+    println!(
+        "cost per metre travelled, window: 10 km / paper = {:.3}, 1 km / paper = {:.3}",
+        per_m(4) / per_m(1),
+        per_m(2) / per_m(1)
+    );
+    println!(
+        "paper case, window: {:.1} ms for the whole run of {} steps",
+        rows[1].0.step_s * rows[1].0.steps as f64 * 1e3,
+        rows[1].0.steps
+    );
+
+    // A batch of 16 paper-sized scenarios (gamma from 0 to 1), one thread vs all cores.
+    let batch: Vec<Scenario> = (0..16)
+        .map(|i| {
+            let mut sc = Scenario::default();
+            sc.track.failed_fasteners[0].gamma = f64::from(i) / 15.0;
+            sc
+        })
+        .collect();
+    let time_batch = |threads: Option<usize>| -> Result<f64, CliError> {
+        let t = Instant::now();
+        for r in run_batch(&batch, threads, |_, sim| run_to_end(sim)) {
+            r.map_err(CliError::RunFailed)?;
+        }
+        Ok(t.elapsed().as_secs_f64())
+    };
+    let one = time_batch(Some(1))?;
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let all = time_batch(None)?;
+    println!(
+        "batch of 16 paper cases (whole rail): 1 thread {one:.3} s, {cores} threads {all:.3} s, ratio {:.3}",
+        all / one
+    );
+    peak_memory_of_long_run()
+}
+
+/// `railtwin simulate` of the 10 km window case with rail sensors every 100 m and a CSV row
+/// every 100 steps, in a child process, whose peak memory `simulate` reports.
+fn peak_memory_of_long_run() -> Result<(), CliError> {
+    let mut sc = long_track(10000.0, None, true);
+    sc.output.every_n_steps = 100;
+    let mut x = sc.track.x_start_m + 100.0;
+    while x < sc.track.x_end_m {
+        sc.output.rail_sensors_x_m.push(x);
+        x += 100.0;
+    }
+    let dir = tempfile::tempdir().map_err(|e| CliError::io(std::env::temp_dir(), e))?;
+    let toml_path = dir.path().join("10km.toml");
+    let text = toml::to_string(&sc).map_err(|e| CliError::Other(e.to_string()))?;
+    std::fs::write(&toml_path, text).map_err(|e| CliError::io(&toml_path, e))?;
+    let exe = std::env::current_exe().map_err(|e| CliError::io("railtwin", e))?;
+    let out = std::process::Command::new(exe)
+        .arg("simulate")
+        .arg("--scenario")
+        .arg(&toml_path)
+        .arg("--out")
+        .arg(dir.path().join("10km.csv"))
+        .output()
+        .map_err(|e| CliError::io("railtwin simulate", e))?;
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    if !out.status.success() {
+        return Err(CliError::Other(format!(
+            "the 10 km run failed: {}",
+            String::from_utf8_lossy(&out.stderr)
+        )));
+    }
+    let csv_mb =
+        std::fs::metadata(dir.path().join("10km.csv")).map_or(0.0, |m| m.len() as f64 / 1e6);
+    for line in stdout
+        .lines()
+        .filter(|l| l.starts_with("wrote") || l.starts_with("peak memory"))
+    {
+        println!(
+            "10 km run, {} sensors, CSV of {csv_mb:.1} MB: {line}",
+            sc.output.rail_sensors_x_m.len()
+        );
+    }
+    Ok(())
+}
