@@ -206,7 +206,7 @@ impl RailBeam {
     pub fn locate(&self, x_m: f64) -> RailPoint {
         let le = self.element_length_m;
         let s = ((x_m - self.x_start_m) / le).max(0.0);
-        let element = (s.floor() as usize).min(self.n_elements - 1);
+        let element = (s as usize).min(self.n_elements - 1);
         let xi = (x_m - self.x_start_m - element as f64 * le).clamp(0.0, le);
         let mut weights = hermite(xi, le);
         let mut dofs = [0usize; 4];
