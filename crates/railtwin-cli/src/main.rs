@@ -1,6 +1,7 @@
 //! `railtwin`: simulate a metro vehicle over a direct-fixation track with failed fasteners.
 
 mod cli_error;
+mod cmd_fmu;
 mod scenario_file;
 
 use std::process::ExitCode;
@@ -26,6 +27,8 @@ enum Command {
         #[arg(long)]
         scenario: Option<std::path::PathBuf>,
     },
+    /// Package the FMI 2.0 Co-Simulation FMU (default: dist/railtwin.fmu).
+    Fmu(cmd_fmu::FmuArgs),
 }
 
 fn run(cli: Cli) -> Result<(), CliError> {
@@ -41,6 +44,7 @@ fn run(cli: Cli) -> Result<(), CliError> {
             );
             Ok(())
         }
+        Command::Fmu(args) => cmd_fmu::run(args),
     }
 }
 

@@ -1,0 +1,29 @@
+//! # railtwin-fmu
+//!
+//! railtwin-model as an FMI 2.0 Co-Simulation FMU, in the layers of the Reference FMUs:
+//!
+//! - [`variables`]: the one variable table, the only source of the interface (names, value
+//!   references, causality, variability, start values, units, and the mapping onto the
+//!   scenario and the model's outputs);
+//! - [`model`]: the safe model glue (values by value reference, the scenario built at
+//!   `fmi2ExitInitializationMode`, sub-stepping a communication step with
+//!   `Simulation::advance_to`, FMU state snapshots);
+//! - [`fmi`]: the generic FMI layer (call-sequence state machine, status escalation,
+//!   logging, time tolerance), which knows nothing of railways;
+//! - [`fmi2_c`]: the C ABI, the only file with raw pointers and `unsafe`;
+//! - [`model_description`]: `modelDescription.xml` generated from the table.
+//!
+//! No global mutable state: the table is built once and immutable; each instance owns its
+//! model. Many instances may run in many threads.
+
+pub mod fmi;
+pub mod fmi2_c;
+pub mod model;
+pub mod model_description;
+pub mod uri;
+pub mod variables;
+
+/// The GUID of this build's interface (a hash of the variable table).
+pub fn guid() -> &'static str {
+    variables::table().guid()
+}

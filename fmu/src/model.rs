@@ -1,0 +1,256 @@
+//! The model glue: railtwin-model behind the [`Model`] trait of the FMI layer.
+//!
+//! Values of parameters and inputs are held by value reference. At
+//! `fmi2ExitInitializationMode` (or at the first read of an output in initialization mode) a
+//! [`Scenario`] is built from them and a [`Simulation`] started in static equilibrium. A
+//! communication step `[t, t + h]` is `Simulation::advance_to(t + h - t_start)`: full internal
+//! steps of `run.dt_s`, then one shorter step that lands on the communication point exactly;
+//! the model's time is `anchor + n * dt`, never accumulated.
+
+use railtwin_model::{FailedFastener, ModelError, ModelState, Scenario, Simulation};
+use serde::{Deserialize, Serialize};
+
+use crate::fmi::{Model, StepOutcome};
+use crate::variables::{
+    fastener_positions_m, table, Binding, Causality, Output, Variable, N_FASTENER_GAMMAS,
+    N_SENSORS,
+};
+
+/// The railtwin model as an FMU model.
+pub struct RailtwinModel {
+    /// Parameter and input values by value reference (outputs: unused, 0).
+    values: Vec<f64>,
+    /// The running model, once built.
+    sim: Option<Simulation>,
+    /// A parameter changed since `sim` was built.
+    dirty: bool,
+    start_time_s: f64,
+    irregularity_vr: [u32; 4],
+}
+
+/// A saved state: every parameter and input value, and the model's dynamic state.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct Snapshot {
+    /// Parameter and input values by value reference.
+    pub values: Vec<f64>,
+    /// The dynamic state, if the model was built.
+    pub model_state: Option<ModelState>,
+}
+
+impl RailtwinModel {
+    /// The scenario the current parameter values describe (validated).
+    pub fn scenario(&self) -> Result<Scenario, String> {
+        scenario_from_values(&self.values)
+    }
+
+    /// The running simulation, if built.
+    pub fn simulation(&self) -> Option<&Simulation> {
+        self.sim.as_ref()
+    }
+
+    fn ensure_sim(&mut self) -> Result<&mut Simulation, String> {
+        if self.sim.is_none() || self.dirty {
+            let sc = self.scenario()?;
+            let mut sim = Simulation::new(&sc).map_err(|e| rename_keys(&e.to_string()))?;
+            let r = self.irregularity();
+            if r != [0.0; 4] {
+                sim.set_irregularity_m(r).map_err(|e| e.to_string())?;
+                sim.static_start().map_err(|e| e.to_string())?;
+            }
+            self.sim = Some(sim);
+            self.dirty = false;
+        }
+        Ok(self.sim.as_mut().expect("built above"))
+    }
+
+    fn irregularity(&self) -> [f64; 4] {
+        self.irregularity_vr.map(|vr| self.values[vr as usize])
+    }
+}
+
+/// Scenario error messages name scenario keys; name the FMU variables instead where they differ.
+fn rename_keys(msg: &str) -> String {
+    msg.replace("output.rail_sensors_x_m[", "sensor_x_m[")
+}
+
+/// Builds and validates the scenario of a vector of values (by value reference).
+pub fn scenario_from_values(values: &[f64]) -> Result<Scenario, String> {
+    let t = table();
+    let mut sc = Scenario::default();
+    let mut gammas = [0.0; N_FASTENER_GAMMAS];
+    let mut sensors = [0.0; N_SENSORS];
+    for v in &t.vars {
+        let x = values[v.vr as usize];
+        match v.binding {
+            Binding::ScenarioReal { set, .. } => set(&mut sc, x),
+            Binding::ScenarioInt { set, .. } => set(&mut sc, x as u32),
+            Binding::FastenerGamma(i) => gammas[i] = x,
+            Binding::SensorX(i) => sensors[i] = x,
+            Binding::Irregularity(_) | Binding::Output(_) => {}
+        }
+    }
+    // The FMU runs until the host stops it: no run length (a vehicle reaching the rail end
+    // is an early stop, fmi2Discard).
+    sc.run.distance_m = 0.0;
+    sc.output.rail_sensors_x_m = sensors.to_vec();
+    let positions = fastener_positions_m(&sc);
+    sc.track.failed_fasteners.clear();
+    for (i, &g) in gammas.iter().enumerate() {
+        if g == 0.0 {
+            continue;
+        }
+        let Some(&x_m) = positions.get(i) else {
+            return Err(format!(
+                "fastener_gamma[{i}] = {g}, but the configured rail [{}, {}] m has only {} fasteners \
+                 (fastener_gamma[0] .. fastener_gamma[{}]); set it to 0 or lengthen the track",
+                sc.track.x_start_m,
+                sc.track.x_end_m,
+                positions.len(),
+                positions.len().saturating_sub(1)
+            ));
+        };
+        sc.track.failed_fasteners.push(FailedFastener { x_m, gamma: g });
+    }
+    sc.validate().map_err(|e| rename_keys(&e.to_string()))?;
+    Ok(sc)
+}
+
+/// The start values of every variable, by value reference (outputs 0).
+pub fn start_values() -> Vec<f64> {
+    table().vars.iter().map(|v| v.start.unwrap_or(0.0)).collect()
+}
+
+fn read_output(sim: &Simulation, o: Output) -> f64 {
+    match o {
+        Output::ContactForce(j) => sim.contact_force_n()[j],
+        Output::VehicleDof(k) => sim.vehicle_displacement()[k],
+        Output::CarbodyAcceleration => sim.carbody_acceleration_m_s2(),
+        Output::XFront => sim.x_front_m(),
+        Output::RailUnderWheel(j) => sim.rail_displacement_under_wheels_m()[j],
+        Output::Sensor(i) => sim.rail_displacement_at_m(sim.scenario().output.rail_sensors_x_m[i]),
+        Output::Iterations => f64::from(sim.iterations()),
+    }
+}
+
+/// Model errors that end a run the FMI 2.0 way (early stop) rather than as an error.
+fn is_early_stop(e: &ModelError) -> bool {
+    matches!(
+        e,
+        ModelError::VehicleOffRail { .. }
+            | ModelError::CouplingNotConverged { .. }
+            | ModelError::NonFinite { .. }
+    )
+}
+
+impl Model for RailtwinModel {
+    type Snapshot = Snapshot;
+
+    fn guid() -> &'static str {
+        table().guid()
+    }
+
+    fn new() -> Self {
+        let t = table();
+        let irregularity_vr = [1, 2, 3, 4].map(|j| {
+            t.vr_of(&format!("rail_irregularity_m[{j}]"))
+                .expect("the table has four irregularity inputs")
+        });
+        Self {
+            values: start_values(),
+            sim: None,
+            dirty: true,
+            start_time_s: 0.0,
+            irregularity_vr,
+        }
+    }
+
+    fn variable(vr: u32) -> Option<&'static Variable> {
+        table().get(vr)
+    }
+
+    fn setup_experiment(&mut self, start_time_s: f64, _stop_time_s: Option<f64>) {
+        self.start_time_s = start_time_s;
+    }
+
+    fn exit_initialization(&mut self) -> Result<(), String> {
+        self.ensure_sim().map(|_| ())
+    }
+
+    fn get(&mut self, var: &Variable) -> Result<f64, String> {
+        match var.binding {
+            Binding::Output(o) => {
+                let sim = self.ensure_sim()?;
+                Ok(read_output(sim, o))
+            }
+            _ => Ok(self.values[var.vr as usize]),
+        }
+    }
+
+    fn set(&mut self, var: &Variable, value: f64) -> Result<(), String> {
+        self.values[var.vr as usize] = value;
+        if var.causality == Causality::Parameter {
+            self.dirty = true;
+        }
+        Ok(())
+    }
+
+    fn time_s(&self) -> f64 {
+        self.start_time_s + self.sim.as_ref().map_or(0.0, Simulation::time_s)
+    }
+
+    fn do_step(&mut self, t_end_s: f64) -> Result<StepOutcome, String> {
+        let target = t_end_s - self.start_time_s;
+        let r = self.irregularity();
+        let sim = self.ensure_sim()?;
+        sim.set_irregularity_m(r).map_err(|e| e.to_string())?;
+        match sim.advance_to(target) {
+            Ok(_) => Ok(StepOutcome::Completed),
+            Err(e) if is_early_stop(&e) => Ok(StepOutcome::Stopped {
+                reason: e.to_string(),
+            }),
+            Err(e) => Err(e.to_string()),
+        }
+    }
+
+    fn last_successful_time_s(&self) -> f64 {
+        self.time_s()
+    }
+
+    fn snapshot(&self) -> Snapshot {
+        Snapshot {
+            values: self.values.clone(),
+            model_state: match (&self.sim, self.dirty) {
+                (Some(sim), false) => Some(sim.state().clone()),
+                _ => None,
+            },
+        }
+    }
+
+    fn restore(&mut self, s: &Snapshot) -> Result<(), String> {
+        let n = table().vars.len();
+        if s.values.len() != n {
+            return Err(format!(
+                "the state holds {} values, this FMU has {n} variables",
+                s.values.len()
+            ));
+        }
+        self.values.clone_from(&s.values);
+        match &s.model_state {
+            None => {
+                self.sim = None;
+                self.dirty = true;
+            }
+            Some(ms) => {
+                let sc = self.scenario()?;
+                let same = self.sim.as_ref().is_some_and(|sim| *sim.scenario() == sc);
+                if !same {
+                    self.sim = Some(Simulation::new(&sc).map_err(|e| e.to_string())?);
+                }
+                self.dirty = false;
+                let sim = self.sim.as_mut().expect("built above");
+                sim.set_state(ms).map_err(|e| e.to_string())?;
+            }
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,287 @@
+//! `modelDescription.xml`, generated from the variable table ([`crate::variables`]).
+//!
+//! The committed copy is `modelDescription/modelDescription.xml`; the test
+//! `tests/model_description_golden.rs` fails when it is stale. Regenerate it with
+//! `UPDATE_GOLDEN=1 cargo test -p railtwin-fmu --test model_description_golden` or
+//! `railtwin fmu --write-model-description`.
+//!
+//! Elements in the order of the FMI 2.0 schema; ModelStructure lists outputs and initial
+//! unknowns by their 1-based position in ModelVariables (= value reference + 1).
+
+use quick_xml::events::{BytesDecl, Event};
+use quick_xml::Writer;
+use railtwin_model::Scenario;
+
+use crate::fmi::LOG_CATEGORIES;
+use crate::variables::{
+    table, Causality, Initial, VarType, Variability, Variable, MODEL_IDENTIFIER, MODEL_NAME,
+    UNITS,
+};
+
+/// Communication step of the default experiment, s (1 ms: ten internal steps of 0.1 ms).
+pub const DEFAULT_STEP_SIZE_S: f64 = 1e-3;
+
+fn num(x: f64) -> String {
+    format!("{x}")
+}
+
+fn causality(c: Causality) -> &'static str {
+    match c {
+        Causality::Parameter => "parameter",
+        Causality::Input => "input",
+        Causality::Output => "output",
+    }
+}
+
+fn variability(v: Variability) -> &'static str {
+    match v {
+        Variability::Fixed => "fixed",
+        Variability::Discrete => "discrete",
+        Variability::Continuous => "continuous",
+    }
+}
+
+fn initial(i: Initial) -> &'static str {
+    match i {
+        Initial::Exact => "exact",
+        Initial::Calculated => "calculated",
+    }
+}
+
+type W = Writer<Vec<u8>>;
+
+fn scalar_variable(w: &mut W, v: &Variable) -> std::io::Result<()> {
+    let vr = v.vr.to_string();
+    let mut attrs: Vec<(&str, &str)> = vec![
+        ("name", &v.name),
+        ("valueReference", &vr),
+        ("description", &v.description),
+        ("causality", causality(v.causality)),
+        ("variability", variability(v.variability)),
+    ];
+    if let Some(i) = v.initial {
+        attrs.push(("initial", initial(i)));
+    }
+    let (tag, start) = match v.ty {
+        VarType::Real => ("Real", v.start.map(num)),
+        VarType::Integer => ("Integer", v.start.map(|s| format!("{}", s as i64))),
+        VarType::Boolean => ("Boolean", v.start.map(|s| (s != 0.0).to_string())),
+    };
+    let fmt_bound = |b: Option<f64>| {
+        b.map(|x| {
+            if v.ty == VarType::Integer {
+                format!("{}", x as i64)
+            } else {
+                num(x)
+            }
+        })
+    };
+    let (min, max) = (fmt_bound(v.min), fmt_bound(v.max));
+    w.create_element("ScalarVariable")
+        .with_attributes(attrs)
+        .write_inner_content(|w| {
+            let mut a: Vec<(&str, &str)> = Vec::new();
+            if let Some(u) = v.unit {
+                a.push(("unit", u));
+            }
+            if let Some(m) = &min {
+                a.push(("min", m));
+            }
+            if let Some(m) = &max {
+                a.push(("max", m));
+            }
+            if let Some(s) = &start {
+                a.push(("start", s));
+            }
+            w.create_element(tag).with_attributes(a).write_empty()?;
+            Ok(())
+        })?;
+    Ok(())
+}
+
+/// The whole modelDescription.xml text.
+pub fn model_description_xml() -> String {
+    build().expect("writing XML to memory cannot fail")
+}
+
+fn build() -> std::io::Result<String> {
+    let t = table();
+    let sc = Scenario::default();
+    let stop = sc.run.distance_m / sc.run.speed_m_s();
+    let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
+    w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
+    let version = env!("CARGO_PKG_VERSION");
+    w.create_element("fmiModelDescription")
+        .with_attributes([
+            ("fmiVersion", "2.0"),
+            ("modelName", MODEL_NAME),
+            ("guid", t.guid()),
+            ("description", "Metro vehicle (10 DOF) on a direct-fixation track with failed rail fasteners: Euler-Bernoulli rail of Hermite elements on discrete fasteners, Hertz contact, Newmark-beta (Wang, Mao & Hu 2015, corrected as in MODEL_NOTES.md)"),
+            ("version", version),
+            ("generationTool", "railtwin-fmu (generated from fmu/src/variables.rs)"),
+            ("variableNamingConvention", "structured"),
+            ("numberOfEventIndicators", "0"),
+        ])
+        .write_inner_content(|w| {
+            w.create_element("CoSimulation")
+                .with_attributes([
+                    ("modelIdentifier", MODEL_IDENTIFIER),
+                    ("needsExecutionTool", "false"),
+                    ("canHandleVariableCommunicationStepSize", "true"),
+                    ("canInterpolateInputs", "false"),
+                    ("maxOutputDerivativeOrder", "0"),
+                    ("canRunAsynchronuously", "false"),
+                    ("canBeInstantiatedOnlyOncePerProcess", "false"),
+                    ("canNotUseMemoryManagementFunctions", "true"),
+                    ("canGetAndSetFMUstate", "true"),
+                    ("canSerializeFMUstate", "true"),
+                    ("providesDirectionalDerivative", "false"),
+                ])
+                .write_empty()?;
+            w.create_element("UnitDefinitions").write_inner_content(|w| {
+                for u in UNITS {
+                    let el = w.create_element("Unit").with_attribute(("name", u.name));
+                    match u.base {
+                        None => {
+                            el.write_empty()?;
+                        }
+                        Some((exp, factor)) => {
+                            el.write_inner_content(|w| {
+                                let names = ["kg", "m", "s", "rad"];
+                                let vals: Vec<(String, String)> = names
+                                    .iter()
+                                    .zip(exp)
+                                    .filter(|(_, e)| *e != 0)
+                                    .map(|(n, e)| (n.to_string(), e.to_string()))
+                                    .collect();
+                                let mut a: Vec<(&str, &str)> =
+                                    vals.iter().map(|(n, e)| (n.as_str(), e.as_str())).collect();
+                                let f = num(factor);
+                                if factor != 1.0 {
+                                    a.push(("factor", &f));
+                                }
+                                w.create_element("BaseUnit").with_attributes(a).write_empty()?;
+                                Ok(())
+                            })?;
+                        }
+                    }
+                }
+                Ok(())
+            })?;
+            w.create_element("LogCategories").write_inner_content(|w| {
+                for (name, desc) in LOG_CATEGORIES {
+                    w.create_element("Category")
+                        .with_attributes([("name", *name), ("description", *desc)])
+                        .write_empty()?;
+                }
+                Ok(())
+            })?;
+            let (stop_s, step_s) = (num(stop), num(DEFAULT_STEP_SIZE_S));
+            w.create_element("DefaultExperiment")
+                .with_attributes([
+                    ("startTime", "0"),
+                    ("stopTime", stop_s.as_str()),
+                    ("stepSize", step_s.as_str()),
+                ])
+                .write_empty()?;
+            w.create_element("ModelVariables").write_inner_content(|w| {
+                for v in &t.vars {
+                    scalar_variable(w, v)?;
+                }
+                Ok(())
+            })?;
+            let outputs: Vec<String> = t
+                .vars
+                .iter()
+                .filter(|v| v.causality == Causality::Output)
+                .map(|v| (v.vr + 1).to_string())
+                .collect();
+            let initial_unknowns: Vec<String> = t
+                .vars
+                .iter()
+                .filter(|v| {
+                    v.causality == Causality::Output && v.initial == Some(Initial::Calculated)
+                })
+                .map(|v| (v.vr + 1).to_string())
+                .collect();
+            w.create_element("ModelStructure").write_inner_content(|w| {
+                w.create_element("Outputs").write_inner_content(|w| {
+                    for i in &outputs {
+                        w.create_element("Unknown")
+                            .with_attribute(("index", i.as_str()))
+                            .write_empty()?;
+                    }
+                    Ok(())
+                })?;
+                w.create_element("InitialUnknowns").write_inner_content(|w| {
+                    for i in &initial_unknowns {
+                        w.create_element("Unknown")
+                            .with_attribute(("index", i.as_str()))
+                            .write_empty()?;
+                    }
+                    Ok(())
+                })?;
+                Ok(())
+            })?;
+            Ok(())
+        })?;
+    let mut s = String::from_utf8(w.into_inner()).expect("the writer writes UTF-8");
+    s.push('\n');
+    Ok(s)
+}
+
+fn html_escape(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
+}
+
+/// `documentation/index.html` of the FMU: how to use it and every variable, from the table.
+pub fn documentation_html() -> String {
+    let t = table();
+    let mut rows = String::new();
+    for v in &t.vars {
+        rows.push_str(&format!(
+            "<tr><td><code>{}</code></td><td>{}</td><td>{:?}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+            html_escape(&v.name),
+            v.vr,
+            v.ty,
+            causality(v.causality),
+            v.start.map_or(String::new(), num),
+            v.unit.unwrap_or(""),
+            html_escape(&v.description)
+        ));
+    }
+    format!(
+        r#"<!DOCTYPE html>
+<html lang="en"><head><meta charset="utf-8"><title>railtwin FMU</title>
+<style>body{{font-family:sans-serif;max-width:70em;margin:auto}}td,th{{border:1px solid #ccc;padding:2px 6px}}table{{border-collapse:collapse}}</style></head>
+<body>
+<h1>railtwin: metro vehicle over a track with failed fasteners (FMI 2.0 Co-Simulation)</h1>
+<p>The vertical vehicle/track model of Wang, Mao &amp; Hu (2015): a 10-DOF metro vehicle running at constant speed over an
+Euler-Bernoulli rail (Hermite elements) on discrete spring-dashpot fasteners, coupled by Hertz contact, integrated with
+Newmark-beta from the static equilibrium at the start time. Displacements are positive downward, pitch positive front-down.</p>
+<h2>Use</h2>
+<ul>
+<li>Defaults are the paper's gamma = 1 case at 80 km/h: the fastener at x = 65.2 m (<code>fastener_gamma[168]</code>) has failed.
+Start time 0, stop time 4.5 s (100 m), communication step 1 ms.</li>
+<li><code>fastener_gamma[i]</code> is the invalidation factor (0 healthy .. 1 failed) of the i-th fastener counted from the rail start
+<code>track.x_start_m</code>; fasteners sit at <code>track.first_fastener_x_m + k * track.fastener_spacing_m</code>. A nonzero gamma for a
+fastener beyond the configured rail is an error at fmi2ExitInitializationMode.</li>
+<li>All parameters are fixed: set them before fmi2ExitInitializationMode. The inputs <code>rail_irregularity_m[j]</code> (m, downward
+positive) may be set before every step and are held over it.</li>
+<li>Any communication step size works: the FMU sub-steps with <code>run.dt_s</code> and lands exactly on the communication point.</li>
+<li>When the vehicle reaches a rail end or the coupling diverges, fmi2DoStep returns fmi2Discard, fmi2Terminated is true and
+fmi2LastSuccessfulTime gives the last time reached.</li>
+<li>The FMU state can be saved, restored and serialized (a versioned JSON document) and restored in another process.</li>
+</ul>
+<h2>Variables ({n} in all; GUID {guid})</h2>
+<table><tr><th>name</th><th>value reference</th><th>type</th><th>causality</th><th>start</th><th>unit</th><th>description</th></tr>
+{rows}</table>
+</body></html>
+"#,
+        n = t.vars.len(),
+        guid = t.guid(),
+    )
+}

@@ -1,0 +1,55 @@
+//! `fmuResourceLocation` is a URI: `file:///path/resources`, sometimes `file:/path`, with or
+//! without a trailing slash, percent-encoded (`%20`). Decode it; never chop a fixed prefix.
+
+use std::path::PathBuf;
+
+/// The local path of a `file:` URI.
+pub fn file_uri_to_path(uri: &str) -> Result<PathBuf, String> {
+    let (scheme, rest) = uri
+        .split_once(':')
+        .ok_or_else(|| "not a URI (no scheme); expected file:///path/to/resources".to_string())?;
+    if !scheme.eq_ignore_ascii_case("file") {
+        return Err(format!("scheme {scheme:?} is not supported; expected a file: URI"));
+    }
+    // file://host/path, file:///path, file:/path
+    let path = if let Some(after) = rest.strip_prefix("//") {
+        let (host, path) = match after.find('/') {
+            Some(i) => after.split_at(i),
+            None => (after, ""),
+        };
+        if !host.is_empty() && !host.eq_ignore_ascii_case("localhost") {
+            return Err(format!("host {host:?} is not local"));
+        }
+        path
+    } else {
+        rest
+    };
+    if path.is_empty() {
+        return Err("the URI has no path".into());
+    }
+    let decoded = percent_encoding::percent_decode_str(path)
+        .decode_utf8()
+        .map_err(|e| format!("percent-decoding gives invalid UTF-8: {e}"))?;
+    Ok(PathBuf::from(decoded.as_ref()))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn forms_that_hosts_send() {
+        for (u, p) in [
+            ("file:///tmp/x/resources", "/tmp/x/resources"),
+            ("file:///tmp/x/resources/", "/tmp/x/resources/"),
+            ("file:/tmp/x/resources", "/tmp/x/resources"),
+            ("file://localhost/tmp/a%20b", "/tmp/a b"),
+            ("FILE:///tmp", "/tmp"),
+        ] {
+            assert_eq!(file_uri_to_path(u).unwrap(), PathBuf::from(p), "{u}");
+        }
+        for bad in ["", "/tmp/x", "http://x/y", "file://remote/x", "file:"] {
+            assert!(file_uri_to_path(bad).is_err(), "{bad}");
+        }
+    }
+}

@@ -1,0 +1,1927 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="railtwin" guid="{f8ff69bd-9ed1-2219-3220-85757fba7c4c}" description="Metro vehicle (10 DOF) on a direct-fixation track with failed rail fasteners: Euler-Bernoulli rail of Hermite elements on discrete fasteners, Hertz contact, Newmark-beta (Wang, Mao &amp; Hu 2015, corrected as in MODEL_NOTES.md)" version="0.1.0" generationTool="railtwin-fmu (generated from fmu/src/variables.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="railtwin" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="km/h">
+      <BaseUnit m="1" s="-1" factor="0.2777777777777778"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="kg/m">
+      <BaseUnit kg="1" m="-1"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+    </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
+    </Unit>
+    <Unit name="Pa">
+      <BaseUnit kg="1" m="-1" s="-2"/>
+    </Unit>
+    <Unit name="m4">
+      <BaseUnit m="4"/>
+    </Unit>
+    <Unit name="N/m1.5"/>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="Initialization, early stops, state save and restore"/>
+    <Category name="logStatusWarning" description="Messages with status fmi2Warning"/>
+    <Category name="logStatusDiscard" description="Messages with status fmi2Discard (the model cannot go on)"/>
+    <Category name="logStatusError" description="Messages with status fmi2Error (always passed to the logger)"/>
+    <Category name="logStatusFatal" description="Messages with status fmi2Fatal (always passed to the logger)"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="4.5" stepSize="0.001"/>
+  <ModelVariables>
+    <ScalarVariable name="run.speed_kmh" valueReference="0" description="Constant vehicle speed (paper Section 5: 80 km/h)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="km/h" min="0" start="80"/>
+    </ScalarVariable>
+    <ScalarVariable name="run.x_front_start_m" valueReference="1" description="Position of the leading wheelset at the start time (x = 0 in the paper)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="run.dt_s" valueReference="2" description="Internal Newmark time step; a communication step is sub-stepped with it and lands exactly on the communication point" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0" max="0.01" start="0.0001"/>
+    </ScalarVariable>
+    <ScalarVariable name="run.tolerance_m" valueReference="3" description="Convergence tolerance of the wheel/rail coupling iteration (paper Eq. 21: 1e-6 m)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="0.000001"/>
+    </ScalarVariable>
+    <ScalarVariable name="run.max_iterations" valueReference="4" description="Largest number of coupling iterations in one time step; more ends the run (fmi2Discard)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="10000" start="50"/>
+    </ScalarVariable>
+    <ScalarVariable name="run.gravity_m_s2" valueReference="5" description="Gravitational acceleration (MODEL_NOTES.md: 9.8)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" min="0" start="9.8"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.carbody_mass_kg" valueReference="6" description="Car body mass m_v (Table 1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0" start="21800"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.bogie_mass_kg" valueReference="7" description="Mass of one bogie m_t (Table 1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0" start="1300"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.wheelset_mass_kg" valueReference="8" description="Mass of one wheelset m_w (Table 1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0" start="900"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.carbody_pitch_inertia_kg_m2" valueReference="9" description="Car body pitch moment of inertia I_v (Table 1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" start="250000"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.bogie_pitch_inertia_kg_m2" valueReference="10" description="Bogie pitch moment of inertia I_t (Table 1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" start="800"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.primary_stiffness_n_per_m" valueReference="11" description="Primary suspension stiffness k_p per wheelset (Table 1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="0" start="1400000"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.secondary_stiffness_n_per_m" valueReference="12" description="Secondary suspension stiffness k_s per bogie (Table 1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="0" start="480000"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.primary_damping_n_s_per_m" valueReference="13" description="Primary suspension damping c_p per wheelset (Table 1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0" start="30000"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.secondary_damping_n_s_per_m" valueReference="14" description="Secondary suspension damping c_s per bogie (Table 1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0" start="160000"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.bogie_half_spacing_m" valueReference="15" description="Half the distance between the bogie centres l_t (Table 1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="6.3"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.axle_half_spacing_m" valueReference="16" description="Half the axle distance of a bogie l_w (Table 1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="1.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="track.x_start_m" valueReference="17" description="Position of the rail&apos;s first (clamped) end; must lie on the node grid" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="-39.8"/>
+    </ScalarVariable>
+    <ScalarVariable name="track.x_end_m" valueReference="18" description="Position of the rail&apos;s last (clamped) end; must lie on the node grid. The vehicle reaching it ends the run (fmi2Discard)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="125.2"/>
+    </ScalarVariable>
+    <ScalarVariable name="track.first_fastener_x_m" valueReference="19" description="Origin of the fastener grid: fasteners sit at first_fastener_x_m + k * fastener_spacing_m" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="-39.8"/>
+    </ScalarVariable>
+    <ScalarVariable name="track.elements_per_spacing" valueReference="20" description="Rail beam elements per fastener spacing (1 = the paper&apos;s mesh)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="64" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="track.rail_mass_kg_per_m" valueReference="21" description="Rail mass per unit length m_r (Table 2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg/m" min="0" start="60.64"/>
+    </ScalarVariable>
+    <ScalarVariable name="track.rail_youngs_modulus_pa" valueReference="22" description="Young&apos;s modulus of the rail E_r (Table 2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" min="0" start="206000000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="track.rail_second_moment_m4" valueReference="23" description="Second moment of area of the rail I_r (Table 2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m4" min="0" start="0.00003217"/>
+    </ScalarVariable>
+    <ScalarVariable name="track.fastener_spacing_m" valueReference="24" description="Fastener spacing l_s (Table 2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="0.625"/>
+    </ScalarVariable>
+    <ScalarVariable name="track.fastener_stiffness_n_per_m" valueReference="25" description="Stiffness of a healthy fastener k_f (Table 2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="0" start="16256000"/>
+    </ScalarVariable>
+    <ScalarVariable name="track.fastener_damping_n_s_per_m" valueReference="26" description="Damping of a healthy fastener c_f (Table 2, unit corrected to N s/m)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0" start="10000"/>
+    </ScalarVariable>
+    <ScalarVariable name="contact.hertz_constant_n_per_m1_5" valueReference="27" description="Hertz contact constant C_H (Eq. 11)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m1.5" min="0" start="93700000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[0]" valueReference="28" description="Invalidation factor of fastener 0 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[1]" valueReference="29" description="Invalidation factor of fastener 1 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[2]" valueReference="30" description="Invalidation factor of fastener 2 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[3]" valueReference="31" description="Invalidation factor of fastener 3 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[4]" valueReference="32" description="Invalidation factor of fastener 4 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[5]" valueReference="33" description="Invalidation factor of fastener 5 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[6]" valueReference="34" description="Invalidation factor of fastener 6 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[7]" valueReference="35" description="Invalidation factor of fastener 7 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[8]" valueReference="36" description="Invalidation factor of fastener 8 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[9]" valueReference="37" description="Invalidation factor of fastener 9 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[10]" valueReference="38" description="Invalidation factor of fastener 10 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[11]" valueReference="39" description="Invalidation factor of fastener 11 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[12]" valueReference="40" description="Invalidation factor of fastener 12 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[13]" valueReference="41" description="Invalidation factor of fastener 13 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[14]" valueReference="42" description="Invalidation factor of fastener 14 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[15]" valueReference="43" description="Invalidation factor of fastener 15 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[16]" valueReference="44" description="Invalidation factor of fastener 16 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[17]" valueReference="45" description="Invalidation factor of fastener 17 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[18]" valueReference="46" description="Invalidation factor of fastener 18 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[19]" valueReference="47" description="Invalidation factor of fastener 19 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[20]" valueReference="48" description="Invalidation factor of fastener 20 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[21]" valueReference="49" description="Invalidation factor of fastener 21 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[22]" valueReference="50" description="Invalidation factor of fastener 22 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[23]" valueReference="51" description="Invalidation factor of fastener 23 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[24]" valueReference="52" description="Invalidation factor of fastener 24 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[25]" valueReference="53" description="Invalidation factor of fastener 25 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[26]" valueReference="54" description="Invalidation factor of fastener 26 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[27]" valueReference="55" description="Invalidation factor of fastener 27 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[28]" valueReference="56" description="Invalidation factor of fastener 28 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[29]" valueReference="57" description="Invalidation factor of fastener 29 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[30]" valueReference="58" description="Invalidation factor of fastener 30 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[31]" valueReference="59" description="Invalidation factor of fastener 31 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[32]" valueReference="60" description="Invalidation factor of fastener 32 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[33]" valueReference="61" description="Invalidation factor of fastener 33 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[34]" valueReference="62" description="Invalidation factor of fastener 34 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[35]" valueReference="63" description="Invalidation factor of fastener 35 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[36]" valueReference="64" description="Invalidation factor of fastener 36 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[37]" valueReference="65" description="Invalidation factor of fastener 37 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[38]" valueReference="66" description="Invalidation factor of fastener 38 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[39]" valueReference="67" description="Invalidation factor of fastener 39 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[40]" valueReference="68" description="Invalidation factor of fastener 40 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[41]" valueReference="69" description="Invalidation factor of fastener 41 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[42]" valueReference="70" description="Invalidation factor of fastener 42 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[43]" valueReference="71" description="Invalidation factor of fastener 43 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[44]" valueReference="72" description="Invalidation factor of fastener 44 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[45]" valueReference="73" description="Invalidation factor of fastener 45 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[46]" valueReference="74" description="Invalidation factor of fastener 46 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[47]" valueReference="75" description="Invalidation factor of fastener 47 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[48]" valueReference="76" description="Invalidation factor of fastener 48 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[49]" valueReference="77" description="Invalidation factor of fastener 49 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[50]" valueReference="78" description="Invalidation factor of fastener 50 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[51]" valueReference="79" description="Invalidation factor of fastener 51 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[52]" valueReference="80" description="Invalidation factor of fastener 52 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[53]" valueReference="81" description="Invalidation factor of fastener 53 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[54]" valueReference="82" description="Invalidation factor of fastener 54 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[55]" valueReference="83" description="Invalidation factor of fastener 55 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[56]" valueReference="84" description="Invalidation factor of fastener 56 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[57]" valueReference="85" description="Invalidation factor of fastener 57 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[58]" valueReference="86" description="Invalidation factor of fastener 58 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[59]" valueReference="87" description="Invalidation factor of fastener 59 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[60]" valueReference="88" description="Invalidation factor of fastener 60 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[61]" valueReference="89" description="Invalidation factor of fastener 61 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[62]" valueReference="90" description="Invalidation factor of fastener 62 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[63]" valueReference="91" description="Invalidation factor of fastener 63 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[64]" valueReference="92" description="Invalidation factor of fastener 64 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[65]" valueReference="93" description="Invalidation factor of fastener 65 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[66]" valueReference="94" description="Invalidation factor of fastener 66 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[67]" valueReference="95" description="Invalidation factor of fastener 67 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[68]" valueReference="96" description="Invalidation factor of fastener 68 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[69]" valueReference="97" description="Invalidation factor of fastener 69 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[70]" valueReference="98" description="Invalidation factor of fastener 70 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[71]" valueReference="99" description="Invalidation factor of fastener 71 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[72]" valueReference="100" description="Invalidation factor of fastener 72 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[73]" valueReference="101" description="Invalidation factor of fastener 73 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[74]" valueReference="102" description="Invalidation factor of fastener 74 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[75]" valueReference="103" description="Invalidation factor of fastener 75 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[76]" valueReference="104" description="Invalidation factor of fastener 76 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[77]" valueReference="105" description="Invalidation factor of fastener 77 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[78]" valueReference="106" description="Invalidation factor of fastener 78 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[79]" valueReference="107" description="Invalidation factor of fastener 79 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[80]" valueReference="108" description="Invalidation factor of fastener 80 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[81]" valueReference="109" description="Invalidation factor of fastener 81 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[82]" valueReference="110" description="Invalidation factor of fastener 82 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[83]" valueReference="111" description="Invalidation factor of fastener 83 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[84]" valueReference="112" description="Invalidation factor of fastener 84 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[85]" valueReference="113" description="Invalidation factor of fastener 85 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[86]" valueReference="114" description="Invalidation factor of fastener 86 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[87]" valueReference="115" description="Invalidation factor of fastener 87 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[88]" valueReference="116" description="Invalidation factor of fastener 88 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[89]" valueReference="117" description="Invalidation factor of fastener 89 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[90]" valueReference="118" description="Invalidation factor of fastener 90 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[91]" valueReference="119" description="Invalidation factor of fastener 91 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[92]" valueReference="120" description="Invalidation factor of fastener 92 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[93]" valueReference="121" description="Invalidation factor of fastener 93 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[94]" valueReference="122" description="Invalidation factor of fastener 94 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[95]" valueReference="123" description="Invalidation factor of fastener 95 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[96]" valueReference="124" description="Invalidation factor of fastener 96 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[97]" valueReference="125" description="Invalidation factor of fastener 97 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[98]" valueReference="126" description="Invalidation factor of fastener 98 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[99]" valueReference="127" description="Invalidation factor of fastener 99 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[100]" valueReference="128" description="Invalidation factor of fastener 100 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[101]" valueReference="129" description="Invalidation factor of fastener 101 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[102]" valueReference="130" description="Invalidation factor of fastener 102 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[103]" valueReference="131" description="Invalidation factor of fastener 103 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[104]" valueReference="132" description="Invalidation factor of fastener 104 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[105]" valueReference="133" description="Invalidation factor of fastener 105 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[106]" valueReference="134" description="Invalidation factor of fastener 106 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[107]" valueReference="135" description="Invalidation factor of fastener 107 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[108]" valueReference="136" description="Invalidation factor of fastener 108 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[109]" valueReference="137" description="Invalidation factor of fastener 109 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[110]" valueReference="138" description="Invalidation factor of fastener 110 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[111]" valueReference="139" description="Invalidation factor of fastener 111 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[112]" valueReference="140" description="Invalidation factor of fastener 112 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[113]" valueReference="141" description="Invalidation factor of fastener 113 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[114]" valueReference="142" description="Invalidation factor of fastener 114 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[115]" valueReference="143" description="Invalidation factor of fastener 115 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[116]" valueReference="144" description="Invalidation factor of fastener 116 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[117]" valueReference="145" description="Invalidation factor of fastener 117 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[118]" valueReference="146" description="Invalidation factor of fastener 118 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[119]" valueReference="147" description="Invalidation factor of fastener 119 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[120]" valueReference="148" description="Invalidation factor of fastener 120 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[121]" valueReference="149" description="Invalidation factor of fastener 121 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[122]" valueReference="150" description="Invalidation factor of fastener 122 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[123]" valueReference="151" description="Invalidation factor of fastener 123 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[124]" valueReference="152" description="Invalidation factor of fastener 124 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[125]" valueReference="153" description="Invalidation factor of fastener 125 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[126]" valueReference="154" description="Invalidation factor of fastener 126 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[127]" valueReference="155" description="Invalidation factor of fastener 127 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[128]" valueReference="156" description="Invalidation factor of fastener 128 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[129]" valueReference="157" description="Invalidation factor of fastener 129 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[130]" valueReference="158" description="Invalidation factor of fastener 130 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[131]" valueReference="159" description="Invalidation factor of fastener 131 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[132]" valueReference="160" description="Invalidation factor of fastener 132 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[133]" valueReference="161" description="Invalidation factor of fastener 133 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[134]" valueReference="162" description="Invalidation factor of fastener 134 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[135]" valueReference="163" description="Invalidation factor of fastener 135 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[136]" valueReference="164" description="Invalidation factor of fastener 136 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[137]" valueReference="165" description="Invalidation factor of fastener 137 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[138]" valueReference="166" description="Invalidation factor of fastener 138 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[139]" valueReference="167" description="Invalidation factor of fastener 139 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[140]" valueReference="168" description="Invalidation factor of fastener 140 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[141]" valueReference="169" description="Invalidation factor of fastener 141 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[142]" valueReference="170" description="Invalidation factor of fastener 142 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[143]" valueReference="171" description="Invalidation factor of fastener 143 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[144]" valueReference="172" description="Invalidation factor of fastener 144 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[145]" valueReference="173" description="Invalidation factor of fastener 145 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[146]" valueReference="174" description="Invalidation factor of fastener 146 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[147]" valueReference="175" description="Invalidation factor of fastener 147 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[148]" valueReference="176" description="Invalidation factor of fastener 148 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[149]" valueReference="177" description="Invalidation factor of fastener 149 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[150]" valueReference="178" description="Invalidation factor of fastener 150 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[151]" valueReference="179" description="Invalidation factor of fastener 151 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[152]" valueReference="180" description="Invalidation factor of fastener 152 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[153]" valueReference="181" description="Invalidation factor of fastener 153 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[154]" valueReference="182" description="Invalidation factor of fastener 154 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[155]" valueReference="183" description="Invalidation factor of fastener 155 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[156]" valueReference="184" description="Invalidation factor of fastener 156 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[157]" valueReference="185" description="Invalidation factor of fastener 157 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[158]" valueReference="186" description="Invalidation factor of fastener 158 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[159]" valueReference="187" description="Invalidation factor of fastener 159 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[160]" valueReference="188" description="Invalidation factor of fastener 160 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[161]" valueReference="189" description="Invalidation factor of fastener 161 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[162]" valueReference="190" description="Invalidation factor of fastener 162 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[163]" valueReference="191" description="Invalidation factor of fastener 163 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[164]" valueReference="192" description="Invalidation factor of fastener 164 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[165]" valueReference="193" description="Invalidation factor of fastener 165 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[166]" valueReference="194" description="Invalidation factor of fastener 166 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[167]" valueReference="195" description="Invalidation factor of fastener 167 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[168]" valueReference="196" description="Invalidation factor of fastener 168 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[169]" valueReference="197" description="Invalidation factor of fastener 169 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[170]" valueReference="198" description="Invalidation factor of fastener 170 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[171]" valueReference="199" description="Invalidation factor of fastener 171 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[172]" valueReference="200" description="Invalidation factor of fastener 172 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[173]" valueReference="201" description="Invalidation factor of fastener 173 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[174]" valueReference="202" description="Invalidation factor of fastener 174 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[175]" valueReference="203" description="Invalidation factor of fastener 175 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[176]" valueReference="204" description="Invalidation factor of fastener 176 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[177]" valueReference="205" description="Invalidation factor of fastener 177 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[178]" valueReference="206" description="Invalidation factor of fastener 178 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[179]" valueReference="207" description="Invalidation factor of fastener 179 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[180]" valueReference="208" description="Invalidation factor of fastener 180 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[181]" valueReference="209" description="Invalidation factor of fastener 181 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[182]" valueReference="210" description="Invalidation factor of fastener 182 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[183]" valueReference="211" description="Invalidation factor of fastener 183 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[184]" valueReference="212" description="Invalidation factor of fastener 184 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[185]" valueReference="213" description="Invalidation factor of fastener 185 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[186]" valueReference="214" description="Invalidation factor of fastener 186 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[187]" valueReference="215" description="Invalidation factor of fastener 187 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[188]" valueReference="216" description="Invalidation factor of fastener 188 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[189]" valueReference="217" description="Invalidation factor of fastener 189 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[190]" valueReference="218" description="Invalidation factor of fastener 190 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[191]" valueReference="219" description="Invalidation factor of fastener 191 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[192]" valueReference="220" description="Invalidation factor of fastener 192 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[193]" valueReference="221" description="Invalidation factor of fastener 193 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[194]" valueReference="222" description="Invalidation factor of fastener 194 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[195]" valueReference="223" description="Invalidation factor of fastener 195 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[196]" valueReference="224" description="Invalidation factor of fastener 196 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[197]" valueReference="225" description="Invalidation factor of fastener 197 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[198]" valueReference="226" description="Invalidation factor of fastener 198 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[199]" valueReference="227" description="Invalidation factor of fastener 199 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[200]" valueReference="228" description="Invalidation factor of fastener 200 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[201]" valueReference="229" description="Invalidation factor of fastener 201 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[202]" valueReference="230" description="Invalidation factor of fastener 202 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[203]" valueReference="231" description="Invalidation factor of fastener 203 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[204]" valueReference="232" description="Invalidation factor of fastener 204 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[205]" valueReference="233" description="Invalidation factor of fastener 205 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[206]" valueReference="234" description="Invalidation factor of fastener 206 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[207]" valueReference="235" description="Invalidation factor of fastener 207 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[208]" valueReference="236" description="Invalidation factor of fastener 208 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[209]" valueReference="237" description="Invalidation factor of fastener 209 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[210]" valueReference="238" description="Invalidation factor of fastener 210 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[211]" valueReference="239" description="Invalidation factor of fastener 211 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[212]" valueReference="240" description="Invalidation factor of fastener 212 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[213]" valueReference="241" description="Invalidation factor of fastener 213 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[214]" valueReference="242" description="Invalidation factor of fastener 214 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[215]" valueReference="243" description="Invalidation factor of fastener 215 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[216]" valueReference="244" description="Invalidation factor of fastener 216 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[217]" valueReference="245" description="Invalidation factor of fastener 217 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[218]" valueReference="246" description="Invalidation factor of fastener 218 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[219]" valueReference="247" description="Invalidation factor of fastener 219 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[220]" valueReference="248" description="Invalidation factor of fastener 220 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[221]" valueReference="249" description="Invalidation factor of fastener 221 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[222]" valueReference="250" description="Invalidation factor of fastener 222 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[223]" valueReference="251" description="Invalidation factor of fastener 223 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[224]" valueReference="252" description="Invalidation factor of fastener 224 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[225]" valueReference="253" description="Invalidation factor of fastener 225 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[226]" valueReference="254" description="Invalidation factor of fastener 226 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[227]" valueReference="255" description="Invalidation factor of fastener 227 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[228]" valueReference="256" description="Invalidation factor of fastener 228 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[229]" valueReference="257" description="Invalidation factor of fastener 229 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[230]" valueReference="258" description="Invalidation factor of fastener 230 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[231]" valueReference="259" description="Invalidation factor of fastener 231 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[232]" valueReference="260" description="Invalidation factor of fastener 232 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[233]" valueReference="261" description="Invalidation factor of fastener 233 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[234]" valueReference="262" description="Invalidation factor of fastener 234 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[235]" valueReference="263" description="Invalidation factor of fastener 235 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[236]" valueReference="264" description="Invalidation factor of fastener 236 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[237]" valueReference="265" description="Invalidation factor of fastener 237 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[238]" valueReference="266" description="Invalidation factor of fastener 238 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[239]" valueReference="267" description="Invalidation factor of fastener 239 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[240]" valueReference="268" description="Invalidation factor of fastener 240 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[241]" valueReference="269" description="Invalidation factor of fastener 241 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[242]" valueReference="270" description="Invalidation factor of fastener 242 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[243]" valueReference="271" description="Invalidation factor of fastener 243 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[244]" valueReference="272" description="Invalidation factor of fastener 244 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[245]" valueReference="273" description="Invalidation factor of fastener 245 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[246]" valueReference="274" description="Invalidation factor of fastener 246 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[247]" valueReference="275" description="Invalidation factor of fastener 247 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[248]" valueReference="276" description="Invalidation factor of fastener 248 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[249]" valueReference="277" description="Invalidation factor of fastener 249 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[250]" valueReference="278" description="Invalidation factor of fastener 250 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[251]" valueReference="279" description="Invalidation factor of fastener 251 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[252]" valueReference="280" description="Invalidation factor of fastener 252 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[253]" valueReference="281" description="Invalidation factor of fastener 253 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[254]" valueReference="282" description="Invalidation factor of fastener 254 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[255]" valueReference="283" description="Invalidation factor of fastener 255 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[256]" valueReference="284" description="Invalidation factor of fastener 256 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[257]" valueReference="285" description="Invalidation factor of fastener 257 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[258]" valueReference="286" description="Invalidation factor of fastener 258 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[259]" valueReference="287" description="Invalidation factor of fastener 259 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[260]" valueReference="288" description="Invalidation factor of fastener 260 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[261]" valueReference="289" description="Invalidation factor of fastener 261 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[262]" valueReference="290" description="Invalidation factor of fastener 262 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[263]" valueReference="291" description="Invalidation factor of fastener 263 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[264]" valueReference="292" description="Invalidation factor of fastener 264 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[265]" valueReference="293" description="Invalidation factor of fastener 265 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[266]" valueReference="294" description="Invalidation factor of fastener 266 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[267]" valueReference="295" description="Invalidation factor of fastener 267 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[268]" valueReference="296" description="Invalidation factor of fastener 268 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[269]" valueReference="297" description="Invalidation factor of fastener 269 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[270]" valueReference="298" description="Invalidation factor of fastener 270 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[271]" valueReference="299" description="Invalidation factor of fastener 271 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[272]" valueReference="300" description="Invalidation factor of fastener 272 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[273]" valueReference="301" description="Invalidation factor of fastener 273 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[274]" valueReference="302" description="Invalidation factor of fastener 274 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[275]" valueReference="303" description="Invalidation factor of fastener 275 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[276]" valueReference="304" description="Invalidation factor of fastener 276 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[277]" valueReference="305" description="Invalidation factor of fastener 277 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[278]" valueReference="306" description="Invalidation factor of fastener 278 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[279]" valueReference="307" description="Invalidation factor of fastener 279 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[280]" valueReference="308" description="Invalidation factor of fastener 280 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[281]" valueReference="309" description="Invalidation factor of fastener 281 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[282]" valueReference="310" description="Invalidation factor of fastener 282 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[283]" valueReference="311" description="Invalidation factor of fastener 283 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[284]" valueReference="312" description="Invalidation factor of fastener 284 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[285]" valueReference="313" description="Invalidation factor of fastener 285 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[286]" valueReference="314" description="Invalidation factor of fastener 286 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[287]" valueReference="315" description="Invalidation factor of fastener 287 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[288]" valueReference="316" description="Invalidation factor of fastener 288 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[289]" valueReference="317" description="Invalidation factor of fastener 289 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[290]" valueReference="318" description="Invalidation factor of fastener 290 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[291]" valueReference="319" description="Invalidation factor of fastener 291 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[292]" valueReference="320" description="Invalidation factor of fastener 292 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[293]" valueReference="321" description="Invalidation factor of fastener 293 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[294]" valueReference="322" description="Invalidation factor of fastener 294 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[295]" valueReference="323" description="Invalidation factor of fastener 295 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[296]" valueReference="324" description="Invalidation factor of fastener 296 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[297]" valueReference="325" description="Invalidation factor of fastener 297 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[298]" valueReference="326" description="Invalidation factor of fastener 298 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[299]" valueReference="327" description="Invalidation factor of fastener 299 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[300]" valueReference="328" description="Invalidation factor of fastener 300 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[301]" valueReference="329" description="Invalidation factor of fastener 301 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[302]" valueReference="330" description="Invalidation factor of fastener 302 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[303]" valueReference="331" description="Invalidation factor of fastener 303 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[304]" valueReference="332" description="Invalidation factor of fastener 304 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[305]" valueReference="333" description="Invalidation factor of fastener 305 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[306]" valueReference="334" description="Invalidation factor of fastener 306 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[307]" valueReference="335" description="Invalidation factor of fastener 307 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[308]" valueReference="336" description="Invalidation factor of fastener 308 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[309]" valueReference="337" description="Invalidation factor of fastener 309 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[310]" valueReference="338" description="Invalidation factor of fastener 310 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[311]" valueReference="339" description="Invalidation factor of fastener 311 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[312]" valueReference="340" description="Invalidation factor of fastener 312 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[313]" valueReference="341" description="Invalidation factor of fastener 313 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[314]" valueReference="342" description="Invalidation factor of fastener 314 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[315]" valueReference="343" description="Invalidation factor of fastener 315 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[316]" valueReference="344" description="Invalidation factor of fastener 316 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[317]" valueReference="345" description="Invalidation factor of fastener 317 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[318]" valueReference="346" description="Invalidation factor of fastener 318 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[319]" valueReference="347" description="Invalidation factor of fastener 319 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[320]" valueReference="348" description="Invalidation factor of fastener 320 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[321]" valueReference="349" description="Invalidation factor of fastener 321 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[322]" valueReference="350" description="Invalidation factor of fastener 322 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[323]" valueReference="351" description="Invalidation factor of fastener 323 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[324]" valueReference="352" description="Invalidation factor of fastener 324 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[325]" valueReference="353" description="Invalidation factor of fastener 325 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[326]" valueReference="354" description="Invalidation factor of fastener 326 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[327]" valueReference="355" description="Invalidation factor of fastener 327 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[328]" valueReference="356" description="Invalidation factor of fastener 328 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[329]" valueReference="357" description="Invalidation factor of fastener 329 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[330]" valueReference="358" description="Invalidation factor of fastener 330 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[331]" valueReference="359" description="Invalidation factor of fastener 331 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[332]" valueReference="360" description="Invalidation factor of fastener 332 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[333]" valueReference="361" description="Invalidation factor of fastener 333 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[334]" valueReference="362" description="Invalidation factor of fastener 334 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[335]" valueReference="363" description="Invalidation factor of fastener 335 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[336]" valueReference="364" description="Invalidation factor of fastener 336 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[337]" valueReference="365" description="Invalidation factor of fastener 337 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[338]" valueReference="366" description="Invalidation factor of fastener 338 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[339]" valueReference="367" description="Invalidation factor of fastener 339 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[340]" valueReference="368" description="Invalidation factor of fastener 340 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[341]" valueReference="369" description="Invalidation factor of fastener 341 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[342]" valueReference="370" description="Invalidation factor of fastener 342 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[343]" valueReference="371" description="Invalidation factor of fastener 343 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[344]" valueReference="372" description="Invalidation factor of fastener 344 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[345]" valueReference="373" description="Invalidation factor of fastener 345 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[346]" valueReference="374" description="Invalidation factor of fastener 346 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[347]" valueReference="375" description="Invalidation factor of fastener 347 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[348]" valueReference="376" description="Invalidation factor of fastener 348 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[349]" valueReference="377" description="Invalidation factor of fastener 349 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[350]" valueReference="378" description="Invalidation factor of fastener 350 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[351]" valueReference="379" description="Invalidation factor of fastener 351 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[352]" valueReference="380" description="Invalidation factor of fastener 352 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[353]" valueReference="381" description="Invalidation factor of fastener 353 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[354]" valueReference="382" description="Invalidation factor of fastener 354 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[355]" valueReference="383" description="Invalidation factor of fastener 355 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[356]" valueReference="384" description="Invalidation factor of fastener 356 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[357]" valueReference="385" description="Invalidation factor of fastener 357 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[358]" valueReference="386" description="Invalidation factor of fastener 358 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[359]" valueReference="387" description="Invalidation factor of fastener 359 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[360]" valueReference="388" description="Invalidation factor of fastener 360 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[361]" valueReference="389" description="Invalidation factor of fastener 361 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[362]" valueReference="390" description="Invalidation factor of fastener 362 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[363]" valueReference="391" description="Invalidation factor of fastener 363 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[364]" valueReference="392" description="Invalidation factor of fastener 364 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[365]" valueReference="393" description="Invalidation factor of fastener 365 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[366]" valueReference="394" description="Invalidation factor of fastener 366 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[367]" valueReference="395" description="Invalidation factor of fastener 367 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[368]" valueReference="396" description="Invalidation factor of fastener 368 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[369]" valueReference="397" description="Invalidation factor of fastener 369 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[370]" valueReference="398" description="Invalidation factor of fastener 370 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[371]" valueReference="399" description="Invalidation factor of fastener 371 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[372]" valueReference="400" description="Invalidation factor of fastener 372 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[373]" valueReference="401" description="Invalidation factor of fastener 373 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[374]" valueReference="402" description="Invalidation factor of fastener 374 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[375]" valueReference="403" description="Invalidation factor of fastener 375 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[376]" valueReference="404" description="Invalidation factor of fastener 376 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[377]" valueReference="405" description="Invalidation factor of fastener 377 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[378]" valueReference="406" description="Invalidation factor of fastener 378 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[379]" valueReference="407" description="Invalidation factor of fastener 379 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[380]" valueReference="408" description="Invalidation factor of fastener 380 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[381]" valueReference="409" description="Invalidation factor of fastener 381 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[382]" valueReference="410" description="Invalidation factor of fastener 382 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[383]" valueReference="411" description="Invalidation factor of fastener 383 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[384]" valueReference="412" description="Invalidation factor of fastener 384 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[385]" valueReference="413" description="Invalidation factor of fastener 385 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[386]" valueReference="414" description="Invalidation factor of fastener 386 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[387]" valueReference="415" description="Invalidation factor of fastener 387 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[388]" valueReference="416" description="Invalidation factor of fastener 388 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[389]" valueReference="417" description="Invalidation factor of fastener 389 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[390]" valueReference="418" description="Invalidation factor of fastener 390 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[391]" valueReference="419" description="Invalidation factor of fastener 391 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[392]" valueReference="420" description="Invalidation factor of fastener 392 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[393]" valueReference="421" description="Invalidation factor of fastener 393 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[394]" valueReference="422" description="Invalidation factor of fastener 394 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[395]" valueReference="423" description="Invalidation factor of fastener 395 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[396]" valueReference="424" description="Invalidation factor of fastener 396 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[397]" valueReference="425" description="Invalidation factor of fastener 397 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[398]" valueReference="426" description="Invalidation factor of fastener 398 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[399]" valueReference="427" description="Invalidation factor of fastener 399 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[400]" valueReference="428" description="Invalidation factor of fastener 400 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[401]" valueReference="429" description="Invalidation factor of fastener 401 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[402]" valueReference="430" description="Invalidation factor of fastener 402 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[403]" valueReference="431" description="Invalidation factor of fastener 403 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[404]" valueReference="432" description="Invalidation factor of fastener 404 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[405]" valueReference="433" description="Invalidation factor of fastener 405 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[406]" valueReference="434" description="Invalidation factor of fastener 406 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[407]" valueReference="435" description="Invalidation factor of fastener 407 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[408]" valueReference="436" description="Invalidation factor of fastener 408 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[409]" valueReference="437" description="Invalidation factor of fastener 409 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[410]" valueReference="438" description="Invalidation factor of fastener 410 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[411]" valueReference="439" description="Invalidation factor of fastener 411 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[412]" valueReference="440" description="Invalidation factor of fastener 412 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[413]" valueReference="441" description="Invalidation factor of fastener 413 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[414]" valueReference="442" description="Invalidation factor of fastener 414 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[415]" valueReference="443" description="Invalidation factor of fastener 415 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[416]" valueReference="444" description="Invalidation factor of fastener 416 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[417]" valueReference="445" description="Invalidation factor of fastener 417 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[418]" valueReference="446" description="Invalidation factor of fastener 418 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[419]" valueReference="447" description="Invalidation factor of fastener 419 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[420]" valueReference="448" description="Invalidation factor of fastener 420 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[421]" valueReference="449" description="Invalidation factor of fastener 421 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[422]" valueReference="450" description="Invalidation factor of fastener 422 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[423]" valueReference="451" description="Invalidation factor of fastener 423 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[424]" valueReference="452" description="Invalidation factor of fastener 424 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[425]" valueReference="453" description="Invalidation factor of fastener 425 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[426]" valueReference="454" description="Invalidation factor of fastener 426 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[427]" valueReference="455" description="Invalidation factor of fastener 427 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[428]" valueReference="456" description="Invalidation factor of fastener 428 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[429]" valueReference="457" description="Invalidation factor of fastener 429 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[430]" valueReference="458" description="Invalidation factor of fastener 430 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[431]" valueReference="459" description="Invalidation factor of fastener 431 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[432]" valueReference="460" description="Invalidation factor of fastener 432 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[433]" valueReference="461" description="Invalidation factor of fastener 433 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[434]" valueReference="462" description="Invalidation factor of fastener 434 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[435]" valueReference="463" description="Invalidation factor of fastener 435 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[436]" valueReference="464" description="Invalidation factor of fastener 436 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[437]" valueReference="465" description="Invalidation factor of fastener 437 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[438]" valueReference="466" description="Invalidation factor of fastener 438 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[439]" valueReference="467" description="Invalidation factor of fastener 439 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[440]" valueReference="468" description="Invalidation factor of fastener 440 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[441]" valueReference="469" description="Invalidation factor of fastener 441 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[442]" valueReference="470" description="Invalidation factor of fastener 442 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[443]" valueReference="471" description="Invalidation factor of fastener 443 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[444]" valueReference="472" description="Invalidation factor of fastener 444 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[445]" valueReference="473" description="Invalidation factor of fastener 445 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[446]" valueReference="474" description="Invalidation factor of fastener 446 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[447]" valueReference="475" description="Invalidation factor of fastener 447 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[448]" valueReference="476" description="Invalidation factor of fastener 448 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[449]" valueReference="477" description="Invalidation factor of fastener 449 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[450]" valueReference="478" description="Invalidation factor of fastener 450 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[451]" valueReference="479" description="Invalidation factor of fastener 451 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[452]" valueReference="480" description="Invalidation factor of fastener 452 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[453]" valueReference="481" description="Invalidation factor of fastener 453 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[454]" valueReference="482" description="Invalidation factor of fastener 454 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[455]" valueReference="483" description="Invalidation factor of fastener 455 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[456]" valueReference="484" description="Invalidation factor of fastener 456 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[457]" valueReference="485" description="Invalidation factor of fastener 457 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[458]" valueReference="486" description="Invalidation factor of fastener 458 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[459]" valueReference="487" description="Invalidation factor of fastener 459 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[460]" valueReference="488" description="Invalidation factor of fastener 460 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[461]" valueReference="489" description="Invalidation factor of fastener 461 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[462]" valueReference="490" description="Invalidation factor of fastener 462 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[463]" valueReference="491" description="Invalidation factor of fastener 463 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[464]" valueReference="492" description="Invalidation factor of fastener 464 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[465]" valueReference="493" description="Invalidation factor of fastener 465 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[466]" valueReference="494" description="Invalidation factor of fastener 466 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[467]" valueReference="495" description="Invalidation factor of fastener 467 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[468]" valueReference="496" description="Invalidation factor of fastener 468 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[469]" valueReference="497" description="Invalidation factor of fastener 469 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[470]" valueReference="498" description="Invalidation factor of fastener 470 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[471]" valueReference="499" description="Invalidation factor of fastener 471 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[472]" valueReference="500" description="Invalidation factor of fastener 472 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[473]" valueReference="501" description="Invalidation factor of fastener 473 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[474]" valueReference="502" description="Invalidation factor of fastener 474 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[475]" valueReference="503" description="Invalidation factor of fastener 475 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[476]" valueReference="504" description="Invalidation factor of fastener 476 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[477]" valueReference="505" description="Invalidation factor of fastener 477 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[478]" valueReference="506" description="Invalidation factor of fastener 478 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[479]" valueReference="507" description="Invalidation factor of fastener 479 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[480]" valueReference="508" description="Invalidation factor of fastener 480 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[481]" valueReference="509" description="Invalidation factor of fastener 481 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[482]" valueReference="510" description="Invalidation factor of fastener 482 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[483]" valueReference="511" description="Invalidation factor of fastener 483 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[484]" valueReference="512" description="Invalidation factor of fastener 484 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[485]" valueReference="513" description="Invalidation factor of fastener 485 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[486]" valueReference="514" description="Invalidation factor of fastener 486 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[487]" valueReference="515" description="Invalidation factor of fastener 487 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[488]" valueReference="516" description="Invalidation factor of fastener 488 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[489]" valueReference="517" description="Invalidation factor of fastener 489 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[490]" valueReference="518" description="Invalidation factor of fastener 490 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[491]" valueReference="519" description="Invalidation factor of fastener 491 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[492]" valueReference="520" description="Invalidation factor of fastener 492 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[493]" valueReference="521" description="Invalidation factor of fastener 493 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[494]" valueReference="522" description="Invalidation factor of fastener 494 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[495]" valueReference="523" description="Invalidation factor of fastener 495 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[496]" valueReference="524" description="Invalidation factor of fastener 496 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[497]" valueReference="525" description="Invalidation factor of fastener 497 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[498]" valueReference="526" description="Invalidation factor of fastener 498 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[499]" valueReference="527" description="Invalidation factor of fastener 499 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[500]" valueReference="528" description="Invalidation factor of fastener 500 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[501]" valueReference="529" description="Invalidation factor of fastener 501 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[502]" valueReference="530" description="Invalidation factor of fastener 502 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[503]" valueReference="531" description="Invalidation factor of fastener 503 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[504]" valueReference="532" description="Invalidation factor of fastener 504 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[505]" valueReference="533" description="Invalidation factor of fastener 505 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[506]" valueReference="534" description="Invalidation factor of fastener 506 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[507]" valueReference="535" description="Invalidation factor of fastener 507 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[508]" valueReference="536" description="Invalidation factor of fastener 508 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[509]" valueReference="537" description="Invalidation factor of fastener 509 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[510]" valueReference="538" description="Invalidation factor of fastener 510 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener_gamma[511]" valueReference="539" description="Invalidation factor of fastener 511 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="sensor_x_m[0]" valueReference="540" description="Position of rail sensor 0 along the track (must lie on the rail)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="65.2"/>
+    </ScalarVariable>
+    <ScalarVariable name="sensor_x_m[1]" valueReference="541" description="Position of rail sensor 1 along the track (must lie on the rail)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="65.5125"/>
+    </ScalarVariable>
+    <ScalarVariable name="sensor_x_m[2]" valueReference="542" description="Position of rail sensor 2 along the track (must lie on the rail)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="65.825"/>
+    </ScalarVariable>
+    <ScalarVariable name="sensor_x_m[3]" valueReference="543" description="Position of rail sensor 3 along the track (must lie on the rail)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="66.1375"/>
+    </ScalarVariable>
+    <ScalarVariable name="sensor_x_m[4]" valueReference="544" description="Position of rail sensor 4 along the track (must lie on the rail)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="66.45"/>
+    </ScalarVariable>
+    <ScalarVariable name="sensor_x_m[5]" valueReference="545" description="Position of rail sensor 5 along the track (must lie on the rail)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="66.7625"/>
+    </ScalarVariable>
+    <ScalarVariable name="sensor_x_m[6]" valueReference="546" description="Position of rail sensor 6 along the track (must lie on the rail)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="67.075"/>
+    </ScalarVariable>
+    <ScalarVariable name="sensor_x_m[7]" valueReference="547" description="Position of rail sensor 7 along the track (must lie on the rail)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="67.3875"/>
+    </ScalarVariable>
+    <ScalarVariable name="sensor_x_m[8]" valueReference="548" description="Position of rail sensor 8 along the track (must lie on the rail)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="67.7"/>
+    </ScalarVariable>
+    <ScalarVariable name="sensor_x_m[9]" valueReference="549" description="Position of rail sensor 9 along the track (must lie on the rail)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="68.0125"/>
+    </ScalarVariable>
+    <ScalarVariable name="sensor_x_m[10]" valueReference="550" description="Position of rail sensor 10 along the track (must lie on the rail)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="68.325"/>
+    </ScalarVariable>
+    <ScalarVariable name="sensor_x_m[11]" valueReference="551" description="Position of rail sensor 11 along the track (must lie on the rail)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="68.6375"/>
+    </ScalarVariable>
+    <ScalarVariable name="sensor_x_m[12]" valueReference="552" description="Position of rail sensor 12 along the track (must lie on the rail)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="68.95"/>
+    </ScalarVariable>
+    <ScalarVariable name="sensor_x_m[13]" valueReference="553" description="Position of rail sensor 13 along the track (must lie on the rail)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="69.2625"/>
+    </ScalarVariable>
+    <ScalarVariable name="sensor_x_m[14]" valueReference="554" description="Position of rail sensor 14 along the track (must lie on the rail)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="69.575"/>
+    </ScalarVariable>
+    <ScalarVariable name="sensor_x_m[15]" valueReference="555" description="Position of rail sensor 15 along the track (must lie on the rail)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="69.8875"/>
+    </ScalarVariable>
+    <ScalarVariable name="rail_irregularity_m[1]" valueReference="556" description="Vertical rail irregularity under wheelset 1 (downward positive = a dip), held over the communication step" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rail_irregularity_m[2]" valueReference="557" description="Vertical rail irregularity under wheelset 2 (downward positive = a dip), held over the communication step" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rail_irregularity_m[3]" valueReference="558" description="Vertical rail irregularity under wheelset 3 (downward positive = a dip), held over the communication step" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rail_irregularity_m[4]" valueReference="559" description="Vertical rail irregularity under wheelset 4 (downward positive = a dip), held over the communication step" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="contact_force_n[1]" valueReference="560" description="Wheel/rail contact force of wheelset 1 (compression positive)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="contact_force_n[2]" valueReference="561" description="Wheel/rail contact force of wheelset 2 (compression positive)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="contact_force_n[3]" valueReference="562" description="Wheel/rail contact force of wheelset 3 (compression positive)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="contact_force_n[4]" valueReference="563" description="Wheel/rail contact force of wheelset 4 (compression positive)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="carbody_displacement_m" valueReference="564" description="Car body vertical displacement Zv (downward positive)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="carbody_pitch_rad" valueReference="565" description="Car body pitch thv (front-down positive)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="bogie_displacement_m[1]" valueReference="566" description="Vertical displacement of bogie 1 (downward positive)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="bogie_pitch_rad[1]" valueReference="567" description="Pitch of bogie 1 (front-down positive)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="bogie_displacement_m[2]" valueReference="568" description="Vertical displacement of bogie 2 (downward positive)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="bogie_pitch_rad[2]" valueReference="569" description="Pitch of bogie 2 (front-down positive)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset_displacement_m[1]" valueReference="570" description="Vertical displacement of wheelset 1 (downward positive)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset_displacement_m[2]" valueReference="571" description="Vertical displacement of wheelset 2 (downward positive)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset_displacement_m[3]" valueReference="572" description="Vertical displacement of wheelset 3 (downward positive)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset_displacement_m[4]" valueReference="573" description="Vertical displacement of wheelset 4 (downward positive)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="carbody_acceleration_m_s2" valueReference="574" description="Car body vertical acceleration at its centre of mass (downward positive)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_front_m" valueReference="575" description="Position of the leading wheelset along the track" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="rail_displacement_under_wheel_m[1]" valueReference="576" description="Rail displacement under wheelset 1 (downward positive)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="rail_displacement_under_wheel_m[2]" valueReference="577" description="Rail displacement under wheelset 2 (downward positive)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="rail_displacement_under_wheel_m[3]" valueReference="578" description="Rail displacement under wheelset 3 (downward positive)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="rail_displacement_under_wheel_m[4]" valueReference="579" description="Rail displacement under wheelset 4 (downward positive)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="sensor_rail_displacement_m[0]" valueReference="580" description="Rail displacement at sensor 0 (at sensor_x_m[0], downward positive)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="sensor_rail_displacement_m[1]" valueReference="581" description="Rail displacement at sensor 1 (at sensor_x_m[1], downward positive)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="sensor_rail_displacement_m[2]" valueReference="582" description="Rail displacement at sensor 2 (at sensor_x_m[2], downward positive)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="sensor_rail_displacement_m[3]" valueReference="583" description="Rail displacement at sensor 3 (at sensor_x_m[3], downward positive)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="sensor_rail_displacement_m[4]" valueReference="584" description="Rail displacement at sensor 4 (at sensor_x_m[4], downward positive)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="sensor_rail_displacement_m[5]" valueReference="585" description="Rail displacement at sensor 5 (at sensor_x_m[5], downward positive)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="sensor_rail_displacement_m[6]" valueReference="586" description="Rail displacement at sensor 6 (at sensor_x_m[6], downward positive)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="sensor_rail_displacement_m[7]" valueReference="587" description="Rail displacement at sensor 7 (at sensor_x_m[7], downward positive)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="sensor_rail_displacement_m[8]" valueReference="588" description="Rail displacement at sensor 8 (at sensor_x_m[8], downward positive)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="sensor_rail_displacement_m[9]" valueReference="589" description="Rail displacement at sensor 9 (at sensor_x_m[9], downward positive)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="sensor_rail_displacement_m[10]" valueReference="590" description="Rail displacement at sensor 10 (at sensor_x_m[10], downward positive)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="sensor_rail_displacement_m[11]" valueReference="591" description="Rail displacement at sensor 11 (at sensor_x_m[11], downward positive)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="sensor_rail_displacement_m[12]" valueReference="592" description="Rail displacement at sensor 12 (at sensor_x_m[12], downward positive)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="sensor_rail_displacement_m[13]" valueReference="593" description="Rail displacement at sensor 13 (at sensor_x_m[13], downward positive)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="sensor_rail_displacement_m[14]" valueReference="594" description="Rail displacement at sensor 14 (at sensor_x_m[14], downward positive)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="sensor_rail_displacement_m[15]" valueReference="595" description="Rail displacement at sensor 15 (at sensor_x_m[15], downward positive)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="coupling_iterations" valueReference="596" description="Wheel/rail coupling iterations of the last internal time step" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="561"/>
+      <Unknown index="562"/>
+      <Unknown index="563"/>
+      <Unknown index="564"/>
+      <Unknown index="565"/>
+      <Unknown index="566"/>
+      <Unknown index="567"/>
+      <Unknown index="568"/>
+      <Unknown index="569"/>
+      <Unknown index="570"/>
+      <Unknown index="571"/>
+      <Unknown index="572"/>
+      <Unknown index="573"/>
+      <Unknown index="574"/>
+      <Unknown index="575"/>
+      <Unknown index="576"/>
+      <Unknown index="577"/>
+      <Unknown index="578"/>
+      <Unknown index="579"/>
+      <Unknown index="580"/>
+      <Unknown index="581"/>
+      <Unknown index="582"/>
+      <Unknown index="583"/>
+      <Unknown index="584"/>
+      <Unknown index="585"/>
+      <Unknown index="586"/>
+      <Unknown index="587"/>
+      <Unknown index="588"/>
+      <Unknown index="589"/>
+      <Unknown index="590"/>
+      <Unknown index="591"/>
+      <Unknown index="592"/>
+      <Unknown index="593"/>
+      <Unknown index="594"/>
+      <Unknown index="595"/>
+      <Unknown index="596"/>
+      <Unknown index="597"/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="561"/>
+      <Unknown index="562"/>
+      <Unknown index="563"/>
+      <Unknown index="564"/>
+      <Unknown index="565"/>
+      <Unknown index="566"/>
+      <Unknown index="567"/>
+      <Unknown index="568"/>
+      <Unknown index="569"/>
+      <Unknown index="570"/>
+      <Unknown index="571"/>
+      <Unknown index="572"/>
+      <Unknown index="573"/>
+      <Unknown index="574"/>
+      <Unknown index="575"/>
+      <Unknown index="576"/>
+      <Unknown index="577"/>
+      <Unknown index="578"/>
+      <Unknown index="579"/>
+      <Unknown index="580"/>
+      <Unknown index="581"/>
+      <Unknown index="582"/>
+      <Unknown index="583"/>
+      <Unknown index="584"/>
+      <Unknown index="585"/>
+      <Unknown index="586"/>
+      <Unknown index="587"/>
+      <Unknown index="588"/>
+      <Unknown index="589"/>
+      <Unknown index="590"/>
+      <Unknown index="591"/>
+      <Unknown index="592"/>
+      <Unknown index="593"/>
+      <Unknown index="594"/>
+      <Unknown index="595"/>
+      <Unknown index="596"/>
+      <Unknown index="597"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>
