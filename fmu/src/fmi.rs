@@ -88,11 +88,23 @@ pub fn allowed(call: Call, phase: Phase) -> bool {
 
 /// Log categories of the FMU (declared in modelDescription.xml).
 pub const LOG_CATEGORIES: &[(&str, &str)] = &[
-    ("logEvents", "Initialization, early stops, state save and restore"),
+    (
+        "logEvents",
+        "Initialization, early stops, state save and restore",
+    ),
     ("logStatusWarning", "Messages with status fmi2Warning"),
-    ("logStatusDiscard", "Messages with status fmi2Discard (the model cannot go on)"),
-    ("logStatusError", "Messages with status fmi2Error (always passed to the logger)"),
-    ("logStatusFatal", "Messages with status fmi2Fatal (always passed to the logger)"),
+    (
+        "logStatusDiscard",
+        "Messages with status fmi2Discard (the model cannot go on)",
+    ),
+    (
+        "logStatusError",
+        "Messages with status fmi2Error (always passed to the logger)",
+    ),
+    (
+        "logStatusFatal",
+        "Messages with status fmi2Fatal (always passed to the logger)",
+    ),
 ];
 
 /// Category of a message of status `s`.
@@ -350,7 +362,10 @@ impl<M: Model> Instance<M> {
         match self.model.exit_initialization() {
             Ok(()) => {
                 self.phase = Phase::StepComplete;
-                self.log(Status::Ok, "fmi2ExitInitializationMode: model built, static equilibrium at the start time");
+                self.log(
+                    Status::Ok,
+                    "fmi2ExitInitializationMode: model built, static equilibrium at the start time",
+                );
                 Ok(())
             }
             Err(e) => self.fail(Status::Error, &format!("fmi2ExitInitializationMode: {e}")),
@@ -379,7 +394,10 @@ impl<M: Model> Instance<M> {
             Some(v) if v.ty == ty => Ok(v),
             Some(v) => self.fail(
                 Status::Error,
-                &format!("{func}: value reference {vr} is {} of type {:?}, not {ty:?}", v.name, v.ty),
+                &format!(
+                    "{func}: value reference {vr} is {} of type {:?}, not {ty:?}",
+                    v.name, v.ty
+                ),
             ),
             None => self.fail(
                 Status::Error,
@@ -419,11 +437,16 @@ impl<M: Model> Instance<M> {
                 } else {
                     format!("it is a fixed parameter and the phase is {:?} (set it before fmi2ExitInitializationMode)", self.phase)
                 };
-                return self.fail(Status::Error, &format!("{func}: cannot set {} (value reference {vr}): {why}", v.name));
+                return self.fail(
+                    Status::Error,
+                    &format!(
+                        "{func}: cannot set {} (value reference {vr}): {why}",
+                        v.name
+                    ),
+                );
             }
-            let in_range = x.is_finite()
-                && v.min.is_none_or(|m| *x >= m)
-                && v.max.is_none_or(|m| *x <= m);
+            let in_range =
+                x.is_finite() && v.min.is_none_or(|m| *x >= m) && v.max.is_none_or(|m| *x <= m);
             if !in_range {
                 let range = format!(
                     "[{}, {}]",
@@ -444,7 +467,11 @@ impl<M: Model> Instance<M> {
 
     /// `fmi2GetString` / `fmi2SetString`: this FMU has no string variables.
     pub fn strings(&mut self, func: &str, vrs: &[u32]) -> CallResult<()> {
-        let call = if func == "fmi2SetString" { Call::Set } else { Call::Get };
+        let call = if func == "fmi2SetString" {
+            Call::Set
+        } else {
+            Call::Get
+        };
         self.check(call, func)?;
         match vrs.first() {
             None => Ok(()),
@@ -453,7 +480,12 @@ impl<M: Model> Instance<M> {
                     Some(v) => format!("{} is of type {:?}, not String", v.name, v.ty),
                     None => "unknown value reference".into(),
                 };
-                self.fail(Status::Error, &format!("{func}: value reference {vr}: {what} (this FMU has no String variables)"))
+                self.fail(
+                    Status::Error,
+                    &format!(
+                        "{func}: value reference {vr}: {what} (this FMU has no String variables)"
+                    ),
+                )
             }
         }
     }
@@ -519,19 +551,28 @@ impl<M: Model> Instance<M> {
     /// information is not available), without escalation.
     pub fn status_unavailable(&mut self, func: &str, what: &str) -> CallResult<()> {
         self.check(Call::GetStatus, func)?;
-        self.log(Status::Discard, &format!("{func}: {what} is not available (this FMU never returns fmi2Pending)"));
+        self.log(
+            Status::Discard,
+            &format!("{func}: {what} is not available (this FMU never returns fmi2Pending)"),
+        );
         Err(Status::Discard)
     }
 
     /// A function of an unsupported capability (flag false in modelDescription.xml).
     pub fn unsupported(&mut self, call: Call, func: &str, capability: &str) -> CallResult<()> {
         self.check(call, func)?;
-        self.fail(Status::Error, &format!("{func}: not supported ({capability} is false in modelDescription.xml)"))
+        self.fail(
+            Status::Error,
+            &format!("{func}: not supported ({capability} is false in modelDescription.xml)"),
+        )
     }
 
     /// `fmi2CancelStep`: there is never a step in progress.
     pub fn cancel_step(&mut self) -> CallResult<()> {
-        self.fail(Status::Error, "fmi2CancelStep: no asynchronous step is in progress (canRunAsynchronuously is false)")
+        self.fail(
+            Status::Error,
+            "fmi2CancelStep: no asynchronous step is in progress (canRunAsynchronuously is false)",
+        )
     }
 
     /// `fmi2GetFMUstate`.
@@ -560,7 +601,10 @@ impl<M: Model> Instance<M> {
                 self.phase = s.phase;
                 self.start_time_s = s.start_time_s;
                 self.stop_time_s = s.stop_time_s;
-                self.log(Status::Ok, &format!("fmi2SetFMUstate: restored t = {} s", self.model.time_s()));
+                self.log(
+                    Status::Ok,
+                    &format!("fmi2SetFMUstate: restored t = {} s", self.model.time_s()),
+                );
                 Ok(())
             }
             Err(e) => self.fail(Status::Error, &format!("fmi2SetFMUstate: {e}")),

@@ -98,7 +98,11 @@ fn c_string(s: &str) -> CString {
 impl LogSink for HostLogger {
     fn log(&self, instance_name: &str, status: Status, category: &str, message: &str) {
         let Some(f) = self.logger else { return };
-        let (name, cat, msg) = (c_string(instance_name), c_string(category), c_string(message));
+        let (name, cat, msg) = (
+            c_string(instance_name),
+            c_string(category),
+            c_string(message),
+        );
         // SAFETY: `f` is the host's logger from fmi2CallbackFunctions, valid for the instance's
         // life; every string is NUL-terminated and outlives the call; the format "%s" takes
         // exactly the one string argument passed.
@@ -137,7 +141,11 @@ fn component(c: fmi2Component) -> Option<*mut Component> {
 }
 
 /// Runs `f` on the instance behind `c`, catching panics (-> fmi2Fatal + log).
-fn guarded(c: fmi2Component, func: &str, f: impl FnOnce(&mut Inst) -> CallResult<()>) -> fmi2Status {
+fn guarded(
+    c: fmi2Component,
+    func: &str,
+    f: impl FnOnce(&mut Inst) -> CallResult<()>,
+) -> fmi2Status {
     let Some(p) = component(c) else {
         return fmi2Error;
     };
@@ -234,11 +242,21 @@ fn instantiate(
         let sink = HostLogger { logger, env };
         let strings = (c_str(name), c_str(guid), c_str(resources));
         let (Ok(name), Ok(guid), Ok(res)) = strings else {
-            sink.log("", Status::Error, "logStatusError", "fmi2Instantiate: a string argument is not UTF-8");
+            sink.log(
+                "",
+                Status::Error,
+                "logStatusError",
+                "fmi2Instantiate: a string argument is not UTF-8",
+            );
             return std::ptr::null_mut();
         };
         let Some(name) = name else {
-            sink.log("", Status::Error, "logStatusError", "fmi2Instantiate: instanceName is NULL");
+            sink.log(
+                "",
+                Status::Error,
+                "logStatusError",
+                "fmi2Instantiate: instanceName is NULL",
+            );
             return std::ptr::null_mut();
         };
         let args = InstantiateArgs {
@@ -272,16 +290,28 @@ fn free_instance(c: fmi2Component) {
     }));
 }
 
-fn set_debug_logging(i: &mut Inst, on: fmi2Boolean, n: usize, cats: *const fmi2String) -> CallResult<()> {
+fn set_debug_logging(
+    i: &mut Inst,
+    on: fmi2Boolean,
+    n: usize,
+    cats: *const fmi2String,
+) -> CallResult<()> {
     let Some(ptrs) = slice(cats, n) else {
-        return i.bad_argument("fmi2SetDebugLogging", "categories is NULL but nCategories > 0");
+        return i.bad_argument(
+            "fmi2SetDebugLogging",
+            "categories is NULL but nCategories > 0",
+        );
     };
     let mut names = Vec::with_capacity(n);
     for (k, p) in ptrs.iter().enumerate() {
         match c_str(*p) {
             Ok(Some(s)) => names.push(s),
-            Ok(None) => return i.bad_argument("fmi2SetDebugLogging", &format!("categories[{k}] is NULL")),
-            Err(e) => return i.bad_argument("fmi2SetDebugLogging", &format!("categories[{k}]: {e}")),
+            Ok(None) => {
+                return i.bad_argument("fmi2SetDebugLogging", &format!("categories[{k}] is NULL"))
+            }
+            Err(e) => {
+                return i.bad_argument("fmi2SetDebugLogging", &format!("categories[{k}]: {e}"))
+            }
         }
     }
     i.set_debug_logging(on != 0, &names)
@@ -344,7 +374,10 @@ fn store_state(i: &mut Inst, func: &str, out: *mut fmi2FMUstate, st: State) -> C
     // SAFETY: `out` is not NULL (checked by the callers) and points to an fmi2FMUstate.
     let existing = unsafe { *out };
     if existing.is_null() {
-        let b = Box::new(StateBox { magic: STATE_MAGIC, state: st });
+        let b = Box::new(StateBox {
+            magic: STATE_MAGIC,
+            state: st,
+        });
         write_out(out, Box::into_raw(b).cast());
         return Ok(());
     }
@@ -363,7 +396,10 @@ fn set_state(i: &mut Inst, s: fmi2FMUstate) -> CallResult<()> {
             let st = b.state.clone();
             i.set_state(&st)
         }
-        None => i.bad_argument("fmi2SetFMUstate", "FMUstate is NULL or not a state of this FMU"),
+        None => i.bad_argument(
+            "fmi2SetFMUstate",
+            "FMUstate is NULL or not a state of this FMU",
+        ),
     }
 }
 
@@ -392,7 +428,10 @@ fn free_state(i: &mut Inst, s: *mut fmi2FMUstate) -> CallResult<()> {
 
 fn serialized_size(i: &mut Inst, s: fmi2FMUstate, size: *mut usize) -> CallResult<()> {
     let Some(b) = state_ref(s) else {
-        return i.bad_argument("fmi2SerializedFMUstateSize", "FMUstate is NULL or not a state of this FMU");
+        return i.bad_argument(
+            "fmi2SerializedFMUstateSize",
+            "FMUstate is NULL or not a state of this FMU",
+        );
     };
     let bytes = i.serialize_state(&b.state)?;
     if !write_out(size, bytes.len()) {
@@ -403,7 +442,10 @@ fn serialized_size(i: &mut Inst, s: fmi2FMUstate, size: *mut usize) -> CallResul
 
 fn serialize(i: &mut Inst, s: fmi2FMUstate, out: *mut fmi2Byte, size: usize) -> CallResult<()> {
     let Some(b) = state_ref(s) else {
-        return i.bad_argument("fmi2SerializeFMUstate", "FMUstate is NULL or not a state of this FMU");
+        return i.bad_argument(
+            "fmi2SerializeFMUstate",
+            "FMUstate is NULL or not a state of this FMU",
+        );
     };
     let bytes = i.serialize_state(&b.state)?;
     if bytes.len() > size {
@@ -421,7 +463,12 @@ fn serialize(i: &mut Inst, s: fmi2FMUstate, out: *mut fmi2Byte, size: usize) -> 
     Ok(())
 }
 
-fn deserialize(i: &mut Inst, bytes: *const fmi2Byte, size: usize, out: *mut fmi2FMUstate) -> CallResult<()> {
+fn deserialize(
+    i: &mut Inst,
+    bytes: *const fmi2Byte,
+    size: usize,
+    out: *mut fmi2FMUstate,
+) -> CallResult<()> {
     let Some(src) = slice(bytes.cast::<u8>(), size) else {
         return i.bad_argument("fmi2DeSerializeFMUstate", "serializedState is NULL");
     };
@@ -475,12 +522,27 @@ pub extern "C" fn fmi2GetVersion() -> *const c_char {
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SetDebugLogging(c: fmi2Component, on: fmi2Boolean, n: usize, cats: *const fmi2String) -> fmi2Status {
-    guarded(c, "fmi2SetDebugLogging", |i| set_debug_logging(i, on, n, cats))
+pub unsafe extern "C" fn fmi2SetDebugLogging(
+    c: fmi2Component,
+    on: fmi2Boolean,
+    n: usize,
+    cats: *const fmi2String,
+) -> fmi2Status {
+    guarded(c, "fmi2SetDebugLogging", |i| {
+        set_debug_logging(i, on, n, cats)
+    })
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2Instantiate(name: fmi2String, fmu_type: fmi2Type, guid: fmi2String, resources: fmi2String, functions: *const fmi2CallbackFunctions, _visible: fmi2Boolean, logging_on: fmi2Boolean) -> fmi2Component {
+pub unsafe extern "C" fn fmi2Instantiate(
+    name: fmi2String,
+    fmu_type: fmi2Type,
+    guid: fmi2String,
+    resources: fmi2String,
+    functions: *const fmi2CallbackFunctions,
+    _visible: fmi2Boolean,
+    logging_on: fmi2Boolean,
+) -> fmi2Component {
     instantiate(name, fmu_type, guid, resources, functions, logging_on)
 }
 
@@ -490,18 +552,31 @@ pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SetupExperiment(c: fmi2Component, _tol_defined: fmi2Boolean, _tol: fmi2Real, start: fmi2Real, stop_defined: fmi2Boolean, stop: fmi2Real) -> fmi2Status {
-    guarded(c, "fmi2SetupExperiment", |i| i.setup_experiment(start, (stop_defined != 0).then_some(stop)))
+pub unsafe extern "C" fn fmi2SetupExperiment(
+    c: fmi2Component,
+    _tol_defined: fmi2Boolean,
+    _tol: fmi2Real,
+    start: fmi2Real,
+    stop_defined: fmi2Boolean,
+    stop: fmi2Real,
+) -> fmi2Status {
+    guarded(c, "fmi2SetupExperiment", |i| {
+        i.setup_experiment(start, (stop_defined != 0).then_some(stop))
+    })
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
-    guarded(c, "fmi2EnterInitializationMode", |i| i.enter_initialization_mode())
+    guarded(c, "fmi2EnterInitializationMode", |i| {
+        i.enter_initialization_mode()
+    })
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
-    guarded(c, "fmi2ExitInitializationMode", |i| i.exit_initialization_mode())
+    guarded(c, "fmi2ExitInitializationMode", |i| {
+        i.exit_initialization_mode()
+    })
 }
 
 #[no_mangle]
@@ -515,42 +590,114 @@ pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetReal(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, value: *mut fmi2Real) -> fmi2Status {
-    guarded(c, "fmi2GetReal", |i| get_values(i, "fmi2GetReal", VarType::Real, vr, n, value, |x| x))
+pub unsafe extern "C" fn fmi2GetReal(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    value: *mut fmi2Real,
+) -> fmi2Status {
+    guarded(c, "fmi2GetReal", |i| {
+        get_values(i, "fmi2GetReal", VarType::Real, vr, n, value, |x| x)
+    })
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetInteger(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, value: *mut fmi2Integer) -> fmi2Status {
-    guarded(c, "fmi2GetInteger", |i| get_values(i, "fmi2GetInteger", VarType::Integer, vr, n, value, |x| x as fmi2Integer))
+pub unsafe extern "C" fn fmi2GetInteger(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    value: *mut fmi2Integer,
+) -> fmi2Status {
+    guarded(c, "fmi2GetInteger", |i| {
+        get_values(i, "fmi2GetInteger", VarType::Integer, vr, n, value, |x| {
+            x as fmi2Integer
+        })
+    })
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, value: *mut fmi2Boolean) -> fmi2Status {
-    guarded(c, "fmi2GetBoolean", |i| get_values(i, "fmi2GetBoolean", VarType::Boolean, vr, n, value, |x| fmi2Boolean::from(x != 0.0)))
+pub unsafe extern "C" fn fmi2GetBoolean(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
+    guarded(c, "fmi2GetBoolean", |i| {
+        get_values(i, "fmi2GetBoolean", VarType::Boolean, vr, n, value, |x| {
+            fmi2Boolean::from(x != 0.0)
+        })
+    })
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetString(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, _value: *mut fmi2String) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetString(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    _value: *mut fmi2String,
+) -> fmi2Status {
     guarded(c, "fmi2GetString", |i| strings(i, "fmi2GetString", vr, n))
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SetReal(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, value: *const fmi2Real) -> fmi2Status {
-    guarded(c, "fmi2SetReal", |i| set_values(i, "fmi2SetReal", VarType::Real, vr, n, value, |x| x))
+pub unsafe extern "C" fn fmi2SetReal(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    value: *const fmi2Real,
+) -> fmi2Status {
+    guarded(c, "fmi2SetReal", |i| {
+        set_values(i, "fmi2SetReal", VarType::Real, vr, n, value, |x| x)
+    })
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SetInteger(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, value: *const fmi2Integer) -> fmi2Status {
-    guarded(c, "fmi2SetInteger", |i| set_values(i, "fmi2SetInteger", VarType::Integer, vr, n, value, f64::from))
+pub unsafe extern "C" fn fmi2SetInteger(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    value: *const fmi2Integer,
+) -> fmi2Status {
+    guarded(c, "fmi2SetInteger", |i| {
+        set_values(
+            i,
+            "fmi2SetInteger",
+            VarType::Integer,
+            vr,
+            n,
+            value,
+            f64::from,
+        )
+    })
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, value: *const fmi2Boolean) -> fmi2Status {
-    guarded(c, "fmi2SetBoolean", |i| set_values(i, "fmi2SetBoolean", VarType::Boolean, vr, n, value, bool_to_f64))
+pub unsafe extern "C" fn fmi2SetBoolean(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    value: *const fmi2Boolean,
+) -> fmi2Status {
+    guarded(c, "fmi2SetBoolean", |i| {
+        set_values(
+            i,
+            "fmi2SetBoolean",
+            VarType::Boolean,
+            vr,
+            n,
+            value,
+            bool_to_f64,
+        )
+    })
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SetString(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, _value: *const fmi2String) -> fmi2Status {
+pub unsafe extern "C" fn fmi2SetString(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    _value: *const fmi2String,
+) -> fmi2Status {
     guarded(c, "fmi2SetString", |i| strings(i, "fmi2SetString", vr, n))
 }
 
@@ -565,42 +712,108 @@ pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, state: fmi2FMUstate) 
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+pub unsafe extern "C" fn fmi2FreeFMUstate(
+    c: fmi2Component,
+    state: *mut fmi2FMUstate,
+) -> fmi2Status {
     guarded(c, "fmi2FreeFMUstate", |i| free_state(i, state))
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: fmi2Component, state: fmi2FMUstate, size: *mut usize) -> fmi2Status {
-    guarded(c, "fmi2SerializedFMUstateSize", |i| serialized_size(i, state, size))
+pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    size: *mut usize,
+) -> fmi2Status {
+    guarded(c, "fmi2SerializedFMUstateSize", |i| {
+        serialized_size(i, state, size)
+    })
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SerializeFMUstate(c: fmi2Component, state: fmi2FMUstate, bytes: *mut fmi2Byte, size: usize) -> fmi2Status {
-    guarded(c, "fmi2SerializeFMUstate", |i| serialize(i, state, bytes, size))
+pub unsafe extern "C" fn fmi2SerializeFMUstate(
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    bytes: *mut fmi2Byte,
+    size: usize,
+) -> fmi2Status {
+    guarded(c, "fmi2SerializeFMUstate", |i| {
+        serialize(i, state, bytes, size)
+    })
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2DeSerializeFMUstate(c: fmi2Component, bytes: *const fmi2Byte, size: usize, state: *mut fmi2FMUstate) -> fmi2Status {
-    guarded(c, "fmi2DeSerializeFMUstate", |i| deserialize(i, bytes, size, state))
+pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+    c: fmi2Component,
+    bytes: *const fmi2Byte,
+    size: usize,
+    state: *mut fmi2FMUstate,
+) -> fmi2Status {
+    guarded(c, "fmi2DeSerializeFMUstate", |i| {
+        deserialize(i, bytes, size, state)
+    })
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetDirectionalDerivative(c: fmi2Component, _u: *const fmi2ValueReference, _nu: usize, _k: *const fmi2ValueReference, _nk: usize, _dk: *const fmi2Real, _du: *mut fmi2Real) -> fmi2Status {
-    guarded(c, "fmi2GetDirectionalDerivative", |i| i.unsupported(Call::DirectionalDerivative, "fmi2GetDirectionalDerivative", "providesDirectionalDerivative"))
+pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
+    c: fmi2Component,
+    _u: *const fmi2ValueReference,
+    _nu: usize,
+    _k: *const fmi2ValueReference,
+    _nk: usize,
+    _dk: *const fmi2Real,
+    _du: *mut fmi2Real,
+) -> fmi2Status {
+    guarded(c, "fmi2GetDirectionalDerivative", |i| {
+        i.unsupported(
+            Call::DirectionalDerivative,
+            "fmi2GetDirectionalDerivative",
+            "providesDirectionalDerivative",
+        )
+    })
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SetRealInputDerivatives(c: fmi2Component, _vr: *const fmi2ValueReference, _n: usize, _order: *const fmi2Integer, _value: *const fmi2Real) -> fmi2Status {
-    guarded(c, "fmi2SetRealInputDerivatives", |i| i.unsupported(Call::SetRealInputDerivatives, "fmi2SetRealInputDerivatives", "canInterpolateInputs"))
+pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
+    c: fmi2Component,
+    _vr: *const fmi2ValueReference,
+    _n: usize,
+    _order: *const fmi2Integer,
+    _value: *const fmi2Real,
+) -> fmi2Status {
+    guarded(c, "fmi2SetRealInputDerivatives", |i| {
+        i.unsupported(
+            Call::SetRealInputDerivatives,
+            "fmi2SetRealInputDerivatives",
+            "canInterpolateInputs",
+        )
+    })
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(c: fmi2Component, _vr: *const fmi2ValueReference, _n: usize, _order: *const fmi2Integer, _value: *mut fmi2Real) -> fmi2Status {
-    guarded(c, "fmi2GetRealOutputDerivatives", |i| i.unsupported(Call::GetRealOutputDerivatives, "fmi2GetRealOutputDerivatives", "maxOutputDerivativeOrder > 0"))
+pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
+    c: fmi2Component,
+    _vr: *const fmi2ValueReference,
+    _n: usize,
+    _order: *const fmi2Integer,
+    _value: *mut fmi2Real,
+) -> fmi2Status {
+    guarded(c, "fmi2GetRealOutputDerivatives", |i| {
+        i.unsupported(
+            Call::GetRealOutputDerivatives,
+            "fmi2GetRealOutputDerivatives",
+            "maxOutputDerivativeOrder > 0",
+        )
+    })
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2DoStep(c: fmi2Component, t: fmi2Real, h: fmi2Real, _no_set_prior: fmi2Boolean) -> fmi2Status {
+pub unsafe extern "C" fn fmi2DoStep(
+    c: fmi2Component,
+    t: fmi2Real,
+    h: fmi2Real,
+    _no_set_prior: fmi2Boolean,
+) -> fmi2Status {
     guarded(c, "fmi2DoStep", |i| i.do_step(t, h))
 }
 
@@ -610,26 +823,54 @@ pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetStatus(c: fmi2Component, kind: fmi2StatusKind, _value: *mut fmi2Status) -> fmi2Status {
-    guarded(c, "fmi2GetStatus", |i| i.status_unavailable("fmi2GetStatus", &format!("status kind {kind}")))
+pub unsafe extern "C" fn fmi2GetStatus(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    _value: *mut fmi2Status,
+) -> fmi2Status {
+    guarded(c, "fmi2GetStatus", |i| {
+        i.status_unavailable("fmi2GetStatus", &format!("status kind {kind}"))
+    })
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetRealStatus(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Real) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetRealStatus(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    value: *mut fmi2Real,
+) -> fmi2Status {
     guarded(c, "fmi2GetRealStatus", |i| real_status(i, kind, value))
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetIntegerStatus(c: fmi2Component, kind: fmi2StatusKind, _value: *mut fmi2Integer) -> fmi2Status {
-    guarded(c, "fmi2GetIntegerStatus", |i| i.status_unavailable("fmi2GetIntegerStatus", &format!("status kind {kind}")))
+pub unsafe extern "C" fn fmi2GetIntegerStatus(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    _value: *mut fmi2Integer,
+) -> fmi2Status {
+    guarded(c, "fmi2GetIntegerStatus", |i| {
+        i.status_unavailable("fmi2GetIntegerStatus", &format!("status kind {kind}"))
+    })
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetBooleanStatus(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Boolean) -> fmi2Status {
-    guarded(c, "fmi2GetBooleanStatus", |i| boolean_status(i, kind, value))
+pub unsafe extern "C" fn fmi2GetBooleanStatus(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
+    guarded(c, "fmi2GetBooleanStatus", |i| {
+        boolean_status(i, kind, value)
+    })
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetStringStatus(c: fmi2Component, kind: fmi2StatusKind, _value: *mut fmi2String) -> fmi2Status {
-    guarded(c, "fmi2GetStringStatus", |i| i.status_unavailable("fmi2GetStringStatus", &format!("status kind {kind}")))
+pub unsafe extern "C" fn fmi2GetStringStatus(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    _value: *mut fmi2String,
+) -> fmi2Status {
+    guarded(c, "fmi2GetStringStatus", |i| {
+        i.status_unavailable("fmi2GetStringStatus", &format!("status kind {kind}"))
+    })
 }

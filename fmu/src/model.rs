@@ -12,8 +12,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::fmi::{Model, StepOutcome};
 use crate::variables::{
-    fastener_positions_m, table, Binding, Causality, Output, Variable, N_FASTENER_GAMMAS,
-    N_SENSORS,
+    fastener_positions_m, table, Binding, Causality, Output, Variable, N_FASTENER_GAMMAS, N_SENSORS,
 };
 
 /// The railtwin model as an FMU model.
@@ -109,7 +108,9 @@ pub fn scenario_from_values(values: &[f64]) -> Result<Scenario, String> {
                 positions.len().saturating_sub(1)
             ));
         };
-        sc.track.failed_fasteners.push(FailedFastener { x_m, gamma: g });
+        sc.track
+            .failed_fasteners
+            .push(FailedFastener { x_m, gamma: g });
     }
     sc.validate().map_err(|e| rename_keys(&e.to_string()))?;
     Ok(sc)
@@ -117,7 +118,11 @@ pub fn scenario_from_values(values: &[f64]) -> Result<Scenario, String> {
 
 /// The start values of every variable, by value reference (outputs 0).
 pub fn start_values() -> Vec<f64> {
-    table().vars.iter().map(|v| v.start.unwrap_or(0.0)).collect()
+    table()
+        .vars
+        .iter()
+        .map(|v| v.start.unwrap_or(0.0))
+        .collect()
 }
 
 fn read_output(sim: &Simulation, o: Output) -> f64 {

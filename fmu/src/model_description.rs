@@ -14,8 +14,7 @@ use railtwin_model::Scenario;
 
 use crate::fmi::LOG_CATEGORIES;
 use crate::variables::{
-    table, Causality, Initial, VarType, Variability, Variable, MODEL_IDENTIFIER, MODEL_NAME,
-    UNITS,
+    table, Causality, Initial, VarType, Variability, Variable, MODEL_IDENTIFIER, MODEL_NAME, UNITS,
 };
 
 /// Communication step of the default experiment, s (1 ms: ten internal steps of 0.1 ms).

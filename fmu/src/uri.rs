@@ -9,7 +9,9 @@ pub fn file_uri_to_path(uri: &str) -> Result<PathBuf, String> {
         .split_once(':')
         .ok_or_else(|| "not a URI (no scheme); expected file:///path/to/resources".to_string())?;
     if !scheme.eq_ignore_ascii_case("file") {
-        return Err(format!("scheme {scheme:?} is not supported; expected a file: URI"));
+        return Err(format!(
+            "scheme {scheme:?} is not supported; expected a file: URI"
+        ));
     }
     // file://host/path, file:///path, file:/path
     let path = if let Some(after) = rest.strip_prefix("//") {

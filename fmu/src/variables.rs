@@ -148,21 +148,63 @@ pub struct UnitDef {
 
 /// Every unit the table uses.
 pub const UNITS: &[UnitDef] = &[
-    UnitDef { name: "m", base: Some(([0, 1, 0, 0], 1.0)) },
-    UnitDef { name: "s", base: Some(([0, 0, 1, 0], 1.0)) },
-    UnitDef { name: "kg", base: Some(([1, 0, 0, 0], 1.0)) },
-    UnitDef { name: "rad", base: Some(([0, 0, 0, 1], 1.0)) },
-    UnitDef { name: "N", base: Some(([1, 1, -2, 0], 1.0)) },
-    UnitDef { name: "km/h", base: Some(([0, 1, -1, 0], 1.0 / 3.6)) },
-    UnitDef { name: "m/s2", base: Some(([0, 1, -2, 0], 1.0)) },
-    UnitDef { name: "kg.m2", base: Some(([1, 2, 0, 0], 1.0)) },
-    UnitDef { name: "kg/m", base: Some(([1, -1, 0, 0], 1.0)) },
-    UnitDef { name: "N/m", base: Some(([1, 0, -2, 0], 1.0)) },
-    UnitDef { name: "N.s/m", base: Some(([1, 0, -1, 0], 1.0)) },
-    UnitDef { name: "Pa", base: Some(([1, -1, -2, 0], 1.0)) },
-    UnitDef { name: "m4", base: Some(([0, 4, 0, 0], 1.0)) },
+    UnitDef {
+        name: "m",
+        base: Some(([0, 1, 0, 0], 1.0)),
+    },
+    UnitDef {
+        name: "s",
+        base: Some(([0, 0, 1, 0], 1.0)),
+    },
+    UnitDef {
+        name: "kg",
+        base: Some(([1, 0, 0, 0], 1.0)),
+    },
+    UnitDef {
+        name: "rad",
+        base: Some(([0, 0, 0, 1], 1.0)),
+    },
+    UnitDef {
+        name: "N",
+        base: Some(([1, 1, -2, 0], 1.0)),
+    },
+    UnitDef {
+        name: "km/h",
+        base: Some(([0, 1, -1, 0], 1.0 / 3.6)),
+    },
+    UnitDef {
+        name: "m/s2",
+        base: Some(([0, 1, -2, 0], 1.0)),
+    },
+    UnitDef {
+        name: "kg.m2",
+        base: Some(([1, 2, 0, 0], 1.0)),
+    },
+    UnitDef {
+        name: "kg/m",
+        base: Some(([1, -1, 0, 0], 1.0)),
+    },
+    UnitDef {
+        name: "N/m",
+        base: Some(([1, 0, -2, 0], 1.0)),
+    },
+    UnitDef {
+        name: "N.s/m",
+        base: Some(([1, 0, -1, 0], 1.0)),
+    },
+    UnitDef {
+        name: "Pa",
+        base: Some(([1, -1, -2, 0], 1.0)),
+    },
+    UnitDef {
+        name: "m4",
+        base: Some(([0, 4, 0, 0], 1.0)),
+    },
     // kg m^-1/2 s^-2: not expressible with the integer exponents of FMI 2.0.
-    UnitDef { name: "N/m1.5", base: None },
+    UnitDef {
+        name: "N/m1.5",
+        base: None,
+    },
 ];
 
 /// The variable table with a name index.
@@ -354,37 +396,193 @@ fn build() -> Table {
         };
     }
     // --- run (MODEL_NOTES.md, paper Section 5) ---
-    real!("run.speed_kmh", Some("km/h"), "Constant vehicle speed (paper Section 5: 80 km/h)", run.speed_kmh, pos);
-    real!("run.x_front_start_m", Some("m"), "Position of the leading wheelset at the start time (x = 0 in the paper)", run.x_front_start_m, any);
+    real!(
+        "run.speed_kmh",
+        Some("km/h"),
+        "Constant vehicle speed (paper Section 5: 80 km/h)",
+        run.speed_kmh,
+        pos
+    );
+    real!(
+        "run.x_front_start_m",
+        Some("m"),
+        "Position of the leading wheelset at the start time (x = 0 in the paper)",
+        run.x_front_start_m,
+        any
+    );
     real!("run.dt_s", Some("s"), "Internal Newmark time step; a communication step is sub-stepped with it and lands exactly on the communication point", run.dt_s, (Some(0.0), Some(0.01)));
-    real!("run.tolerance_m", Some("m"), "Convergence tolerance of the wheel/rail coupling iteration (paper Eq. 21: 1e-6 m)", run.tolerance_m, pos);
-    b.int_param("run.max_iterations", "Largest number of coupling iterations in one time step; more ends the run (fmi2Discard)", |s| s.run.max_iterations, |s, v| s.run.max_iterations = v, (1.0, 10000.0));
-    real!("run.gravity_m_s2", Some("m/s2"), "Gravitational acceleration (MODEL_NOTES.md: 9.8)", run.gravity_m_s2, pos);
+    real!(
+        "run.tolerance_m",
+        Some("m"),
+        "Convergence tolerance of the wheel/rail coupling iteration (paper Eq. 21: 1e-6 m)",
+        run.tolerance_m,
+        pos
+    );
+    b.int_param(
+        "run.max_iterations",
+        "Largest number of coupling iterations in one time step; more ends the run (fmi2Discard)",
+        |s| s.run.max_iterations,
+        |s, v| s.run.max_iterations = v,
+        (1.0, 10000.0),
+    );
+    real!(
+        "run.gravity_m_s2",
+        Some("m/s2"),
+        "Gravitational acceleration (MODEL_NOTES.md: 9.8)",
+        run.gravity_m_s2,
+        pos
+    );
     // --- vehicle, Table 1 ---
-    real!("vehicle.carbody_mass_kg", Some("kg"), "Car body mass m_v (Table 1)", vehicle.carbody_mass_kg, pos);
-    real!("vehicle.bogie_mass_kg", Some("kg"), "Mass of one bogie m_t (Table 1)", vehicle.bogie_mass_kg, pos);
-    real!("vehicle.wheelset_mass_kg", Some("kg"), "Mass of one wheelset m_w (Table 1)", vehicle.wheelset_mass_kg, pos);
-    real!("vehicle.carbody_pitch_inertia_kg_m2", Some("kg.m2"), "Car body pitch moment of inertia I_v (Table 1)", vehicle.carbody_pitch_inertia_kg_m2, pos);
-    real!("vehicle.bogie_pitch_inertia_kg_m2", Some("kg.m2"), "Bogie pitch moment of inertia I_t (Table 1)", vehicle.bogie_pitch_inertia_kg_m2, pos);
-    real!("vehicle.primary_stiffness_n_per_m", Some("N/m"), "Primary suspension stiffness k_p per wheelset (Table 1)", vehicle.primary_stiffness_n_per_m, pos);
-    real!("vehicle.secondary_stiffness_n_per_m", Some("N/m"), "Secondary suspension stiffness k_s per bogie (Table 1)", vehicle.secondary_stiffness_n_per_m, pos);
-    real!("vehicle.primary_damping_n_s_per_m", Some("N.s/m"), "Primary suspension damping c_p per wheelset (Table 1)", vehicle.primary_damping_n_s_per_m, pos);
-    real!("vehicle.secondary_damping_n_s_per_m", Some("N.s/m"), "Secondary suspension damping c_s per bogie (Table 1)", vehicle.secondary_damping_n_s_per_m, pos);
-    real!("vehicle.bogie_half_spacing_m", Some("m"), "Half the distance between the bogie centres l_t (Table 1)", vehicle.bogie_half_spacing_m, pos);
-    real!("vehicle.axle_half_spacing_m", Some("m"), "Half the axle distance of a bogie l_w (Table 1)", vehicle.axle_half_spacing_m, pos);
+    real!(
+        "vehicle.carbody_mass_kg",
+        Some("kg"),
+        "Car body mass m_v (Table 1)",
+        vehicle.carbody_mass_kg,
+        pos
+    );
+    real!(
+        "vehicle.bogie_mass_kg",
+        Some("kg"),
+        "Mass of one bogie m_t (Table 1)",
+        vehicle.bogie_mass_kg,
+        pos
+    );
+    real!(
+        "vehicle.wheelset_mass_kg",
+        Some("kg"),
+        "Mass of one wheelset m_w (Table 1)",
+        vehicle.wheelset_mass_kg,
+        pos
+    );
+    real!(
+        "vehicle.carbody_pitch_inertia_kg_m2",
+        Some("kg.m2"),
+        "Car body pitch moment of inertia I_v (Table 1)",
+        vehicle.carbody_pitch_inertia_kg_m2,
+        pos
+    );
+    real!(
+        "vehicle.bogie_pitch_inertia_kg_m2",
+        Some("kg.m2"),
+        "Bogie pitch moment of inertia I_t (Table 1)",
+        vehicle.bogie_pitch_inertia_kg_m2,
+        pos
+    );
+    real!(
+        "vehicle.primary_stiffness_n_per_m",
+        Some("N/m"),
+        "Primary suspension stiffness k_p per wheelset (Table 1)",
+        vehicle.primary_stiffness_n_per_m,
+        pos
+    );
+    real!(
+        "vehicle.secondary_stiffness_n_per_m",
+        Some("N/m"),
+        "Secondary suspension stiffness k_s per bogie (Table 1)",
+        vehicle.secondary_stiffness_n_per_m,
+        pos
+    );
+    real!(
+        "vehicle.primary_damping_n_s_per_m",
+        Some("N.s/m"),
+        "Primary suspension damping c_p per wheelset (Table 1)",
+        vehicle.primary_damping_n_s_per_m,
+        pos
+    );
+    real!(
+        "vehicle.secondary_damping_n_s_per_m",
+        Some("N.s/m"),
+        "Secondary suspension damping c_s per bogie (Table 1)",
+        vehicle.secondary_damping_n_s_per_m,
+        pos
+    );
+    real!(
+        "vehicle.bogie_half_spacing_m",
+        Some("m"),
+        "Half the distance between the bogie centres l_t (Table 1)",
+        vehicle.bogie_half_spacing_m,
+        pos
+    );
+    real!(
+        "vehicle.axle_half_spacing_m",
+        Some("m"),
+        "Half the axle distance of a bogie l_w (Table 1)",
+        vehicle.axle_half_spacing_m,
+        pos
+    );
     // --- track, Table 2 and the mesh ---
-    real!("track.x_start_m", Some("m"), "Position of the rail's first (clamped) end; must lie on the node grid", track.x_start_m, any);
+    real!(
+        "track.x_start_m",
+        Some("m"),
+        "Position of the rail's first (clamped) end; must lie on the node grid",
+        track.x_start_m,
+        any
+    );
     real!("track.x_end_m", Some("m"), "Position of the rail's last (clamped) end; must lie on the node grid. The vehicle reaching it ends the run (fmi2Discard)", track.x_end_m, any);
-    real!("track.first_fastener_x_m", Some("m"), "Origin of the fastener grid: fasteners sit at first_fastener_x_m + k * fastener_spacing_m", track.first_fastener_x_m, any);
-    b.int_param("track.elements_per_spacing", "Rail beam elements per fastener spacing (1 = the paper's mesh)", |s| s.track.elements_per_spacing, |s, v| s.track.elements_per_spacing = v, (1.0, 64.0));
-    real!("track.rail_mass_kg_per_m", Some("kg/m"), "Rail mass per unit length m_r (Table 2)", track.rail_mass_kg_per_m, pos);
-    real!("track.rail_youngs_modulus_pa", Some("Pa"), "Young's modulus of the rail E_r (Table 2)", track.rail_youngs_modulus_pa, pos);
-    real!("track.rail_second_moment_m4", Some("m4"), "Second moment of area of the rail I_r (Table 2)", track.rail_second_moment_m4, pos);
-    real!("track.fastener_spacing_m", Some("m"), "Fastener spacing l_s (Table 2)", track.fastener_spacing_m, pos);
-    real!("track.fastener_stiffness_n_per_m", Some("N/m"), "Stiffness of a healthy fastener k_f (Table 2)", track.fastener_stiffness_n_per_m, pos);
-    real!("track.fastener_damping_n_s_per_m", Some("N.s/m"), "Damping of a healthy fastener c_f (Table 2, unit corrected to N s/m)", track.fastener_damping_n_s_per_m, pos);
+    real!(
+        "track.first_fastener_x_m",
+        Some("m"),
+        "Origin of the fastener grid: fasteners sit at first_fastener_x_m + k * fastener_spacing_m",
+        track.first_fastener_x_m,
+        any
+    );
+    b.int_param(
+        "track.elements_per_spacing",
+        "Rail beam elements per fastener spacing (1 = the paper's mesh)",
+        |s| s.track.elements_per_spacing,
+        |s, v| s.track.elements_per_spacing = v,
+        (1.0, 64.0),
+    );
+    real!(
+        "track.rail_mass_kg_per_m",
+        Some("kg/m"),
+        "Rail mass per unit length m_r (Table 2)",
+        track.rail_mass_kg_per_m,
+        pos
+    );
+    real!(
+        "track.rail_youngs_modulus_pa",
+        Some("Pa"),
+        "Young's modulus of the rail E_r (Table 2)",
+        track.rail_youngs_modulus_pa,
+        pos
+    );
+    real!(
+        "track.rail_second_moment_m4",
+        Some("m4"),
+        "Second moment of area of the rail I_r (Table 2)",
+        track.rail_second_moment_m4,
+        pos
+    );
+    real!(
+        "track.fastener_spacing_m",
+        Some("m"),
+        "Fastener spacing l_s (Table 2)",
+        track.fastener_spacing_m,
+        pos
+    );
+    real!(
+        "track.fastener_stiffness_n_per_m",
+        Some("N/m"),
+        "Stiffness of a healthy fastener k_f (Table 2)",
+        track.fastener_stiffness_n_per_m,
+        pos
+    );
+    real!(
+        "track.fastener_damping_n_s_per_m",
+        Some("N.s/m"),
+        "Damping of a healthy fastener c_f (Table 2, unit corrected to N s/m)",
+        track.fastener_damping_n_s_per_m,
+        pos
+    );
     // --- contact, Eq. 11 ---
-    real!("contact.hertz_constant_n_per_m1_5", Some("N/m1.5"), "Hertz contact constant C_H (Eq. 11)", contact.hertz_constant_n_per_m1_5, pos);
+    real!(
+        "contact.hertz_constant_n_per_m1_5",
+        Some("N/m1.5"),
+        "Hertz contact constant C_H (Eq. 11)",
+        contact.hertz_constant_n_per_m1_5,
+        pos
+    );
 
     // --- fastener gammas ---
     let sc = Scenario::default();
@@ -452,28 +650,90 @@ fn build() -> Table {
         b.output(
             format!("contact_force_n[{}]", j + 1),
             Some("N"),
-            format!("Wheel/rail contact force of wheelset {} (compression positive)", j + 1),
+            format!(
+                "Wheel/rail contact force of wheelset {} (compression positive)",
+                j + 1
+            ),
             Output::ContactForce(j),
         );
     }
-    b.output("carbody_displacement_m".into(), Some("m"), "Car body vertical displacement Zv (downward positive)".into(), Output::VehicleDof(0));
-    b.output("carbody_pitch_rad".into(), Some("rad"), "Car body pitch thv (front-down positive)".into(), Output::VehicleDof(1));
+    b.output(
+        "carbody_displacement_m".into(),
+        Some("m"),
+        "Car body vertical displacement Zv (downward positive)".into(),
+        Output::VehicleDof(0),
+    );
+    b.output(
+        "carbody_pitch_rad".into(),
+        Some("rad"),
+        "Car body pitch thv (front-down positive)".into(),
+        Output::VehicleDof(1),
+    );
     for k in 0..2 {
-        b.output(format!("bogie_displacement_m[{}]", k + 1), Some("m"), format!("Vertical displacement of bogie {} (downward positive)", k + 1), Output::VehicleDof(2 + 2 * k));
-        b.output(format!("bogie_pitch_rad[{}]", k + 1), Some("rad"), format!("Pitch of bogie {} (front-down positive)", k + 1), Output::VehicleDof(3 + 2 * k));
+        b.output(
+            format!("bogie_displacement_m[{}]", k + 1),
+            Some("m"),
+            format!(
+                "Vertical displacement of bogie {} (downward positive)",
+                k + 1
+            ),
+            Output::VehicleDof(2 + 2 * k),
+        );
+        b.output(
+            format!("bogie_pitch_rad[{}]", k + 1),
+            Some("rad"),
+            format!("Pitch of bogie {} (front-down positive)", k + 1),
+            Output::VehicleDof(3 + 2 * k),
+        );
     }
     for j in 0..4 {
-        b.output(format!("wheelset_displacement_m[{}]", j + 1), Some("m"), format!("Vertical displacement of wheelset {} (downward positive)", j + 1), Output::VehicleDof(6 + j));
+        b.output(
+            format!("wheelset_displacement_m[{}]", j + 1),
+            Some("m"),
+            format!(
+                "Vertical displacement of wheelset {} (downward positive)",
+                j + 1
+            ),
+            Output::VehicleDof(6 + j),
+        );
     }
-    b.output("carbody_acceleration_m_s2".into(), Some("m/s2"), "Car body vertical acceleration at its centre of mass (downward positive)".into(), Output::CarbodyAcceleration);
-    b.output("x_front_m".into(), Some("m"), "Position of the leading wheelset along the track".into(), Output::XFront);
+    b.output(
+        "carbody_acceleration_m_s2".into(),
+        Some("m/s2"),
+        "Car body vertical acceleration at its centre of mass (downward positive)".into(),
+        Output::CarbodyAcceleration,
+    );
+    b.output(
+        "x_front_m".into(),
+        Some("m"),
+        "Position of the leading wheelset along the track".into(),
+        Output::XFront,
+    );
     for j in 0..4 {
-        b.output(format!("rail_displacement_under_wheel_m[{}]", j + 1), Some("m"), format!("Rail displacement under wheelset {} (downward positive)", j + 1), Output::RailUnderWheel(j));
+        b.output(
+            format!("rail_displacement_under_wheel_m[{}]", j + 1),
+            Some("m"),
+            format!(
+                "Rail displacement under wheelset {} (downward positive)",
+                j + 1
+            ),
+            Output::RailUnderWheel(j),
+        );
     }
     for i in 0..N_SENSORS {
-        b.output(format!("sensor_rail_displacement_m[{i}]"), Some("m"), format!("Rail displacement at sensor {i} (at sensor_x_m[{i}], downward positive)"), Output::Sensor(i));
+        b.output(
+            format!("sensor_rail_displacement_m[{i}]"),
+            Some("m"),
+            format!("Rail displacement at sensor {i} (at sensor_x_m[{i}], downward positive)"),
+            Output::Sensor(i),
+        );
     }
-    b.output("coupling_iterations".into(), None, "Wheel/rail coupling iterations of the last internal time step".into(), Output::Iterations);
+    b.output(
+        "coupling_iterations".into(),
+        None,
+        "Wheel/rail coupling iterations of the last internal time step".into(),
+        Output::Iterations,
+    );
 
     let by_name = b.vars.iter().map(|v| (v.name.clone(), v.vr)).collect();
     let guid = guid_of(&b.vars);

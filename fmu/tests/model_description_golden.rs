@@ -30,7 +30,10 @@ fn committed_model_description_is_up_to_date() {
             .lines()
             .zip(generated.lines())
             .position(|(a, b)| a != b)
-            .map_or(committed.lines().count().min(generated.lines().count()), |i| i)
+            .map_or(
+                committed.lines().count().min(generated.lines().count()),
+                |i| i,
+            )
             + 1;
         panic!(
             "{} is stale (first difference at line {line}): the variable table changed. \

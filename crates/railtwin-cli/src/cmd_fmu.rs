@@ -88,7 +88,8 @@ pub fn package(lib: &[u8]) -> Result<Vec<u8>, zip::result::ZipError> {
 }
 
 fn default_binary() -> Result<PathBuf, CliError> {
-    let exe = std::env::current_exe().map_err(|e| CliError::Other(format!("locating this executable: {e}")))?;
+    let exe = std::env::current_exe()
+        .map_err(|e| CliError::Other(format!("locating this executable: {e}")))?;
     let dir = exe.parent().unwrap_or(Path::new("."));
     // <target>/release/railtwin -> <target>
     let target = dir.parent().unwrap_or(dir);
