@@ -336,7 +336,7 @@ impl<M: Model> Instance<M> {
             );
         }
         if let Some(stop) = stop_s {
-            if !(stop >= start_s) || !stop.is_finite() {
+            if !stop.is_finite() || stop < start_s {
                 return self.fail(
                     Status::Error,
                     &format!("fmi2SetupExperiment: stopTime = {stop} must be finite and >= startTime = {start_s}"),

@@ -360,7 +360,8 @@ fn default_fastener_index(sc: &Scenario, x_m: f64) -> Option<usize> {
 pub fn fastener_positions_m(sc: &Scenario) -> Vec<f64> {
     let t = &sc.track;
     let tol = 1e-6 * t.fastener_spacing_m;
-    if !(t.fastener_spacing_m > 0.0) || !t.x_start_m.is_finite() || !t.x_end_m.is_finite() {
+    let spacing_ok = t.fastener_spacing_m.is_finite() && t.fastener_spacing_m > 0.0;
+    if !spacing_ok || !t.x_start_m.is_finite() || !t.x_end_m.is_finite() {
         return Vec::new();
     }
     let k0 = ((t.x_start_m - t.first_fastener_x_m - tol) / t.fastener_spacing_m).ceil();

@@ -4,7 +4,7 @@
 
 use std::path::PathBuf;
 
-use railtwin_host::{Fmu, Instance};
+use railtwin_host::{Fmu, Instance, InstantiateOptions};
 
 /// The packaged FMU: `$RAILTWIN_FMU`, else `<workspace>/dist/railtwin.fmu` (built by
 /// `scripts/build-fmu.sh`, which `scripts/test.sh` runs before the tests).
@@ -33,7 +33,17 @@ pub fn initialized(
     stop_s: f64,
     set: impl FnOnce(&mut Instance),
 ) -> Instance {
-    let mut inst = fmu.instantiate(name).expect("instantiate");
+    initialized_with(fmu, InstantiateOptions::new(name), stop_s, set)
+}
+
+/// As [`initialized`], with instantiation options (logging on, ...).
+pub fn initialized_with(
+    fmu: &Fmu,
+    opts: InstantiateOptions,
+    stop_s: f64,
+    set: impl FnOnce(&mut Instance),
+) -> Instance {
+    let mut inst = fmu.instantiate_with(opts).expect("instantiate");
     inst.setup_experiment(0.0, Some(stop_s)).unwrap();
     inst.enter_initialization_mode().unwrap();
     set(&mut inst);

@@ -1,0 +1,207 @@
+//! Bad calls get an error status and a clear log message, and the host process lives on.
+
+mod common;
+
+use railtwin_host::{status, Fmu, HostError, Instance, InstantiateOptions, ResourceLocation};
+
+fn logged(err: &HostError, words: &str) {
+    let all: Vec<&str> = err.log().iter().map(|m| m.message.as_str()).collect();
+    assert!(
+        all.iter().any(|m| m.contains(words)),
+        "expected a log message containing {words:?}, got {all:?}"
+    );
+}
+
+fn expect_error<T: std::fmt::Debug>(r: Result<T, HostError>, words: &str) -> HostError {
+    let e = r.expect_err("the call must fail");
+    assert_eq!(e.status(), Some(status::ERROR), "{e}");
+    logged(&e, words);
+    e
+}
+
+fn fresh(fmu: &Fmu) -> Instance {
+    fmu.instantiate("bad").unwrap()
+}
+
+fn stepping(fmu: &Fmu) -> Instance {
+    common::initialized(fmu, "bad", 10.0, |_| {})
+}
+
+#[test]
+fn null_pointers_are_errors() {
+    let fmu = common::open();
+    let mut inst = stepping(&fmu);
+    let vr = inst.vr("contact_force_n[1]").unwrap();
+    // SAFETY: the pointers are NULL on purpose, or valid for one element.
+    let (a, b, c, d, e) = unsafe {
+        inst.raw(|comp, api| {
+            let mut x = 0.0;
+            (
+                api.get_real(comp, std::ptr::null(), 1, &mut x),
+                api.get_real(comp, &vr, 1, std::ptr::null_mut()),
+                api.get_fmu_state(comp, std::ptr::null_mut()),
+                api.get_real_status(comp, 2, std::ptr::null_mut()),
+                api.do_step(std::ptr::null_mut(), 0.0, 1e-3),
+            )
+        })
+    };
+    assert_eq!([a, b, c, d, e], [status::ERROR; 5]);
+    let msgs: Vec<String> = inst.log_messages().into_iter().map(|m| m.message).collect();
+    assert!(
+        msgs.iter()
+            .any(|m| m.contains("fmi2GetReal: vr or value is NULL")),
+        "{msgs:?}"
+    );
+    // The process lives on, and the instance can be reset and used again.
+    inst.reset().unwrap();
+    inst.setup_experiment(0.0, None).unwrap();
+    inst.enter_initialization_mode().unwrap();
+    inst.exit_initialization_mode().unwrap();
+    inst.do_step(0.0, 1e-3).unwrap();
+}
+
+#[test]
+fn unknown_value_reference_and_wrong_type() {
+    let fmu = common::open();
+    let mut inst = stepping(&fmu);
+    expect_error(inst.get_real(&[999_999]), "unknown value reference 999999");
+    inst.reset().unwrap();
+    inst.enter_initialization_mode().unwrap();
+    let vr = inst.vr("run.speed_kmh").unwrap();
+    expect_error(
+        inst.get_integer(&[vr]),
+        "run.speed_kmh of type Real, not Integer",
+    );
+}
+
+#[test]
+fn fixed_parameter_after_initialization() {
+    let fmu = common::open();
+    let mut inst = stepping(&fmu);
+    let e = expect_error(
+        inst.set_real_by_name("run.speed_kmh", 60.0),
+        "fixed parameter",
+    );
+    logged(&e, "run.speed_kmh");
+    // Outputs are never settable.
+    inst.reset().unwrap();
+    expect_error(
+        inst.set_real_by_name("contact_force_n[1]", 1.0),
+        "it is an output",
+    );
+}
+
+#[test]
+fn bad_communication_steps() {
+    let fmu = common::open();
+    for (t, h, words) in [
+        (0.0, -1e-3, "must be finite and > 0"),
+        (0.0, f64::NAN, "must be finite and > 0"),
+        (0.0, 0.0, "must be finite and > 0"),
+        (0.5, 1e-3, "is not the FMU's current time 0 s"),
+        (0.0, 20.0, "after stopTime = 10 s"),
+    ] {
+        let mut inst = stepping(&fmu);
+        expect_error(inst.do_step(t, h), words);
+        // Error ends the instance: the next step is refused too (status escalation).
+        expect_error(inst.do_step(0.0, 1e-3), "not allowed in phase Error");
+    }
+}
+
+#[test]
+fn gamma_outside_0_1_and_fastener_beyond_the_rail() {
+    let fmu = common::open();
+    for g in [1.5, -0.1, f64::NAN, f64::INFINITY] {
+        let mut inst = fresh(&fmu);
+        expect_error(
+            inst.set_real_by_name("fastener_gamma[10]", g),
+            "outside its allowed range [0, 1]",
+        );
+    }
+    // fastener_gamma[400]: the default rail has 265 fasteners (0 .. 264).
+    let mut inst = fresh(&fmu);
+    inst.enter_initialization_mode().unwrap();
+    inst.set_real_by_name("fastener_gamma[400]", 0.5).unwrap();
+    let e = expect_error(inst.exit_initialization_mode(), "fastener_gamma[400] = 0.5");
+    logged(&e, "only 265 fasteners");
+    // An invalid scenario value names its variable.
+    let mut inst = fresh(&fmu);
+    inst.set_real_by_name("sensor_x_m[2]", 500.0).unwrap();
+    inst.enter_initialization_mode().unwrap();
+    expect_error(inst.exit_initialization_mode(), "sensor_x_m[2]");
+}
+
+#[test]
+fn wrong_guid_and_missing_resource_location() {
+    let fmu = common::open();
+    let e = fmu
+        .instantiate_with(InstantiateOptions {
+            guid_override: Some("{00000000-0000-0000-0000-000000000000}".into()),
+            ..InstantiateOptions::new("g")
+        })
+        .err()
+        .expect("wrong GUID must fail");
+    assert!(
+        e.log().iter().any(|m| m.message.contains("does not match")),
+        "{e}"
+    );
+    let e = fmu
+        .instantiate_with(InstantiateOptions {
+            resource_location: ResourceLocation::Null,
+            ..InstantiateOptions::new("r")
+        })
+        .err()
+        .expect("NULL resource location must fail");
+    assert!(
+        e.log()
+            .iter()
+            .any(|m| m.message.contains("fmuResourceLocation is NULL")),
+        "{e}"
+    );
+    let e = fmu
+        .instantiate_with(InstantiateOptions {
+            resource_location: ResourceLocation::Custom("http://example.org/r".into()),
+            ..InstantiateOptions::new("r")
+        })
+        .err()
+        .expect("a non-file URI must fail");
+    assert!(
+        e.log().iter().any(|m| m.message.contains("file: URI")),
+        "{e}"
+    );
+    // Hosts' URI variants are accepted.
+    for uri in [
+        format!("{}/", fmu.resource_uri()),
+        fmu.resource_uri().replacen("file://", "file:", 1),
+    ] {
+        fmu.instantiate_with(InstantiateOptions {
+            resource_location: ResourceLocation::Custom(uri),
+            ..InstantiateOptions::new("ok")
+        })
+        .unwrap();
+    }
+}
+
+#[test]
+fn calls_in_the_wrong_phase() {
+    let fmu = common::open();
+    let mut inst = fresh(&fmu);
+    expect_error(
+        inst.do_step(0.0, 1e-3),
+        "fmi2DoStep: not allowed in phase Instantiated",
+    );
+    let mut inst = fresh(&fmu);
+    expect_error(
+        inst.exit_initialization_mode(),
+        "not allowed in phase Instantiated",
+    );
+    let mut inst = stepping(&fmu);
+    expect_error(
+        inst.setup_experiment(0.0, None),
+        "not allowed in phase StepComplete",
+    );
+    // Unsupported capabilities: an error naming the flag.
+    let mut inst = stepping(&fmu);
+    let bogus = inst.set_debug_logging(true, &["noSuchCategory"]);
+    expect_error(bogus, "unknown log category");
+}
