@@ -11,7 +11,7 @@ use std::path::{Path, PathBuf};
 use railtwin_fmu::model_description::{documentation_html, model_description_xml};
 use railtwin_fmu::variables::MODEL_IDENTIFIER;
 
-use crate::CliError;
+use crate::{atomic_file, CliError};
 
 /// Default output path of `railtwin fmu`.
 pub const DEFAULT_OUT: &str = "dist/railtwin.fmu";
@@ -116,19 +116,8 @@ fn default_binary() -> Result<PathBuf, CliError> {
 
 /// Writes to a temporary file in the same directory, then renames: no partial output.
 fn write_atomically(path: &Path, bytes: &[u8]) -> Result<(), CliError> {
-    let dir = match path.parent() {
-        Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
-        _ => PathBuf::from("."),
-    };
-    std::fs::create_dir_all(&dir).map_err(|e| CliError::io(&dir, e))?;
-    let mut tmp = tempfile::NamedTempFile::new_in(&dir).map_err(|e| CliError::io(&dir, e))?;
+    let mut tmp = atomic_file::temp_beside(path, ".tmp")?;
     tmp.write_all(bytes).map_err(|e| CliError::io(path, e))?;
-    // NamedTempFile is created 0600; an output file is for everyone to read.
-    {
-        use std::os::unix::fs::PermissionsExt;
-        std::fs::set_permissions(tmp.path(), std::fs::Permissions::from_mode(0o644))
-            .map_err(|e| CliError::io(path, e))?;
-    }
-    tmp.persist(path).map_err(|e| CliError::io(path, e.error))?;
+    atomic_file::persist(tmp, path)?;
     Ok(())
 }

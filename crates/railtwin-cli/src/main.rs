@@ -1,8 +1,18 @@
 //! `railtwin`: simulate a metro vehicle over a direct-fixation track with failed fasteners.
 
+mod atomic_file;
 mod cli_error;
+mod cmd_bench;
 mod cmd_fmu;
+mod cmd_paper;
+mod cmd_simulate;
+mod cmd_verify;
+mod history;
+mod plots;
+mod runner;
+mod sample;
 mod scenario_file;
+mod summary;
 
 use std::process::ExitCode;
 
@@ -13,7 +23,23 @@ pub use cli_error::CliError;
 /// Simulate a metro vehicle running over a direct-fixation track whose rail fasteners may
 /// have failed (the model of Wang, Mao & Hu 2015), reproduce the paper, verify the model.
 #[derive(Debug, Parser)]
-#[command(name = "railtwin", version, about, long_about = None)]
+#[command(
+    name = "railtwin",
+    version,
+    about,
+    long_about = "Simulate a metro vehicle running over a direct-fixation track whose rail \
+        fasteners may have failed: the vertical vehicle/track model of Wang, Mao & Hu (2015), \
+        a 10-DOF vehicle on an Euler-Bernoulli rail on discrete fasteners with Hertz contact.\n\n\
+        A run is described by a scenario file (TOML) whose every key carries its unit in its \
+        name and defaults to the paper's value; no file at all is the paper's gamma = 1 case \
+        at 80 km/h. Bad input exits with code 2 and a message naming the key, the value and \
+        the allowed range; a run that fails exits with code 1.",
+    after_help = "Start here:\n  \
+        railtwin paper                       # reproduce the paper's Section 5 into out/paper\n  \
+        railtwin simulate --out run.csv      # one run (the paper's gamma = 1 case) as CSV\n  \
+        railtwin simulate --help             # scenario keys and CSV columns\n  \
+        railtwin bench                       # time per step"
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -29,6 +55,14 @@ enum Command {
     },
     /// Package the FMI 2.0 Co-Simulation FMU (default: dist/railtwin.fmu).
     Fmu(cmd_fmu::FmuArgs),
+    /// Run one scenario and write its time history (CSV) and, optionally, plots.
+    Simulate(cmd_simulate::SimulateArgs),
+    /// Reproduce the paper's Section 5 (four cases) and compare with its numbers.
+    Paper(cmd_paper::PaperArgs),
+    /// Time the model's step (microseconds per step, whole-run time).
+    Bench(cmd_bench::BenchArgs),
+    /// Run the analytic and convergence checks of the model (pass/fail table).
+    Verify(cmd_verify::VerifyArgs),
 }
 
 fn run(cli: Cli) -> Result<(), CliError> {
@@ -45,6 +79,10 @@ fn run(cli: Cli) -> Result<(), CliError> {
             Ok(())
         }
         Command::Fmu(args) => cmd_fmu::run(args),
+        Command::Simulate(args) => cmd_simulate::run(args),
+        Command::Paper(args) => cmd_paper::run(args),
+        Command::Bench(args) => cmd_bench::run(args),
+        Command::Verify(args) => cmd_verify::run(args),
     }
 }
 
@@ -53,16 +91,7 @@ fn main() -> ExitCode {
     match run(cli) {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
-            let top = e.to_string();
-            eprintln!("error: {top}");
-            let mut src = std::error::Error::source(&e);
-            while let Some(s) = src {
-                let msg = s.to_string();
-                if !top.contains(&msg) {
-                    eprintln!("  caused by: {msg}");
-                }
-                src = s.source();
-            }
+            eprintln!("error: {}", e.chain());
             ExitCode::from(e.exit_code())
         }
     }
