@@ -8,5 +8,27 @@ echo "== formatting and lints"
 cargo fmt --all -- --check
 cargo clippy --workspace --all-targets --locked -- -D warnings
 
+echo "== Python venv (.venv)"
+if [ ! -x .venv/bin/python ]; then
+    python3 -m venv .venv
+fi
+if ! .venv/bin/python -c "import fmpy, fmu_manipulation_toolbox, pytest, numpy" 2>/dev/null; then
+    .venv/bin/pip install -q fmpy fmu-manipulation-toolbox pytest numpy
+fi
+
+echo "== FMU (glibc 2.17 build, packaged to dist/railtwin.fmu)"
+bash scripts/build-fmu.sh dist/railtwin.fmu
+
 echo "== Rust tests"
 cargo test --workspace --locked --release
+
+echo "== Python tests (tests/python)"
+set +e
+.venv/bin/python -m pytest -q tests/python
+rc=$?
+set -e
+if [ "$rc" -eq 5 ]; then
+    echo "error: pytest collected no tests in tests/python" >&2
+    exit 1
+fi
+exit "$rc"
