@@ -113,8 +113,20 @@ pub fn scenario_from_values(values: &[f64]) -> Result<Scenario, String> {
             .push(FailedFastener { x_m, gamma: g });
     }
     sc.validate().map_err(|e| rename_keys(&e.to_string()))?;
+    let elements = (sc.track.x_end_m - sc.track.x_start_m) / sc.element_length_m();
+    if elements > MAX_RAIL_ELEMENTS as f64 {
+        return Err(format!(
+            "the rail [track.x_start_m, track.x_end_m] = [{}, {}] m with {} elements per spacing has {elements:.0} \
+             elements; this FMU allows at most {MAX_RAIL_ELEMENTS} (shorten the track or coarsen the mesh)",
+            sc.track.x_start_m, sc.track.x_end_m, sc.track.elements_per_spacing
+        ));
+    }
     Ok(sc)
 }
+
+/// Largest rail mesh the FMU builds (a guard against a host asking for kilometres of rail at
+/// the finest mesh, which would exhaust memory instead of failing with a message).
+pub const MAX_RAIL_ELEMENTS: usize = 100_000;
 
 /// The start values of every variable, by value reference (outputs 0).
 pub fn start_values() -> Vec<f64> {

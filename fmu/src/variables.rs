@@ -366,16 +366,15 @@ pub fn fastener_positions_m(sc: &Scenario) -> Vec<f64> {
     }
     let k0 = ((t.x_start_m - t.first_fastener_x_m - tol) / t.fastener_spacing_m).ceil();
     let mut out = Vec::new();
-    let mut k = k0;
-    loop {
-        let x = t.first_fastener_x_m + k * t.fastener_spacing_m;
-        if x > t.x_end_m + tol || out.len() > 1_000_000 {
+    // Bounded: a rail of absurd extent or spacing gives a long list, never an endless loop.
+    for i in 0..2_000_000u32 {
+        let x = t.first_fastener_x_m + (k0 + f64::from(i)) * t.fastener_spacing_m;
+        if x > t.x_end_m + tol || !x.is_finite() {
             break;
         }
         if x >= t.x_start_m - tol {
             out.push(x);
         }
-        k += 1.0;
     }
     out
 }
