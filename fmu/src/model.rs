@@ -126,7 +126,7 @@ pub fn scenario_from_values(values: &[f64]) -> Result<Scenario, String> {
 
 /// Largest rail mesh the FMU builds (a guard against a host asking for kilometres of rail at
 /// the finest mesh, which would exhaust memory instead of failing with a message).
-pub const MAX_RAIL_ELEMENTS: usize = 100_000;
+pub const MAX_RAIL_ELEMENTS: usize = 1_000_000;
 
 /// The start values of every variable, by value reference (outputs 0).
 pub fn start_values() -> Vec<f64> {

@@ -111,3 +111,46 @@ fn vehicle_at_the_rail_end_is_an_early_stop_with_discard() {
     // After the early stop the host terminates cleanly.
     inst.terminate().unwrap();
 }
+
+#[test]
+fn logging_on_and_categories_are_respected() {
+    // The same early stop with loggingOn = false: the Discard message is not passed on, while
+    // errors always are. With logging on but only logStatusError enabled, neither is the
+    // Discard message.
+    let fmu = common::open();
+    let near_end = |i: &mut railtwin_host::Instance| {
+        i.set_real_by_name("run.x_front_start_m", 124.0).unwrap();
+    };
+    let mut quiet = common::initialized(&fmu, "quiet", 1.0, near_end);
+    assert_eq!(quiet.do_step(0.0, 0.1).unwrap(), StepResult::Discarded);
+    assert!(
+        quiet.log_messages().is_empty(),
+        "{:?}",
+        quiet.log_messages()
+    );
+    let e = quiet.do_step(0.0, 0.1).unwrap_err();
+    assert!(!e.log().is_empty(), "an error is always logged");
+
+    let opts = InstantiateOptions {
+        logging_on: true,
+        ..InstantiateOptions::new("errors-only")
+    };
+    let mut inst = common::initialized_with(&fmu, opts, 1.0, near_end);
+    inst.set_debug_logging(true, &["logStatusError"]).unwrap();
+    assert_eq!(inst.do_step(0.0, 0.1).unwrap(), StepResult::Discarded);
+    assert!(inst.log_messages().iter().all(|m| m.status != 2));
+    inst.set_debug_logging(true, &[]).unwrap();
+    inst.reset().unwrap();
+    inst.enter_initialization_mode().unwrap();
+    near_end(&mut inst);
+    inst.exit_initialization_mode().unwrap();
+    assert_eq!(inst.do_step(0.0, 0.1).unwrap(), StepResult::Discarded);
+    let discards: Vec<_> = inst
+        .log_messages()
+        .into_iter()
+        .filter(|m| m.status == 2)
+        .collect();
+    assert_eq!(discards.len(), 1, "{discards:?}");
+    assert_eq!(discards[0].category, "logStatusDiscard");
+    assert_eq!(discards[0].instance_name, "errors-only");
+}
