@@ -154,3 +154,31 @@ fn logging_on_and_categories_are_respected() {
     assert_eq!(discards[0].category, "logStatusDiscard");
     assert_eq!(discards[0].instance_name, "errors-only");
 }
+
+#[test]
+fn coupling_divergence_is_an_early_stop_at_the_last_good_time() {
+    // One coupling iteration allowed and a tolerance no update can meet: the first internal
+    // step of the second communication step cannot converge.
+    let fmu = common::open();
+    let opts = InstantiateOptions {
+        logging_on: true,
+        ..InstantiateOptions::new("diverge")
+    };
+    let mut inst = common::initialized_with(&fmu, opts, 1.0, |_| {});
+    assert_eq!(inst.do_step(0.0, 1e-3).unwrap(), StepResult::Completed);
+    inst.terminate().unwrap();
+    inst.reset().unwrap();
+    inst.setup_experiment(0.0, Some(1.0)).unwrap();
+    inst.enter_initialization_mode().unwrap();
+    inst.set_by_name("run.max_iterations", 1.0).unwrap();
+    inst.set_real_by_name("run.tolerance_m", 1e-300).unwrap();
+    inst.exit_initialization_mode().unwrap();
+    assert_eq!(inst.do_step(0.0, 1e-3).unwrap(), StepResult::Discarded);
+    assert!(inst.terminated().unwrap());
+    assert_eq!(inst.last_successful_time().unwrap(), 0.0);
+    assert!(inst
+        .log_messages()
+        .iter()
+        .any(|m| m.status == 2 && m.message.contains("did not converge")));
+    inst.terminate().unwrap();
+}
