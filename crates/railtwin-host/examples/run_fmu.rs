@@ -1,6 +1,8 @@
 //! Runs an FMU's default experiment through railtwin-host and prints the wall time.
 //!
-//! `cargo run --release -p railtwin-host --example run_fmu -- dist/railtwin.fmu [STEP_S]`
+//! `cargo run --release -p railtwin-host --example run_fmu -- dist/railtwin.fmu [STEP_S [NAME...]]`
+//!
+//! Each NAME is a Real variable whose final value is printed as `NAME = value`.
 
 use std::time::Instant;
 
@@ -40,6 +42,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         }
         inst.get_real_into(&outputs, &mut out)?;
         steps += 1;
+    }
+    let names: Vec<String> = args.collect();
+    for name in &names {
+        println!("{name} = {:?}", inst.get_real_by_name(name)?);
     }
     inst.terminate()?;
     println!(
