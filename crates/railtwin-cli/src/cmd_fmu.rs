@@ -53,6 +53,12 @@ pub fn run(args: FmuArgs) -> Result<(), CliError> {
         None => default_binary()?,
     };
     let lib = std::fs::read(&binary).map_err(|e| CliError::io(&binary, e))?;
+    if !lib.starts_with(b"\x7fELF") {
+        return Err(CliError::BadFile {
+            path: binary,
+            message: "--binary: not an ELF shared library (expected librailtwin_fmu.so)".into(),
+        });
+    }
     let zip = package(&lib).map_err(|e| CliError::Other(format!("building the zip: {e}")))?;
     write_atomically(&args.out, &zip)?;
     println!(
