@@ -874,3 +874,82 @@ pub unsafe extern "C" fn fmi2GetStringStatus(
         i.status_unavailable("fmi2GetStringStatus", &format!("status kind {kind}"))
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::sync::Mutex;
+
+    /// Non-variadic stand-in for a host logger: records `(status, message)` (the FMU always
+    /// calls it with the format "%s" and the message as the one variadic argument, which on
+    /// x86_64/aarch64 Linux arrives in the same register as a sixth fixed argument).
+    extern "C" fn record(
+        env: *mut c_void,
+        _name: fmi2String,
+        status: fmi2Status,
+        _cat: fmi2String,
+        _fmt: fmi2String,
+        msg: fmi2String,
+    ) {
+        // SAFETY: `env` is the test's Mutex; `msg` is the FMU's NUL-terminated message.
+        let log = unsafe { &*env.cast::<Mutex<Vec<(i32, String)>>>() };
+        let m = unsafe { CStr::from_ptr(msg) }
+            .to_string_lossy()
+            .into_owned();
+        log.lock().unwrap().push((status, m));
+    }
+
+    #[test]
+    fn a_panic_becomes_fatal_with_a_log_message_and_only_free_is_left() {
+        let log: Mutex<Vec<(i32, String)>> = Mutex::new(Vec::new());
+        // SAFETY: see `record`.
+        let logger = unsafe {
+            std::mem::transmute::<
+                extern "C" fn(
+                    *mut c_void,
+                    fmi2String,
+                    fmi2Status,
+                    fmi2String,
+                    fmi2String,
+                    fmi2String,
+                ),
+                fmi2CallbackLogger,
+            >(record)
+        };
+        let cb = fmi2CallbackFunctions {
+            logger: Some(logger),
+            allocateMemory: None,
+            freeMemory: None,
+            stepFinished: None,
+            componentEnvironment: (&log as *const Mutex<Vec<(i32, String)>>).cast_mut().cast(),
+        };
+        let guid = CString::new(crate::guid()).unwrap();
+        let c = instantiate(
+            c"p".as_ptr(),
+            fmi2CoSimulation,
+            guid.as_ptr(),
+            c"file:///tmp".as_ptr(),
+            &cb,
+            0,
+        );
+        assert!(!c.is_null());
+        let s = guarded(c, "fmi2Test", |_| panic!("boom 100% sure"));
+        assert_eq!(s, fmi2Fatal);
+        {
+            let l = log.lock().unwrap();
+            let (st, m) = l.last().unwrap();
+            assert_eq!(*st, 4);
+            assert!(
+                m.contains("fmi2Test: internal error (panic): boom 100% sure"),
+                "{m}"
+            );
+        }
+        // After Fatal every call but free is refused.
+        // SAFETY: `c` is a live component of this FMU.
+        unsafe {
+            assert_eq!(fmi2EnterInitializationMode(c), fmi2Error);
+            assert_eq!(fmi2Reset(c), fmi2Error);
+            fmi2FreeInstance(c);
+        }
+    }
+}
