@@ -27,7 +27,10 @@ fi
 export PATH="$PWD/.venv/bin:$PATH"
 
 echo "== building railtwin-fmu for glibc 2.17"
-cargo zigbuild --release --locked --target x86_64-unknown-linux-gnu.2.17 -p railtwin-fmu
+# The shipped binary carries no debug info or symbol table beyond the exported fmi2* functions
+# (7 MB -> about 1 MB: hosts unzip it on every load). Panics are caught and logged by message.
+CARGO_PROFILE_RELEASE_DEBUG=0 CARGO_PROFILE_RELEASE_STRIP=symbols \
+    cargo zigbuild --release --locked --target x86_64-unknown-linux-gnu.2.17 -p railtwin-fmu
 cargo build --release --locked -p railtwin-cli
 ./target/release/railtwin fmu --out "$OUT" \
     --binary target/x86_64-unknown-linux-gnu/release/librailtwin_fmu.so
