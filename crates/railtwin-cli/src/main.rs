@@ -4,6 +4,7 @@ mod atomic_file;
 mod bench_suite;
 mod cli_error;
 mod cmd_bench;
+mod cmd_fmu;
 mod cmd_paper;
 mod cmd_simulate;
 mod cmd_verify;
@@ -53,6 +54,8 @@ enum Command {
         #[arg(long)]
         scenario: Option<std::path::PathBuf>,
     },
+    /// Package the FMI 2.0 Co-Simulation FMU (default: dist/railtwin.fmu).
+    Fmu(cmd_fmu::FmuArgs),
     /// Run one scenario and write its time history (CSV) and, optionally, plots.
     Simulate(cmd_simulate::SimulateArgs),
     /// Reproduce the paper's Section 5 (four cases) and compare with its numbers.
@@ -76,6 +79,7 @@ fn run(cli: Cli) -> Result<(), CliError> {
             );
             Ok(())
         }
+        Command::Fmu(args) => cmd_fmu::run(args),
         Command::Simulate(args) => cmd_simulate::run(args),
         Command::Paper(args) => cmd_paper::run(args),
         Command::Bench(args) => cmd_bench::run(args),

@@ -1,0 +1,110 @@
+//! The packaged .fmu: layout, the committed modelDescription.xml, a binary that loads on
+//! glibc 2.17 (highest GLIBC symbol version <= 2.17) and exports only the fmi2* functions.
+
+mod common;
+
+use std::io::Read;
+use std::process::Command;
+
+fn entry(zip: &mut zip::ZipArchive<std::fs::File>, name: &str) -> Vec<u8> {
+    let mut f = zip
+        .by_name(name)
+        .unwrap_or_else(|e| panic!("{name} is missing from the .fmu: {e}"));
+    let mut v = Vec::new();
+    f.read_to_end(&mut v).unwrap();
+    v
+}
+
+/// Every `GLIBC_x.y[.z]` version named in the binary (the version needs live in .dynstr).
+fn glibc_versions(bin: &[u8]) -> Vec<Vec<u32>> {
+    let pat = b"GLIBC_";
+    let mut out = Vec::new();
+    for i in 0..bin.len().saturating_sub(pat.len()) {
+        if &bin[i..i + pat.len()] != pat {
+            continue;
+        }
+        let rest = &bin[i + pat.len()..];
+        let n = rest
+            .iter()
+            .take_while(|b| b.is_ascii_digit() || **b == b'.')
+            .count();
+        let s = std::str::from_utf8(&rest[..n]).unwrap();
+        let v: Vec<u32> = s.split('.').filter_map(|p| p.parse().ok()).collect();
+        if !v.is_empty() {
+            out.push(v);
+        }
+    }
+    out.sort();
+    out.dedup();
+    out
+}
+
+#[test]
+fn fmu_layout_and_committed_model_description() {
+    let mut zip = zip::ZipArchive::new(std::fs::File::open(common::fmu_path()).unwrap()).unwrap();
+    let md = entry(&mut zip, "modelDescription.xml");
+    let committed = std::fs::read(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../modelDescription/modelDescription.xml"
+    ))
+    .unwrap();
+    assert!(
+        md == committed,
+        "the .fmu's modelDescription.xml is not the committed one: rebuild the FMU"
+    );
+    entry(&mut zip, "binaries/linux64/railtwin.so");
+    let doc = String::from_utf8(entry(&mut zip, "documentation/index.html")).unwrap();
+    assert!(doc.contains("fastener_gamma[168]"));
+    for i in 0..zip.len() {
+        let name = zip.by_index(i).unwrap().name().to_string();
+        assert!(!name.contains('\\'), "zip entry with a backslash: {name}");
+    }
+}
+
+#[test]
+fn binary_needs_at_most_glibc_2_17_and_exports_only_fmi2_functions() {
+    let mut zip = zip::ZipArchive::new(std::fs::File::open(common::fmu_path()).unwrap()).unwrap();
+    let bin = entry(&mut zip, "binaries/linux64/railtwin.so");
+    let versions = glibc_versions(&bin);
+    assert!(
+        !versions.is_empty(),
+        "no GLIBC symbol versions found: not a glibc binary?"
+    );
+    let highest = versions.last().unwrap().clone();
+    eprintln!("highest GLIBC symbol version: {highest:?}");
+    assert!(
+        highest <= vec![2, 17],
+        "the binary needs GLIBC_{highest:?}: build it with scripts/build-fmu.sh (cargo zigbuild --target x86_64-unknown-linux-gnu.2.17)"
+    );
+    let dir = tempfile::tempdir().unwrap();
+    let so = dir.path().join("railtwin.so");
+    std::fs::write(&so, &bin).unwrap();
+    let out = Command::new("nm")
+        .args(["-D", "--defined-only"])
+        .arg(&so)
+        .output()
+        .expect("run nm (binutils)");
+    assert!(out.status.success());
+    let text = String::from_utf8_lossy(&out.stdout);
+    let symbols: Vec<&str> = text
+        .lines()
+        .filter_map(|l| l.split_whitespace().nth(2))
+        .collect();
+    let not_fmi: Vec<&&str> = symbols.iter().filter(|s| !s.starts_with("fmi2")).collect();
+    assert!(
+        not_fmi.is_empty(),
+        "exported symbols that are not fmi2*: {not_fmi:?}"
+    );
+    assert_eq!(
+        symbols.len(),
+        34,
+        "FMI 2.0 CS has 34 functions: {symbols:?}"
+    );
+    let needed = Command::new("objdump")
+        .arg("-p")
+        .arg(&so)
+        .output()
+        .expect("run objdump");
+    let text = String::from_utf8_lossy(&needed.stdout);
+    assert!(!text.contains("libgcc_s"), "the binary needs libgcc_s");
+}
