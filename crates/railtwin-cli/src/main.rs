@@ -1,12 +1,15 @@
 //! `railtwin`: simulate a metro vehicle over a direct-fixation track with failed fasteners.
 
 mod atomic_file;
+mod bench_suite;
 mod cli_error;
 mod cmd_bench;
+mod cmd_fmu;
 mod cmd_identify;
 mod cmd_paper;
 mod cmd_simulate;
 mod cmd_synth;
+mod cmd_verify;
 mod history;
 mod plots;
 mod runner;
@@ -53,6 +56,8 @@ enum Command {
         #[arg(long)]
         scenario: Option<std::path::PathBuf>,
     },
+    /// Package the FMI 2.0 Co-Simulation FMU (default: dist/railtwin.fmu).
+    Fmu(cmd_fmu::FmuArgs),
     /// Run one scenario and write its time history (CSV) and, optionally, plots.
     Simulate(cmd_simulate::SimulateArgs),
     /// Reproduce the paper's Section 5 (four cases) and compare with its numbers.
@@ -63,6 +68,8 @@ enum Command {
     Identify(cmd_identify::IdentifyArgs),
     /// Make synthetic measurements (and a matching experiment file) from a scenario.
     Synth(cmd_synth::SynthArgs),
+    /// Run the analytic and convergence checks of the model (pass/fail table).
+    Verify(cmd_verify::VerifyArgs),
 }
 
 fn run(cli: Cli) -> Result<(), CliError> {
@@ -78,11 +85,13 @@ fn run(cli: Cli) -> Result<(), CliError> {
             );
             Ok(())
         }
+        Command::Fmu(args) => cmd_fmu::run(args),
         Command::Simulate(args) => cmd_simulate::run(args),
         Command::Paper(args) => cmd_paper::run(args),
         Command::Bench(args) => cmd_bench::run(args),
         Command::Identify(args) => cmd_identify::run(args),
         Command::Synth(args) => cmd_synth::run(args),
+        Command::Verify(args) => cmd_verify::run(args),
     }
 }
 
