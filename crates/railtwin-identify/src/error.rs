@@ -39,6 +39,9 @@ pub enum IdentifyError {
         #[source]
         source: ModelError,
     },
+    /// The FMU of a black-box model failed or lacks a variable.
+    #[error("FMU: {0}")]
+    Fmu(String),
     /// The optimiser failed.
     #[error("the fit failed: {0}")]
     Solver(String),

@@ -9,6 +9,7 @@
 //! - [`experiment`]: the experiment file (TOML) and its measurements (CSV);
 //! - [`forward`]: the [`ForwardModel`] trait (gamma -> predicted measurements, optionally
 //!   with the Jacobian) and the in-process model with exact sensitivities;
+//! - [`fmu_model`]: an FMI 2.0 co-simulation FMU (via `railtwin-host`) as a black box;
 //! - [`solver`]: the least-squares problem and a projected Levenberg-Marquardt solver for
 //!   argmin (gamma stays in [0, 1]);
 //! - [`identify`]: locate-then-fit using the sparsity of failures, covariance, the result;
@@ -16,6 +17,7 @@
 
 pub mod error;
 pub mod experiment;
+pub mod fmu_model;
 pub mod forward;
 pub mod identify;
 pub mod solver;
@@ -23,5 +25,6 @@ pub mod synth;
 
 pub use error::IdentifyError;
 pub use experiment::{ExperimentSet, Method, Quantity};
+pub use fmu_model::FmuModel;
 pub use forward::{ForwardModel, InProcessModel};
 pub use identify::{identify, Identification, IdentifyResult, Options};

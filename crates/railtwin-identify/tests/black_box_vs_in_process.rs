@@ -2,14 +2,15 @@
 //! default finite differences, as an FMU would be used) gives the same detections as the
 //! in-process model with exact sensitivities, on a small case.
 //!
-//! The black box here wraps the in-process model and hides its Jacobian: the FMU importer
-//! (`railtwin-host`) was not on main when this was written, so the FMU itself is not tested.
+//! Two black boxes: the in-process model with its Jacobian hidden, and the packaged FMU
+//! (`dist/railtwin.fmu`, built by `scripts/build-fmu.sh`, or `$RAILTWIN_FMU`) loaded by
+//! `railtwin-host` ([`FmuModel`]).
 
 use nalgebra::DVector;
 use railtwin_identify::experiment::{Place, Quantity, Sensor};
 use railtwin_identify::synth::{self, SynthSpec};
 use railtwin_identify::{
-    identify, ExperimentSet, ForwardModel, IdentifyError, InProcessModel, Options,
+    identify, ExperimentSet, FmuModel, ForwardModel, IdentifyError, InProcessModel, Options,
 };
 use railtwin_model::{FailedFastener, Scenario};
 
@@ -110,4 +111,47 @@ fn finite_difference_black_box_finds_the_same_fasteners() {
         );
     }
     assert_eq!(bb.sensitivity_columns, 0);
+}
+
+fn fmu_path() -> std::path::PathBuf {
+    let p = std::env::var_os("RAILTWIN_FMU")
+        .map(std::path::PathBuf::from)
+        .unwrap_or_else(|| {
+            std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../dist/railtwin.fmu")
+        });
+    assert!(
+        p.is_file(),
+        "{} does not exist: build it with scripts/build-fmu.sh (or set RAILTWIN_FMU)",
+        p.display()
+    );
+    p
+}
+
+#[test]
+fn packaged_fmu_finds_the_same_fasteners() {
+    let dir = tempfile::tempdir().unwrap();
+    let set = small_set(dir.path());
+    let opts = Options::from_set(&set);
+    let in_process = InProcessModel::new(&set);
+    let fmu = FmuModel::new(&fmu_path(), &set).unwrap();
+    // the same physics: the FMU's predictions equal the in-process ones
+    let g: Vec<f64> = (0..set.candidates.len())
+        .map(|k| if k == 5 { 0.7 } else { 0.0 })
+        .collect();
+    let (a, b) = (in_process.predict(&g).unwrap(), fmu.predict(&g).unwrap());
+    let scale = a.amax();
+    let diff = (&a - &b).amax();
+    eprintln!("max |in-process - FMU| = {diff:e} (scale {scale:e})");
+    assert!(diff <= 1e-9 * scale, "predictions differ by {diff:e}");
+    let exact = identify(&set, &in_process, &opts).unwrap().result;
+    let bb = identify(&set, &fmu, &opts).unwrap().result;
+    eprintln!(
+        "in-process: {:?}\nFMU: {:?}\nforward runs: in-process {}, FMU {} in {:.1} s",
+        exact.detections, bb.detections, exact.forward_runs, bb.forward_runs, bb.wall_s
+    );
+    assert_eq!(exact.detections.len(), bb.detections.len());
+    for (a, b) in exact.detections.iter().zip(&bb.detections) {
+        assert!((a.x_m - b.x_m).abs() < 1e-6, "{a:?} vs {b:?}");
+        assert!((a.gamma - b.gamma).abs() < 2e-3, "{a:?} vs {b:?}");
+    }
 }

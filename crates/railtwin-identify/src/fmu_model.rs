@@ -1,0 +1,238 @@
+//! A black-box forward model: an FMI 2.0 co-simulation FMU loaded by `railtwin-host`.
+//!
+//! It implements [`ForwardModel::predict`] only; the Jacobian comes from the trait's default
+//! central finite differences (the perturbed runs in parallel, one FMU instance each).
+//!
+//! The FMU is driven by names (the railtwin FMU's variable table, structured naming):
+//! - every scalar key of the experiment's scenario (`run.speed_kmh`, `track.x_start_m`, ...)
+//!   that the FMU has as a parameter is set to the scenario's value;
+//! - `fastener_gamma[i]`, i counted from the first fastener at or after `track.x_start_m`
+//!   (the index of result.json): every one is set to 0, then the candidates to their gamma
+//!   (all fasteners outside the search range are healthy);
+//! - wayside rail displacement sensors take the slots `sensor_x_m[s]` and are read from
+//!   `sensor_rail_displacement_m[s]`; unused slots are put on the first sensor;
+//! - on-board: `contact_force_n[w]`, `rail_displacement_under_wheel_m[w]` (w = 1..4).
+//!
+//! Each sample time is a communication point (the FMU lands on it exactly); t = 0 is read
+//! after initialization (the static start).
+
+use std::sync::atomic::{AtomicU64, Ordering};
+
+use nalgebra::DVector;
+use railtwin_host::{Fmu, StepResult};
+
+use crate::error::IdentifyError;
+use crate::experiment::{Candidate, ExperimentSet, Place, Quantity};
+use crate::forward::ForwardModel;
+
+/// How one sensor is read from the FMU.
+#[derive(Debug, Clone)]
+struct Output {
+    name: String,
+}
+
+#[derive(Debug, Clone)]
+struct FmuPass {
+    /// (name, value) of the parameters set at initialization.
+    parameters: Vec<(String, f64)>,
+    outputs: Vec<Output>,
+    times_s: Vec<f64>,
+}
+
+/// An FMU as a [`ForwardModel`] (black box, finite-difference Jacobian).
+pub struct FmuModel {
+    fmu: Fmu,
+    passes: Vec<FmuPass>,
+    candidates: Vec<Candidate>,
+    n_gammas: usize,
+    n_outputs: usize,
+    runs: AtomicU64,
+}
+
+fn fmu_err(e: railtwin_host::HostError) -> IdentifyError {
+    IdentifyError::Fmu(e.to_string())
+}
+
+/// Scalar `section.key` values of a scenario.
+fn scenario_parameters(sc: &railtwin_model::Scenario) -> Vec<(String, f64)> {
+    let mut out = Vec::new();
+    if let Ok(serde_json::Value::Object(sections)) = serde_json::to_value(sc) {
+        for (section, v) in sections {
+            if let serde_json::Value::Object(keys) = v {
+                for (key, val) in keys {
+                    let x = match val {
+                        serde_json::Value::Number(n) => n.as_f64(),
+                        serde_json::Value::Bool(b) => Some(if b { 1.0 } else { 0.0 }),
+                        _ => None,
+                    };
+                    if let Some(x) = x {
+                        out.push((format!("{section}.{key}"), x));
+                    }
+                }
+            }
+        }
+    }
+    out
+}
+
+impl FmuModel {
+    /// Opens the FMU at `path` for the experiments of `set`.
+    pub fn new(path: &std::path::Path, set: &ExperimentSet) -> Result<Self, IdentifyError> {
+        let fmu = Fmu::open(path).map_err(fmu_err)?;
+        let md = fmu.description().clone();
+        let has_param = |name: &str| {
+            md.variable(name)
+                .is_some_and(|v| v.causality == "parameter")
+        };
+        let n_gammas = (0..)
+            .take_while(|i| md.variable(&format!("fastener_gamma[{i}]")).is_some())
+            .count();
+        if let Some(c) = set.candidates.iter().find(|c| c.index >= n_gammas) {
+            return Err(IdentifyError::Fmu(format!(
+                "the FMU has fastener_gamma[0 .. {}]; the fastener at {} m is number {}",
+                n_gammas.saturating_sub(1),
+                c.x_m,
+                c.index
+            )));
+        }
+        let mut passes = Vec::new();
+        let mut n_outputs = 0;
+        for e in &set.experiments {
+            let mut parameters: Vec<(String, f64)> = scenario_parameters(&e.scenario)
+                .into_iter()
+                .filter(|(n, _)| has_param(n))
+                .collect();
+            let mut outputs = Vec::new();
+            let mut slot = 0;
+            let mut first_x = None;
+            for s in &e.sensors {
+                let name = match (s.quantity, s.place) {
+                    (Quantity::RailDisplacement, Place::Rail { x_m }) => {
+                        let p = format!("sensor_x_m[{slot}]");
+                        if !has_param(&p) {
+                            return Err(IdentifyError::Fmu(format!(
+                                "the FMU has {slot} rail sensor slots (sensor_x_m[i]); sensor {} needs one more",
+                                s.column
+                            )));
+                        }
+                        parameters.push((p, x_m));
+                        first_x.get_or_insert(x_m);
+                        slot += 1;
+                        format!("sensor_rail_displacement_m[{}]", slot - 1)
+                    }
+                    (Quantity::ContactForce, Place::Wheelset(w)) => {
+                        format!("contact_force_n[{}]", w + 1)
+                    }
+                    (Quantity::RailDeflectionUnderWheel, Place::Wheelset(w)) => {
+                        format!("rail_displacement_under_wheel_m[{}]", w + 1)
+                    }
+                    (q, _) => {
+                        return Err(IdentifyError::Fmu(format!(
+                            "sensor {}: {} is not an output of the FMU",
+                            s.column,
+                            q.name()
+                        )))
+                    }
+                };
+                if md.variable(&name).is_none() {
+                    return Err(IdentifyError::Fmu(format!("the FMU has no output {name}")));
+                }
+                outputs.push(Output { name });
+            }
+            let park =
+                first_x.unwrap_or(0.5 * (e.scenario.track.x_start_m + e.scenario.track.x_end_m));
+            let mut i = slot;
+            while has_param(&format!("sensor_x_m[{i}]")) {
+                parameters.push((format!("sensor_x_m[{i}]"), park));
+                i += 1;
+            }
+            n_outputs += outputs.len() * e.times_s.len();
+            passes.push(FmuPass {
+                parameters,
+                outputs,
+                times_s: e.times_s.clone(),
+            });
+        }
+        Ok(Self {
+            fmu,
+            passes,
+            candidates: set.candidates.clone(),
+            n_gammas,
+            n_outputs,
+            runs: AtomicU64::new(0),
+        })
+    }
+
+    fn run_pass(
+        &self,
+        p: &FmuPass,
+        gamma: &[f64],
+        out: &mut Vec<f64>,
+    ) -> Result<(), IdentifyError> {
+        self.runs.fetch_add(1, Ordering::Relaxed);
+        let n = p.times_s.len();
+        let mut inst = self.fmu.instantiate("identify").map_err(fmu_err)?;
+        let t_end = *p.times_s.last().expect("measurements are never empty");
+        inst.setup_experiment(0.0, Some(t_end)).map_err(fmu_err)?;
+        inst.enter_initialization_mode().map_err(fmu_err)?;
+        for (name, v) in &p.parameters {
+            inst.set_by_name(name, *v).map_err(fmu_err)?;
+        }
+        for i in 0..self.n_gammas {
+            inst.set_real_by_name(&format!("fastener_gamma[{i}]"), 0.0)
+                .map_err(fmu_err)?;
+        }
+        for (c, g) in self.candidates.iter().zip(gamma) {
+            inst.set_real_by_name(&format!("fastener_gamma[{}]", c.index), g.clamp(0.0, 1.0))
+                .map_err(fmu_err)?;
+        }
+        inst.exit_initialization_mode().map_err(fmu_err)?;
+        let vrs: Vec<u32> = p
+            .outputs
+            .iter()
+            .map(|o| inst.vr(&o.name))
+            .collect::<Result<_, _>>()
+            .map_err(fmu_err)?;
+        let mut values = vec![0.0; p.outputs.len() * n];
+        let mut t = 0.0;
+        for (k, &tk) in p.times_s.iter().enumerate() {
+            if tk > t {
+                if inst.do_step(t, tk - t).map_err(fmu_err)? == StepResult::Discarded {
+                    return Err(IdentifyError::Fmu(format!(
+                        "the FMU stopped early at t = {tk} s"
+                    )));
+                }
+                t = tk;
+            }
+            let y = inst.get_real(&vrs).map_err(fmu_err)?;
+            for (s, v) in y.iter().enumerate() {
+                values[s * n + k] = *v;
+            }
+        }
+        inst.terminate().map_err(fmu_err)?;
+        out.extend_from_slice(&values);
+        Ok(())
+    }
+}
+
+impl ForwardModel for FmuModel {
+    fn n_params(&self) -> usize {
+        self.candidates.len()
+    }
+
+    fn n_outputs(&self) -> usize {
+        self.n_outputs
+    }
+
+    fn predict(&self, gamma: &[f64]) -> Result<DVector<f64>, IdentifyError> {
+        let mut out = Vec::with_capacity(self.n_outputs);
+        for p in &self.passes {
+            self.run_pass(p, gamma, &mut out)?;
+        }
+        Ok(DVector::from_vec(out))
+    }
+
+    fn forward_runs(&self) -> u64 {
+        self.runs.load(Ordering::Relaxed)
+    }
+}
