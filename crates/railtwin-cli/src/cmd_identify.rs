@@ -7,7 +7,9 @@ use std::time::Duration;
 
 use indicatif::{ProgressBar, ProgressStyle};
 use railtwin_identify::experiment::Place;
-use railtwin_identify::{identify, ExperimentSet, IdentifyError, InProcessModel, Options};
+use railtwin_identify::{
+    identify, ExperimentSet, FmuModel, ForwardModel, IdentifyError, InProcessModel, Options,
+};
 
 use crate::plots::{self, Chart, Curve};
 use crate::{atomic_file, CliError};
@@ -29,6 +31,10 @@ pub struct IdentifyArgs {
     /// fitted signals (PNG).
     #[arg(long, value_name = "DIR")]
     pub plots: Option<PathBuf>,
+    /// Use this FMI 2.0 co-simulation FMU as the model (a black box: finite-difference
+    /// Jacobian) instead of the in-process model with exact sensitivities.
+    #[arg(long, value_name = "FILE.fmu")]
+    pub fmu: Option<PathBuf>,
     /// Print every step of the fit (rounds, fasteners added, iterations) on stderr.
     #[arg(long, short)]
     pub verbose: bool,
@@ -117,7 +123,10 @@ pub fn run(args: IdentifyArgs) -> Result<(), CliError> {
         set.search.x_min_m,
         set.search.x_max_m
     );
-    let model = InProcessModel::new(&set);
+    let model: Box<dyn ForwardModel> = match &args.fmu {
+        Some(p) => Box::new(FmuModel::new(p, &set).map_err(cli_error)?),
+        None => Box::new(InProcessModel::new(&set)),
+    };
     let pb = spinner();
     let mut opts = Options::from_set(&set);
     let pb2 = pb.clone();
@@ -129,7 +138,7 @@ pub fn run(args: IdentifyArgs) -> Result<(), CliError> {
         }
         pb2.set_message(m.to_string());
     }));
-    let id = identify(&set, &model, &opts);
+    let id = identify(&set, model.as_ref(), &opts);
     pb.finish_and_clear();
     let id = id.map_err(cli_error)?;
     let r = &id.result;
