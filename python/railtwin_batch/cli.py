@@ -1,0 +1,298 @@
+"""Command line: ``railtwin-batch validate-paper`` and ``railtwin-batch sweep``.
+
+Exit codes: 0 success; 1 a check failed (validate-paper) or, with --fail-on-error, a run
+failed (sweep); 2 bad input (the message names the option, the value and what is allowed).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import sys
+import time
+import zipfile
+from pathlib import Path
+from typing import List, Optional
+
+DEFAULT_FMU = os.environ.get("RAILTWIN_FMU", "dist/railtwin.fmu")
+
+EPILOG_TOP = """\
+Build the FMU first (from the repository root):
+  scripts/build-fmu.sh                 # writes dist/railtwin.fmu
+then, for example:
+  railtwin-batch validate-paper
+  railtwin-batch sweep --gamma 0:1:11 --speed 40:120:9
+  railtwin-batch sweep --design montecarlo --n-runs 200 --kf-dist normal --kf-mean 0.9 --kf-cov 0.1
+"""
+
+
+class _Fmt(argparse.ArgumentDefaultsHelpFormatter, argparse.RawDescriptionHelpFormatter):
+    pass
+
+
+def _common(p: argparse.ArgumentParser, out_default: str, step_default: float) -> None:
+    p.add_argument("--fmu", default=DEFAULT_FMU, metavar="PATH",
+                   help="the packaged railtwin FMU (env RAILTWIN_FMU overrides the default)")
+    p.add_argument("--out-dir", default=out_default, metavar="DIR",
+                   help="output directory (created if missing)")
+    p.add_argument("--step", type=float, default=step_default, metavar="SECONDS",
+                   help="communication step of fmpy's doStep loop, s; the FMU sub-steps it "
+                        "with its internal dt (1e-4 s) and the extremes are taken over the "
+                        "communication points")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    ap = argparse.ArgumentParser(
+        prog="railtwin-batch",
+        description="Drive the railtwin FMU (FMI 2.0 co-simulation) from Python: validate it "
+                    "against the paper (Wang, Mao & Hu 2015) and run parameter sweeps and "
+                    "Monte Carlo designs on Dask.",
+        epilog=EPILOG_TOP,
+        formatter_class=_Fmt,
+    )
+    sub = ap.add_subparsers(dest="command", required=True, metavar="COMMAND")
+
+    v = sub.add_parser(
+        "validate-paper",
+        help="run the paper's four cases through the FMU and check the numbers",
+        formatter_class=_Fmt,
+        description="Runs the paper's Section 5 through the FMU with fmpy: gamma = 0, 0.5, 1 "
+                    "for the fastener at 65.2 m at 80 km/h and the 62 km/h validation case, "
+                    "100 m of travel from x_front = 0. Prints the FMU's numbers beside the "
+                    "paper's (and the in-process Rust model's), writes Figs. 5-8 "
+                    "(fig5_rail_displacement_62kmh.png, fig6_contact_force_w1.png, "
+                    "fig7_carbody_acceleration.png, fig8_rail_displacement_fsf.png), "
+                    "validate.json and one time-series CSV per case into --out-dir. Exits 1 "
+                    "when a force or displacement is more than 1 %% from the paper (the "
+                    "carbody acceleration ratios are reported, not checked).",
+        epilog="Example:\n  railtwin-batch validate-paper --fmu dist/railtwin.fmu --out-dir out/validate",
+    )
+    _common(v, "out/validate-paper", 1e-4)
+
+    s = sub.add_parser(
+        "sweep",
+        help="run a grid or Monte Carlo design on Dask",
+        formatter_class=_Fmt,
+        description="Runs a design through the FMU on Dask (an in-process LocalCluster by "
+                    "default, or --scheduler tcp://HOST:PORT), one FMU instance per worker "
+                    "thread, reset between runs. Writes results.csv (one row per run: its "
+                    "inputs; contact_force_max_n (all wheelsets), contact_force_w1_min_n/"
+                    "_max_n, rail_u_fsf_max_m (rail displacement at the failed fastener, or "
+                    "at --sensor-x for Monte Carlo), rail_u_under_wheel_max_m, "
+                    "carbody_acc_max_m_s2 (largest magnitude), t_end_s, n_samples; status "
+                    "ok/failed/stopped, message (the FMU's log text), wall_s, worker) and "
+                    "plots: heatmap_x<pos>.png over gamma and speed for a grid, "
+                    "histograms.png and kf_factors.csv for Monte Carlo. A failed run is a "
+                    "row with its message; the other runs go on.",
+        epilog="Value lists: a comma list (0,0.5,1) or start:stop:count (0:1:11).\n"
+               "Examples:\n"
+               "  railtwin-batch sweep --gamma 0:1:11 --speed 40:120:9\n"
+               "  railtwin-batch sweep --gamma 0,1 --speed 80 --failure-x 65.2,70.2 --serial\n"
+               "  railtwin-batch sweep --design montecarlo --n-runs 100 --seed 7 --kf-cov 0.2\n"
+               "  railtwin-batch sweep --scheduler tcp://10.0.0.5:8786 --gamma 0:1:21 --speed 40:160:13",
+    )
+    _common(s, "out/sweep", 1e-3)
+    s.add_argument("--design", choices=["grid", "montecarlo"], default="grid",
+                   help="grid: every (gamma, speed, failure position); montecarlo: random "
+                        "stiffness of every fastener")
+    s.add_argument("--gamma", default="0:1:5", metavar="LIST",
+                   help="grid: invalidation factors of the failed fastener (0 healthy .. 1 failed)")
+    s.add_argument("--speed", default="80", metavar="LIST", help="speeds, km/h (montecarlo: one value)")
+    s.add_argument("--failure-x", default="65.2", metavar="LIST",
+                   help="grid: failed fastener positions, m (on the 0.625 m fastener grid)")
+    s.add_argument("--distance", type=float, default=100.0, metavar="M",
+                   help="travel of the leading wheelset, m")
+    s.add_argument("--x-front-start", type=float, default=0.0, metavar="M",
+                   help="start position of the leading wheelset, m")
+    s.add_argument("--settle", type=float, default=0.0, metavar="M",
+                   help="metres of travel left out of the extremes (start-up transient)")
+    s.add_argument("--dt", type=float, default=None, metavar="SECONDS",
+                   help="internal time step of the FMU, s (default: the FMU's, 1e-4)")
+    s.add_argument("--n-runs", type=int, default=50, help="montecarlo: number of runs")
+    s.add_argument("--seed", type=int, default=1, help="montecarlo: random seed")
+    s.add_argument("--kf-dist", choices=["normal", "lognormal", "uniform"], default="normal",
+                   help="montecarlo: distribution of each fastener's stiffness factor kf_i/kf")
+    s.add_argument("--kf-mean", type=float, default=0.9, help="montecarlo: mean factor (normal, lognormal)")
+    s.add_argument("--kf-cov", type=float, default=0.1,
+                   help="montecarlo: coefficient of variation (normal, lognormal)")
+    s.add_argument("--kf-range", default="0.5,1.0", metavar="LOW,HIGH", help="montecarlo: uniform bounds")
+    s.add_argument("--sensor-x", type=float, default=65.2, metavar="M",
+                   help="montecarlo: fastener position whose rail displacement is rail_u_fsf_max_m")
+    s.add_argument("--scheduler", default=None, metavar="tcp://HOST:PORT",
+                   help="Dask scheduler of a running cluster (default: an in-process LocalCluster)")
+    s.add_argument("--workers", type=int, default=2, help="LocalCluster worker processes")
+    s.add_argument("--threads-per-worker", type=int, default=1,
+                   help="LocalCluster threads per worker (one FMU instance per thread)")
+    s.add_argument("--serial", action="store_true", help="no Dask: every run in this process")
+    s.add_argument("--fail-on-error", action="store_true", help="exit 1 if any run failed")
+    return ap
+
+
+def _check_fmu(path: str) -> Path:
+    from .track import BadInput
+
+    p = Path(path)
+    if not p.is_file():
+        raise BadInput(f"--fmu {path}: no such file (build it with scripts/build-fmu.sh)")
+    if not zipfile.is_zipfile(p):
+        raise BadInput(f"--fmu {path}: not an FMU (not a zip archive)")
+    with zipfile.ZipFile(p) as z:
+        if "modelDescription.xml" not in z.namelist():
+            raise BadInput(f"--fmu {path}: not an FMU (no modelDescription.xml at the zip root)")
+    return p
+
+
+def _check_step(step: float) -> None:
+    from .track import BadInput
+
+    if not (step > 0 and step <= 1.0):
+        raise BadInput(f"--step {step}: allowed is 0 < step <= 1 s")
+
+
+def cmd_validate(args) -> int:
+    import pandas as pd
+    from tqdm import tqdm
+
+    from . import paper, plots
+    from .atomic import atomic_path, write_csv
+    from .fmu_runner import FmuRunner
+
+    fmu = _check_fmu(args.fmu)
+    _check_step(args.step)
+    out = Path(args.out_dir)
+    runner = FmuRunner(fmu)
+    results = {}
+    t0 = time.perf_counter()
+    for i, case in enumerate(tqdm(paper.CASES, desc="paper cases", unit="case",
+                                  disable=args.no_progress)):
+        results[case.name] = runner.run(case.spec(i, args.step), record=True)
+    wall = time.perf_counter() - t0
+    runner.close()
+    checks = paper.evaluate(results)
+    print(paper.table_text(results, checks))
+    print(f"({len(paper.CASES)} cases through {fmu} in {wall:.1f} s, communication step {args.step} s)")
+
+    for name, r in results.items():
+        if r.series is not None:
+            write_csv(pd.DataFrame(r.series), out / f"{name}.csv")
+    if all(r.series is not None and len(r.series["time_s"]) > 1 for r in results.values()):
+        for p in plots.paper_figures(results, out):
+            print(f"wrote {p}")
+    doc = {
+        "fmu": str(fmu),
+        "step_s": args.step,
+        "cases": [r.row for r in results.values()],
+        "checks": [
+            {"quantity": c.check.quantity, "value": c.value, "unit": c.check.unit,
+             "paper": c.check.paper * c.check.scale, "rel_err": c.rel_err,
+             "rel_tol": c.check.rel_tol, "in_process": c.check.rust, "passed": c.passed}
+            for c in checks
+        ],
+    }
+    with atomic_path(out / "validate.json") as tmp:
+        Path(tmp).write_text(json.dumps(doc, indent=2, default=float))
+    failed = [c for c in checks if not c.passed]
+    if failed:
+        print(f"FAIL: {len(failed)} of {len(checks)} checks outside tolerance", file=sys.stderr)
+        return 1
+    print(f"PASS: all {len(checks)} checks within tolerance")
+    return 0
+
+
+def cmd_sweep(args) -> int:
+    from . import plots
+    from .atomic import write_csv
+    from fmpy import read_model_description
+
+    from .sweep import (
+        BatchTiming,
+        StiffnessDistribution,
+        grid_design,
+        monte_carlo_design,
+        parse_values,
+        run_dask,
+        run_serial,
+    )
+    from .track import BadInput, TrackGrid
+
+    fmu = _check_fmu(args.fmu)
+    _check_step(args.step)
+    if not args.distance > 0:
+        raise BadInput(f"--distance {args.distance}: must be > 0 m")
+    if args.workers < 1 or args.threads_per_worker < 1:
+        raise BadInput("--workers and --threads-per-worker must be >= 1")
+    md = read_model_description(str(fmu))
+    start = {v.name: float(v.start) for v in md.modelVariables if v.start is not None}
+    grid = TrackGrid.from_start_values(start)  # the FMU's default track
+    out = Path(args.out_dir)
+    common = dict(distance_m=args.distance, x_front_start_m=args.x_front_start,
+                  step_s=args.step, dt_s=args.dt, settle_m=args.settle)
+    factors = None
+    if args.design == "grid":
+        specs = grid_design(parse_values(args.gamma, "--gamma"), parse_values(args.speed, "--speed"),
+                            parse_values(args.failure_x, "--failure-x"), grid, **common)
+    else:
+        speeds = parse_values(args.speed, "--speed")
+        if len(speeds) != 1:
+            raise BadInput(f"--speed {args.speed!r}: montecarlo takes one speed")
+        low_high = parse_values(args.kf_range, "--kf-range")
+        if len(low_high) != 2 or not low_high[0] < low_high[1]:
+            raise BadInput(f"--kf-range {args.kf_range!r}: expected LOW,HIGH with LOW < HIGH")
+        if not (args.kf_mean > 0 and args.kf_cov >= 0):
+            raise BadInput(f"--kf-mean {args.kf_mean} / --kf-cov {args.kf_cov}: need mean > 0, cov >= 0")
+        dist = StiffnessDistribution(args.kf_dist, args.kf_mean, args.kf_cov, *low_high)
+        grid.index_of(args.sensor_x)
+        specs, factors = monte_carlo_design(args.n_runs, args.seed, dist, grid, speed_kmh=speeds[0],
+                                            sensor_x_m=args.sensor_x, **common)
+        clipped = sum(s.inputs["n_clipped_stiffer"] for s in specs)
+        if clipped:
+            print(f"note: {clipped} of {len(specs) * len(grid.positions_m())} draws were stiffer "
+                  "than nominal (kf_i/kf > 1) and run as healthy fasteners: the FMU has only "
+                  "fastener_gamma[i] (k_i = (1 - gamma_i) kf), no per-fastener stiffness above kf",
+                  file=sys.stderr)
+    print(f"{len(specs)} runs ({args.design}) through {fmu}", file=sys.stderr)
+    t0 = time.perf_counter()
+    progress = not args.no_progress
+    if args.serial:
+        df = run_serial(specs, str(fmu), progress=progress)
+    else:
+        timing = BatchTiming()
+        df = run_dask(specs, str(fmu), scheduler=args.scheduler, n_workers=args.workers,
+                      threads_per_worker=args.threads_per_worker, progress=progress, timing=timing)
+    wall = time.perf_counter() - t0
+    path = write_csv(df, out / "results.csv")
+    print(f"wrote {path}")
+    if factors is not None:
+        print(f"wrote {write_csv(factors, out / 'kf_factors.csv')}")
+    ok = df[df["status"] == "ok"]
+    if args.design == "grid" and len(ok):
+        for x, part in df.groupby("failure_x_m"):
+            p = plots.heatmap(part, out / f"heatmap_x{x:g}.png",
+                              title=f"failed fastener at {x:g} m, {args.distance:g} m of travel")
+            print(f"wrote {p}")
+    elif len(ok):
+        print(f"wrote {plots.histograms(df, out / 'histograms.png', title=f'{len(ok)} Monte Carlo runs')}")
+    n_bad = int((df["status"] != "ok").sum())
+    print(f"{len(df) - n_bad} ok, {n_bad} not ok, {wall:.1f} s")
+    for _, r in df[df["status"] != "ok"].iterrows():
+        print(f"  run {r['run_id']}: {r['status']}: {r['message']}")
+    return 1 if (n_bad and args.fail_on_error) else 0
+
+
+def main(argv: Optional[List[str]] = None) -> int:
+    from .track import BadInput
+
+    args = build_parser().parse_args(argv)
+    try:
+        if args.command == "validate-paper":
+            return cmd_validate(args)
+        return cmd_sweep(args)
+    except BadInput as e:
+        print(f"railtwin-batch {args.command}: error: {e}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())

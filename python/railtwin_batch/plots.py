@@ -1,0 +1,124 @@
+"""Figures: the paper's Figs. 5-8 (validate-paper), heatmaps and histograms (sweep)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Dict, List
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import pandas as pd  # noqa: E402
+
+from . import names  # noqa: E402
+from .atomic import atomic_path  # noqa: E402
+from .fmu_runner import RunResult  # noqa: E402
+
+
+def _save(fig, path: Path) -> Path:
+    with atomic_path(path) as tmp:
+        fig.savefig(tmp, dpi=120, format="png")
+    plt.close(fig)
+    return path
+
+
+def paper_figures(results: Dict[str, RunResult], out_dir: Path) -> List[Path]:
+    """Figs. 5-8 of the paper from the four validate-paper runs."""
+    out = []
+    labels = {"gamma0_80kmh": "gamma = 0", "gamma0.5_80kmh": "gamma = 0.5", "gamma1_80kmh": "gamma = 1"}
+
+    v = results["validation_62kmh"].series
+    fig, ax = plt.subplots(figsize=(8, 4))
+    ax.plot(v["time_s"], 1e3 * v[names.sensor_displacement(0)], lw=0.8)
+    ax.set(xlabel="time [s]", ylabel="rail displacement [mm] (down +)",
+           title="Fig. 5: rail displacement at x = 65.2 m, 62 km/h, no failed fastener")
+    ax.grid(alpha=0.3)
+    out.append(_save(fig, out_dir / "fig5_rail_displacement_62kmh.png"))
+
+    fig, ax = plt.subplots(figsize=(8, 4))
+    for name, label in labels.items():
+        s = results[name].series
+        ax.plot(s[names.X_FRONT], 1e-3 * s[names.contact_force(1)], lw=0.8, label=label)
+    ax.axvline(65.2, color="k", lw=0.5, ls="--")
+    ax.set(xlabel="position of wheelset 1 [m]", ylabel="contact force [kN]",
+           title="Fig. 6: wheelset-1 contact force, 80 km/h, FSF at 65.2 m")
+    ax.legend()
+    ax.grid(alpha=0.3)
+    out.append(_save(fig, out_dir / "fig6_contact_force_w1.png"))
+
+    fig, ax = plt.subplots(figsize=(8, 4))
+    for name, label in labels.items():
+        s = results[name].series
+        ax.plot(s["time_s"], s[names.CARBODY_ACC], lw=0.8, label=label)
+    ax.set(xlabel="time [s]", ylabel="carbody acceleration [m/s^2] (down +)",
+           title="Fig. 7: carbody vertical acceleration, 80 km/h")
+    ax.legend()
+    ax.grid(alpha=0.3)
+    out.append(_save(fig, out_dir / "fig7_carbody_acceleration.png"))
+
+    fig, ax = plt.subplots(figsize=(8, 4))
+    for name, label in labels.items():
+        s = results[name].series
+        ax.plot(s["time_s"], 1e3 * s[names.sensor_displacement(0)], lw=0.8, label=label)
+    ax.set(xlabel="time [s]", ylabel="rail displacement [mm] (down +)",
+           title="Fig. 8: rail displacement at the failed fastener (65.2 m), 80 km/h")
+    ax.legend()
+    ax.grid(alpha=0.3)
+    out.append(_save(fig, out_dir / "fig8_rail_displacement_fsf.png"))
+    return out
+
+
+# Heatmap panels: column, scale to display units, colour-bar label.
+HEATMAP_PANELS = [
+    ("contact_force_max_n", 1e-3, "max contact force (all wheelsets) [kN]"),
+    ("rail_u_fsf_max_m", 1e3, "max rail displacement at the failed fastener [mm]"),
+    ("carbody_acc_max_m_s2", 1.0, "max |carbody acceleration| [m/s^2]"),
+]
+
+
+def heatmap(df: pd.DataFrame, path: Path, columns=None, title: str = "") -> Path:
+    """Heatmaps over gamma (x) and speed (y) of the given summary columns (ok runs only)."""
+    panels = [p for p in HEATMAP_PANELS if columns is None or p[0] in columns]
+    ok = df[df["status"] == "ok"]
+    fig, axes = plt.subplots(1, len(panels), figsize=(5.2 * len(panels), 4.2), squeeze=False)
+    for ax, (col, scale, label) in zip(axes[0], panels):
+        piv = ok.pivot_table(index="speed_kmh", columns="gamma", values=col, aggfunc="mean") * scale
+        g = piv.columns.to_numpy(dtype=float)
+        v = piv.index.to_numpy(dtype=float)
+        im = ax.pcolormesh(_edges(g), _edges(v), piv.to_numpy(), shading="flat", cmap="viridis")
+        fig.colorbar(im, ax=ax, label=label)
+        if piv.size <= 120:
+            for iy, vy in enumerate(v):
+                for ix, gx in enumerate(g):
+                    z = piv.to_numpy()[iy, ix]
+                    if np.isfinite(z):
+                        ax.text(gx, vy, f"{z:.3g}", ha="center", va="center", fontsize=6, color="w")
+        ax.set(xlabel="gamma of the failed fastener", ylabel="speed [km/h]")
+    if title:
+        fig.suptitle(title)
+    fig.tight_layout()
+    return _save(fig, path)
+
+
+def _edges(c: np.ndarray) -> np.ndarray:
+    """Cell edges around sorted centres."""
+    if len(c) == 1:
+        return np.array([c[0] - 0.5, c[0] + 0.5])
+    mid = (c[1:] + c[:-1]) / 2
+    return np.concatenate([[2 * c[0] - mid[0]], mid, [2 * c[-1] - mid[-1]]])
+
+
+def histograms(df: pd.DataFrame, path: Path, title: str = "") -> Path:
+    """Distributions of the summary outputs over the ok runs of a Monte Carlo design."""
+    ok = df[df["status"] == "ok"]
+    panels = HEATMAP_PANELS + [("rail_u_under_wheel_max_m", 1e3, "max rail displacement under a wheel [mm]")]
+    fig, axes = plt.subplots(1, len(panels), figsize=(4.2 * len(panels), 3.6), squeeze=False)
+    for ax, (col, scale, label) in zip(axes[0], panels):
+        ax.hist(ok[col].to_numpy() * scale, bins=min(30, max(5, len(ok) // 3)))
+        ax.set(xlabel=label, ylabel="runs")
+    if title:
+        fig.suptitle(title)
+    fig.tight_layout()
+    return _save(fig, path)

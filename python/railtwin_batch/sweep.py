@@ -1,0 +1,329 @@
+"""Batches of FMU runs: designs (grid, Monte Carlo) and their execution, serial or on Dask.
+
+On Dask every worker thread holds ONE FMU instance (:class:`FmuRunner`), created at its first
+task and reset between runs. The FMU file itself is scattered to the workers once (they need
+no shared file system). A run that fails is a row with ``status = "failed"`` and the FMU's
+message; a task whose worker dies is recorded the same way, so no run is ever lost.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import hashlib
+import logging
+import os
+import socket
+import tempfile
+import threading
+import time
+import uuid
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Iterable, List, Optional, Sequence, Tuple
+
+import numpy as np
+import pandas as pd
+
+from .fmu_runner import SUMMARY_COLUMNS, FmuRunner, RunSpec
+from .track import BadInput, TrackGrid
+
+# ----- designs ------------------------------------------------------------------------------
+
+
+def grid_design(
+    gammas: Sequence[float],
+    speeds_kmh: Sequence[float],
+    failure_xs_m: Sequence[float],
+    grid: TrackGrid,
+    distance_m: float = 100.0,
+    x_front_start_m: float = 0.0,
+    step_s: float = 1e-3,
+    dt_s: Optional[float] = None,
+    settle_m: float = 0.0,
+) -> List[RunSpec]:
+    """Full factorial: every (gamma, speed, failure position); sensor 0 on the failed fastener.
+
+    Failure positions are checked against the fastener grid here (BadInput); gammas are
+    passed to the FMU as given, so that an out-of-range gamma is a failed run with the FMU's
+    message, like any other refused parameter."""
+    for x in failure_xs_m:
+        grid.index_of(x)
+    for v in speeds_kmh:
+        if not v > 0:
+            raise BadInput(f"--speed {v}: speeds must be > 0 km/h")
+    specs = []
+    for x in failure_xs_m:
+        for v in speeds_kmh:
+            for g in gammas:
+                specs.append(
+                    RunSpec(
+                        run_id=len(specs),
+                        speed_kmh=float(v),
+                        failed_fasteners={float(x): float(g)},
+                        sensor_x_m=float(x),
+                        distance_m=distance_m,
+                        x_front_start_m=x_front_start_m,
+                        step_s=step_s,
+                        dt_s=dt_s,
+                        settle_m=settle_m,
+                        inputs={"gamma": float(g), "failure_x_m": float(x)},
+                    )
+                )
+    return specs
+
+
+@dataclass(frozen=True)
+class StiffnessDistribution:
+    """Distribution of the fastener stiffness factor s = kf_i / kf (Mehrali et al.: random
+    foundation stiffness along the track). ``kind`` is normal or lognormal (``mean``, ``cov``
+    of s) or uniform (``low``, ``high``)."""
+
+    kind: str = "normal"
+    mean: float = 0.9
+    cov: float = 0.1
+    low: float = 0.5
+    high: float = 1.0
+
+    def draw(self, rng: np.random.Generator, n: int) -> np.ndarray:
+        if self.kind == "normal":
+            return rng.normal(self.mean, self.cov * self.mean, n)
+        if self.kind == "lognormal":
+            s2 = np.log1p(self.cov**2)
+            return rng.lognormal(np.log(self.mean) - s2 / 2, np.sqrt(s2), n)
+        if self.kind == "uniform":
+            return rng.uniform(self.low, self.high, n)
+        raise BadInput(f"--kf-dist {self.kind!r}: allowed are normal, lognormal, uniform")
+
+
+def monte_carlo_design(
+    n_runs: int,
+    seed: int,
+    dist: StiffnessDistribution,
+    grid: TrackGrid,
+    speed_kmh: float = 80.0,
+    sensor_x_m: float = 65.2,
+    distance_m: float = 100.0,
+    x_front_start_m: float = 0.0,
+    step_s: float = 1e-3,
+    dt_s: Optional[float] = None,
+    settle_m: float = 0.0,
+) -> Tuple[List[RunSpec], pd.DataFrame]:
+    """Random fastener stiffness along the whole rail, one draw of every fastener per run.
+
+    The FMU has one per-fastener parameter, ``fastener_gamma[i]`` (k_i = (1 - gamma_i) kf), so
+    a factor s maps to gamma = 1 - s, clipped to [0, 1]: draws stiffer than nominal (s > 1)
+    become healthy fasteners (counted in ``n_clipped_stiffer``). Run r's draws come from
+    ``numpy.random.default_rng([seed, r])``: reproducible whatever the order of execution.
+    Returns the specs and the drawn factors (one row per run, one column per fastener)."""
+    if n_runs < 1:
+        raise BadInput(f"--n-runs {n_runs}: must be >= 1")
+    if not speed_kmh > 0:
+        raise BadInput(f"--speed {speed_kmh}: must be > 0 km/h")
+    n_f = len(grid.positions_m())
+    specs, draws = [], []
+    for r in range(n_runs):
+        rng = np.random.default_rng([seed, r])
+        s = dist.draw(rng, n_f)
+        draws.append(s)
+        gamma = np.clip(1.0 - s, 0.0, 1.0)
+        specs.append(
+            RunSpec(
+                run_id=r,
+                speed_kmh=float(speed_kmh),
+                sensor_x_m=sensor_x_m,
+                distance_m=distance_m,
+                x_front_start_m=x_front_start_m,
+                step_s=step_s,
+                dt_s=dt_s,
+                settle_m=settle_m,
+                fastener_gamma={i: float(g) for i, g in enumerate(gamma)},
+                inputs={
+                    "seed": seed,
+                    "kf_dist": dist.kind,
+                    "kf_factor_min": float(s.min()),
+                    "kf_factor_mean": float(s.mean()),
+                    "kf_factor_at_sensor": float(s[grid.index_of(sensor_x_m)]),
+                    "n_clipped_stiffer": int((s > 1.0).sum()),
+                    "n_clipped_negative": int((s < 0.0).sum()),
+                },
+            )
+        )
+    factors = pd.DataFrame(np.vstack(draws), columns=[f"kf_factor[{i}]" for i in range(n_f)])
+    factors.insert(0, "run_id", range(n_runs))
+    return specs, factors
+
+
+# ----- execution ----------------------------------------------------------------------------
+
+_local = threading.local()
+
+
+def _runner(fmu_path: str) -> FmuRunner:
+    """The FMU instance of this thread (one per Dask worker thread), created once."""
+    cache = getattr(_local, "runners", None)
+    if cache is None:
+        cache = _local.runners = {}
+    if fmu_path not in cache:
+        cache[fmu_path] = FmuRunner(fmu_path)
+    return cache[fmu_path]
+
+
+def failed_row(spec: RunSpec, message: str) -> dict:
+    row = {"run_id": spec.run_id, **spec.inputs, "speed_kmh": spec.speed_kmh,
+           "sensor_x_m": spec.sensor_x_m, "distance_m": spec.distance_m, "step_s": spec.step_s}
+    row.update({c: float("nan") for c in SUMMARY_COLUMNS})
+    row.update({"status": "failed", "message": message, "wall_s": float("nan")})
+    return row
+
+
+def run_one(spec: RunSpec, fmu_path: str) -> dict:
+    """One run on this thread's FMU instance; the row, never an exception."""
+    try:
+        runner = _runner(fmu_path)
+        row = runner.run(spec).row
+        row["n_instantiations"] = runner.n_instantiations
+    except Exception as e:  # noqa: BLE001 - e.g. the FMU cannot be loaded on this worker
+        row = failed_row(spec, f"{type(e).__name__}: {e}")
+    row["worker"] = f"{socket.gethostname()}:{os.getpid()}"
+    return row
+
+
+def _local_fmu(blob: Tuple[str, bytes]) -> str:
+    """The FMU bytes shipped by the client, as a file on this worker (written once)."""
+    sha, data = blob
+    path = Path(tempfile.gettempdir()) / f"railtwin-batch-{sha[:16]}.fmu"
+    if not path.exists():
+        fd, tmp = tempfile.mkstemp(dir=path.parent, suffix=".fmu.tmp")
+        with os.fdopen(fd, "wb") as f:
+            f.write(data)
+        os.replace(tmp, path)
+    return str(path)
+
+
+def run_one_shipped(spec: RunSpec, blob: Tuple[str, bytes]) -> dict:
+    """Dask task: one run with the FMU the client scattered."""
+    try:
+        path = _local_fmu(blob)
+    except Exception as e:  # noqa: BLE001
+        return failed_row(spec, f"cannot write the FMU on this worker: {e}")
+    return run_one(spec, path)
+
+
+def _progress(total: int, enabled: bool, desc: str):
+    from tqdm import tqdm
+
+    return tqdm(total=total, disable=not enabled, desc=desc, unit="run")
+
+
+def _frame(rows: Iterable[dict]) -> pd.DataFrame:
+    df = pd.DataFrame(sorted(rows, key=lambda r: r["run_id"]))
+    front = [c for c in ("run_id", "status") if c in df.columns]
+    return df[front + [c for c in df.columns if c not in front]]
+
+
+def run_serial(specs: Sequence[RunSpec], fmu_path: str, progress: bool = False) -> pd.DataFrame:
+    """Every run in this process, one after the other, on one FMU instance."""
+    rows = []
+    with _progress(len(specs), progress, "runs (serial)") as bar:
+        for s in specs:
+            rows.append(run_one(s, str(fmu_path)))
+            bar.update()
+    return _frame(rows)
+
+
+@dataclass
+class BatchTiming:
+    """Wall times of a Dask batch, s."""
+
+    startup_s: float = 0.0  # cluster start / connect and FMU shipping
+    runs_s: float = 0.0  # from the first submit to the last result
+
+
+def run_dask(
+    specs: Sequence[RunSpec],
+    fmu_path: str,
+    scheduler: Optional[str] = None,
+    n_workers: int = 2,
+    threads_per_worker: int = 1,
+    progress: bool = False,
+    timing: Optional[BatchTiming] = None,
+    client=None,
+) -> pd.DataFrame:
+    """Every run on Dask: an in-process LocalCluster (``n_workers`` processes of
+    ``threads_per_worker`` threads), or the cluster at ``scheduler`` (tcp://HOST:PORT), or an
+    existing ``client``. Workers need this package installed (``pip install railtwin-batch``
+    or ``pip install -e python/``) but not the FMU file."""
+    from distributed import Client, LocalCluster, as_completed
+
+    t0 = time.perf_counter()
+    data = Path(fmu_path).read_bytes()
+    blob = (hashlib.sha256(data).hexdigest(), data)
+    with contextlib.ExitStack() as stack:
+        if client is None:
+            if scheduler:
+                client = stack.enter_context(Client(scheduler))
+            else:
+                cluster = stack.enter_context(
+                    LocalCluster(
+                        n_workers=n_workers,
+                        threads_per_worker=threads_per_worker,
+                        processes=True,
+                        dashboard_address=None,
+                        silence_logs=logging.ERROR,
+                    )
+                )
+                client = stack.enter_context(Client(cluster))
+        blob_f = client.scatter(blob, broadcast=True, hash=False)
+        t1 = time.perf_counter()
+        batch = uuid.uuid4().hex[:8]
+        futures = {}
+        for s in specs:
+            f = client.submit(run_one_shipped, s, blob_f, key=f"railtwin-run-{batch}-{s.run_id}",
+                              pure=False, retries=0)
+            futures[f.key] = (f, s)
+        rows = []
+        with _progress(len(specs), progress, "runs (dask)") as bar:
+            for f in as_completed([f for f, _ in futures.values()]):
+                spec = futures[f.key][1]
+                try:
+                    rows.append(f.result())
+                except Exception as e:  # noqa: BLE001 - worker lost, task cancelled ...
+                    rows.append(failed_row(spec, f"task lost on Dask: {type(e).__name__}: {e}"))
+                bar.update()
+        t2 = time.perf_counter()
+    if timing is not None:
+        timing.startup_s, timing.runs_s = t1 - t0, t2 - t1
+    return _frame(rows)
+
+
+def parse_values(text: str, option: str) -> List[float]:
+    """``a,b,c`` or ``start:stop:count`` (count values, both ends included)."""
+    try:
+        if ":" in text:
+            parts = text.split(":")
+            if len(parts) != 3:
+                raise ValueError
+            a, b, n = float(parts[0]), float(parts[1]), int(parts[2])
+            if n < 1:
+                raise ValueError
+            return [float(x) for x in np.round(np.linspace(a, b, n), 12)]
+        vals = [float(x) for x in text.split(",") if x.strip()]
+        if not vals:
+            raise ValueError
+        return vals
+    except ValueError:
+        raise BadInput(
+            f"{option} {text!r}: expected a comma list (0,0.5,1) or start:stop:count (0:1:11)"
+        ) from None
+
+
+__all__ = [
+    "grid_design",
+    "monte_carlo_design",
+    "StiffnessDistribution",
+    "run_serial",
+    "run_dask",
+    "run_one",
+    "BatchTiming",
+    "parse_values",
+]
