@@ -13,9 +13,13 @@ from __future__ import annotations
 
 import atexit
 import ctypes
+import itertools
 import math
+import os
 import shutil
+import sys
 import time
+import weakref
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Dict, List, Optional
@@ -34,6 +38,7 @@ from fmpy.fmi2 import (
     fmi2Fatal,
     free,
 )
+from fmpy.logging import addLoggerProxy
 
 from . import names
 from .track import TrackGrid
@@ -140,6 +145,45 @@ def summarise(series: Dict[str, np.ndarray], x_front_start_m: float, settle_m: f
     }
 
 
+# ----- the FMU logger ------------------------------------------------------------------------
+# fmpy's native proxy (fmpy.logging.addLoggerProxy), which formats the variadic message that
+# ctypes cannot pass to Python, keeps the Python logger in ONE process-wide static. A logger
+# per instance would leave that static pointing at a freed callback once its runner is
+# collected (a segfault at the next message). So there is one logger for the process, alive
+# as long as this module, and it hands each message to its runner by instance name.
+_RUNNERS: "weakref.WeakValueDictionary[str, FmuRunner]" = weakref.WeakValueDictionary()
+_SERIAL = itertools.count()
+
+
+def _log_message(env, instance_name, status, category, message):
+    """fmi2CallbackLogger, after fmpy's proxy has formatted the message."""
+    name = instance_name.decode("utf-8", "replace") if instance_name else ""
+    label = _STATUS[status] if 0 <= status < len(_STATUS) else str(status)
+    text = message.decode("utf-8", "replace") if message else ""
+    runner = _RUNNERS.get(name)
+    if runner is not None:
+        runner._log.append(f"[{label}] {text}")
+    else:
+        print(f"[{label}] {name}: {text}", file=sys.stderr)
+
+
+_LOGGER = fmi2CallbackLoggerTYPE(_log_message)
+_CALLBACKS = fmi2CallbackFunctions()
+_CALLBACKS.logger = _LOGGER
+_CALLBACKS.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+_CALLBACKS.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+addLoggerProxy(ctypes.byref(_CALLBACKS))  # _CALLBACKS.logger is now the native proxy
+
+
+def _pin_logger() -> None:
+    """Points fmpy's proxy at this module's logger again (other fmpy users, e.g.
+    fmpy.simulate_fmu, may have pointed it elsewhere). A scratch struct is used, since
+    addLoggerProxy replaces the struct's logger by the proxy."""
+    scratch = fmi2CallbackFunctions()
+    scratch.logger = _LOGGER
+    addLoggerProxy(ctypes.byref(scratch))
+
+
 class FmuRunner:
     """One instance of the railtwin FMU, reused for many runs.
 
@@ -165,8 +209,10 @@ class FmuRunner:
         ]
         self.unzipdir = extract(self.fmu_path)
         atexit.register(shutil.rmtree, self.unzipdir, True)
-        self.instance_name = instance_name
+        # Unique: the shared logger finds this runner's log by the instance name.
+        self.instance_name = f"{instance_name}-{os.getpid()}-{next(_SERIAL)}"
         self._log: List[str] = []
+        _RUNNERS[self.instance_name] = self
         self.fmu: Optional[FMU2Slave] = None
         self._needs_reset = False
         self.n_instantiations = 0
@@ -174,28 +220,15 @@ class FmuRunner:
 
     # ----- instance life cycle -------------------------------------------------------------
 
-    def _logger(self, env, instance_name, status, category, message):
-        """fmi2CallbackLogger (after fmpy's proxy has formatted the message)."""
-        label = _STATUS[status] if 0 <= status < len(_STATUS) else str(status)
-        text = message.decode("utf-8", "replace") if message else ""
-        self._log.append(f"[{label}] {text}")
-
     def _instantiate(self) -> None:
-        from fmpy.logging import addLoggerProxy
-
-        cb = fmi2CallbackFunctions()
-        cb.logger = fmi2CallbackLoggerTYPE(self._logger)
-        cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
-        cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
-        addLoggerProxy(ctypes.byref(cb))
-        self._callbacks = cb  # keep the ctypes objects alive as long as the instance
+        _pin_logger()
         self.fmu = FMU2Slave(
             guid=self.md.guid,
             unzipDirectory=self.unzipdir,
             modelIdentifier=self.md.coSimulation.modelIdentifier,
             instanceName=self.instance_name,
         )
-        self.fmu.instantiate(callbacks=cb, loggingOn=True)
+        self.fmu.instantiate(callbacks=_CALLBACKS, loggingOn=True)
         self.n_instantiations += 1
         self._needs_reset = False
 
@@ -265,6 +298,7 @@ class FmuRunner:
     def run(self, spec: RunSpec, record: bool = False) -> RunResult:
         """Run one case; never raises for a failure of the FMU (status = "failed")."""
         wall0 = time.perf_counter()
+        _pin_logger()
         self._renew()
         self._log.clear()
         self._needs_reset = True

@@ -74,7 +74,7 @@ def paper_figures(results: Dict[str, RunResult], out_dir: Path) -> List[Path]:
 HEATMAP_PANELS = [
     ("contact_force_max_n", 1e-3, "max contact force (all wheelsets) [kN]"),
     ("rail_u_fsf_max_m", 1e3, "max rail displacement at the failed fastener [mm]"),
-    ("carbody_acc_max_m_s2", 1.0, "max |carbody acceleration| [m/s^2]"),
+    ("carbody_acc_max_m_s2", 1e3, "max |carbody acceleration| [mm/s^2]"),
 ]
 
 
@@ -82,7 +82,7 @@ def heatmap(df: pd.DataFrame, path: Path, columns=None, title: str = "") -> Path
     """Heatmaps over gamma (x) and speed (y) of the given summary columns (ok runs only)."""
     panels = [p for p in HEATMAP_PANELS if columns is None or p[0] in columns]
     ok = df[df["status"] == "ok"]
-    fig, axes = plt.subplots(1, len(panels), figsize=(5.2 * len(panels), 4.2), squeeze=False)
+    fig, axes = plt.subplots(1, len(panels), figsize=(5.6 * len(panels), 4.8), squeeze=False)
     for ax, (col, scale, label) in zip(axes[0], panels):
         piv = ok.pivot_table(index="speed_kmh", columns="gamma", values=col, aggfunc="mean") * scale
         g = piv.columns.to_numpy(dtype=float)

@@ -262,6 +262,7 @@ def run_dask(
         if client is None:
             if scheduler:
                 client = stack.enter_context(Client(scheduler))
+                _upload_package(client)
             else:
                 cluster = stack.enter_context(
                     LocalCluster(
@@ -294,6 +295,25 @@ def run_dask(
     if timing is not None:
         timing.startup_s, timing.runs_s = t1 - t0, t2 - t1
     return _frame(rows)
+
+
+def _upload_package(client) -> None:
+    """Ships this package to the workers of a remote cluster (they then need fmpy, numpy and
+    pandas, not railtwin-batch itself)."""
+    import zipfile
+
+    pkg = Path(__file__).resolve().parent
+    tmpdir = tempfile.mkdtemp(prefix="railtwin-batch-")
+    z = Path(tmpdir) / "railtwin_batch_pkg.zip"
+    with zipfile.ZipFile(z, "w") as zf:
+        for f in sorted(pkg.glob("*.py")):
+            zf.write(f, f"railtwin_batch/{f.name}")
+    try:
+        client.upload_file(str(z))  # on sys.path of every worker, imported there
+    finally:
+        import shutil
+
+        shutil.rmtree(tmpdir, ignore_errors=True)
 
 
 def parse_values(text: str, option: str) -> List[float]:

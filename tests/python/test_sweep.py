@@ -144,3 +144,33 @@ def test_sweep_cli_bad_failure_position_is_exit_2(fmu_path, tmp_path):
     assert r.returncode == 2
     assert "65.3 m is not a fastener" in r.stderr and "65.2000" in r.stderr
     assert not out.exists()
+
+
+def test_an_early_stop_is_recorded_as_stopped_with_the_fmus_message(fmu_path, grid):
+    # 40 m from x_front = 100 m: wheelset 1 leaves the rail at its end, 125.2 m.
+    specs = sweep.grid_design([0.0], [120.0], [65.2], grid, distance_m=40.0, x_front_start_m=100.0)
+    row = sweep.run_serial(specs, fmu_path).iloc[0]
+    assert row["status"] == "stopped"
+    assert "[DISCARD]" in row["message"] and "left the rail" in row["message"]
+    # The part that ran is summarised: it stopped after ~25.2 m at 120 km/h = 0.756 s.
+    assert row["t_end_s"] == pytest.approx(25.2 / (120 / 3.6), abs=2e-3)
+    assert np.isfinite(row["contact_force_max_n"])
+
+
+def test_sweep_cli_on_a_running_cluster_via_scheduler(fmu_path, client, tmp_path):
+    out = tmp_path / "sw"
+    r = subprocess.run([sys.executable, "-m", "railtwin_batch.cli", "sweep", "--fmu", fmu_path,
+                        "--out-dir", str(out), "--gamma", "0,1.5", "--speed", "80",
+                        "--distance", "10", "--x-front-start", "60", "--no-progress",
+                        "--scheduler", client.scheduler.address],
+                       capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    df = pd.read_csv(out / "results.csv")
+    assert list(df["status"]) == ["ok", "failed"]
+    assert "outside its allowed range" in df["message"].iloc[1]
+    assert "1 ok, 1 not ok" in r.stdout
+    r = subprocess.run([sys.executable, "-m", "railtwin_batch.cli", "sweep", "--fmu", fmu_path,
+                        "--out-dir", str(out), "--gamma", "1.5", "--speed", "80",
+                        "--distance", "10", "--fail-on-error", "--serial", "--no-progress"],
+                       capture_output=True, text=True)
+    assert r.returncode == 1

@@ -1,0 +1,65 @@
+#!/usr/bin/env python3
+"""Times the 24-run sweep on a Dask LocalCluster of 2 workers x 1 thread against the same
+runs made serially in one process (issue 6 target: Dask <= 0.65 x serial).
+
+    .venv/bin/python scripts/bench_sweep.py [--fmu dist/railtwin.fmu] [--distance 100]
+
+The 24 runs: gamma 0, 0.5, 1 x speed 60, 80, 100, 120 km/h x failed fastener at 65.2 and
+66.45 m, 100 m of travel from x_front = 0, communication step 1 ms. Prints both wall times,
+their ratio, and checks that both give the same numbers.
+"""
+
+import argparse
+import os
+import sys
+import time
+
+import numpy as np
+from fmpy import read_model_description
+
+from railtwin_batch import sweep
+from railtwin_batch.fmu_runner import SUMMARY_COLUMNS
+from railtwin_batch.track import TrackGrid
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--fmu", default=os.environ.get("RAILTWIN_FMU", "dist/railtwin.fmu"))
+    ap.add_argument("--distance", type=float, default=100.0, help="travel per run, m")
+    ap.add_argument("--step", type=float, default=1e-3, help="communication step, s")
+    ap.add_argument("--workers", type=int, default=2)
+    a = ap.parse_args()
+    from distributed import Client, LocalCluster
+
+    md = read_model_description(a.fmu)
+    grid = TrackGrid.from_start_values({v.name: float(v.start) for v in md.modelVariables
+                                        if v.start is not None})
+    specs = sweep.grid_design([0.0, 0.5, 1.0], [60.0, 80.0, 100.0, 120.0], [65.2, 66.45], grid,
+                              distance_m=a.distance, step_s=a.step)
+    t0 = time.perf_counter()
+    serial = sweep.run_serial(specs, a.fmu)
+    t_serial = time.perf_counter() - t0
+
+    t0 = time.perf_counter()
+    with LocalCluster(n_workers=a.workers, threads_per_worker=1, processes=True,
+                      dashboard_address=None) as cluster, Client(cluster) as client:
+        t_start = time.perf_counter() - t0
+        timing = sweep.BatchTiming()
+        dask = sweep.run_dask(specs, a.fmu, client=client, timing=timing)
+    same = all(np.array_equal(dask[c].to_numpy(), serial[c].to_numpy(), equal_nan=True)
+               for c in SUMMARY_COLUMNS)
+    ok = (serial["status"] == "ok").all() and (dask["status"] == "ok").all()
+    t_dask = timing.startup_s + timing.runs_s
+    print(f"{len(specs)} runs of {a.distance:g} m, communication step {a.step:g} s, {os.cpu_count()} cores")
+    print(f"serial, one process, one FMU instance : {t_serial:7.2f} s "
+          f"(sum of per-run wall {serial['wall_s'].sum():.2f} s)")
+    print(f"Dask, {a.workers} workers x 1 thread            : {t_dask:7.2f} s "
+          f"(FMU shipping {timing.startup_s:.2f} s + runs {timing.runs_s:.2f} s; "
+          f"cluster start {t_start:.2f} s not counted)")
+    print(f"ratio Dask / serial                   : {t_dask / t_serial:7.3f} (target <= 0.65)")
+    print(f"all runs ok: {ok}; Dask results identical to serial: {same}")
+    return 0 if (ok and same) else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
