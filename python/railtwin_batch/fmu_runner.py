@@ -297,7 +297,7 @@ class FmuRunner:
 
     def run(self, spec: RunSpec, record: bool = False) -> RunResult:
         """Run one case; never raises for a failure of the FMU (status = "failed")."""
-        wall0 = time.perf_counter()
+        wall0, cpu0 = time.perf_counter(), time.thread_time()
         _pin_logger()
         self._renew()
         self._log.clear()
@@ -365,4 +365,5 @@ class FmuRunner:
         row["status"] = status
         row["message"] = message
         row["wall_s"] = time.perf_counter() - wall0
+        row["cpu_s"] = time.thread_time() - cpu0  # CPU time of this thread, s
         return RunResult(row=row, series=series if record else None)

@@ -113,7 +113,9 @@ def _edges(c: np.ndarray) -> np.ndarray:
 def histograms(df: pd.DataFrame, path: Path, title: str = "") -> Path:
     """Distributions of the summary outputs over the ok runs of a Monte Carlo design."""
     ok = df[df["status"] == "ok"]
-    panels = HEATMAP_PANELS + [("rail_u_under_wheel_max_m", 1e3, "max rail displacement under a wheel [mm]")]
+    panels = [(c, k, "max rail displacement at the sensor (--sensor-x) [mm]" if c == "rail_u_fsf_max_m" else lab)
+              for c, k, lab in HEATMAP_PANELS]
+    panels.append(("rail_u_under_wheel_max_m", 1e3, "max rail displacement under a wheel [mm]"))
     fig, axes = plt.subplots(1, len(panels), figsize=(4.2 * len(panels), 3.6), squeeze=False)
     for ax, (col, scale, label) in zip(axes[0], panels):
         ax.hist(ok[col].to_numpy() * scale, bins=min(30, max(5, len(ok) // 3)))

@@ -142,6 +142,8 @@ def monte_carlo_design(
                     "kf_dist": dist.kind,
                     "kf_factor_min": float(s.min()),
                     "kf_factor_mean": float(s.mean()),
+                    # after clipping to what fastener_gamma can express, s in [0, 1]
+                    "kf_factor_mean_effective": float((1.0 - gamma).mean()),
                     "kf_factor_at_sensor": float(s[grid.index_of(sensor_x_m)]),
                     "n_clipped_stiffer": int((s > 1.0).sum()),
                     "n_clipped_negative": int((s < 0.0).sum()),
@@ -172,7 +174,7 @@ def failed_row(spec: RunSpec, message: str) -> dict:
     row = {"run_id": spec.run_id, **spec.inputs, "speed_kmh": spec.speed_kmh,
            "sensor_x_m": spec.sensor_x_m, "distance_m": spec.distance_m, "step_s": spec.step_s}
     row.update({c: float("nan") for c in SUMMARY_COLUMNS})
-    row.update({"status": "failed", "message": message, "wall_s": float("nan")})
+    row.update({"status": "failed", "message": message, "wall_s": float("nan"), "cpu_s": float("nan")})
     return row
 
 
