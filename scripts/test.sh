@@ -8,14 +8,31 @@ echo "== formatting and lints"
 cargo fmt --all -- --check
 cargo clippy --workspace --all-targets --locked -- -D warnings
 
+echo "== Python venv (.venv)"
+if [ ! -x .venv/bin/python ]; then
+    python3 -m venv .venv
+fi
+if ! .venv/bin/python -c "import fmpy, fmu_manipulation_toolbox, pytest, numpy" 2>/dev/null; then
+    .venv/bin/pip install -q fmpy fmu-manipulation-toolbox pytest numpy
+fi
+# railtwin-batch (python/): validate-paper and sweeps on Dask; tests in tests/python/test_sweep.py etc.
+if ! .venv/bin/python -c "import railtwin_batch, distributed, pandas, matplotlib, tqdm" 2>/dev/null; then
+    .venv/bin/pip install -q -e python/
+fi
+
+echo "== FMU (glibc 2.17 build, packaged to dist/railtwin.fmu)"
+bash scripts/build-fmu.sh dist/railtwin.fmu
+
 echo "== Rust tests"
 cargo test --workspace --locked --release
 
-echo "== Python tests (railtwin-batch: the FMU through fmpy and Dask)"
-# The packaged FMU the tests load (RAILTWIN_FMU overrides); build-fmu.sh makes .venv too.
-scripts/build-fmu.sh dist/railtwin.fmu
-if ! .venv/bin/python -c "import railtwin_batch, fmpy, distributed, pandas, matplotlib, tqdm, pytest" 2>/dev/null; then
-    echo "== installing railtwin-batch (pip install -e python/) and pytest into .venv"
-    .venv/bin/pip install -q -e python/ pytest
+echo "== Python tests (tests/python)"
+set +e
+.venv/bin/python -m pytest -q tests/python
+rc=$?
+set -e
+if [ "$rc" -eq 5 ]; then
+    echo "error: pytest collected no tests in tests/python" >&2
+    exit 1
 fi
-.venv/bin/python -m pytest tests/python -q
+exit "$rc"

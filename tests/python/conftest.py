@@ -1,19 +1,26 @@
-"""Shared fixtures of the Python tests: the packaged FMU.
-
-scripts/test.sh builds it (scripts/build-fmu.sh -> dist/railtwin.fmu) before pytest runs;
-RAILTWIN_FMU points the tests at another file."""
+"""Shared fixtures of the FMU's Python tests (pytest, run by scripts/test.sh in .venv)."""
 
 import os
-from pathlib import Path
+import pathlib
+import subprocess
 
 import pytest
 
-REPO = Path(__file__).resolve().parents[2]
+REPO = pathlib.Path(__file__).resolve().parents[2]
 
 
 @pytest.fixture(scope="session")
 def fmu_path() -> str:
-    p = Path(os.environ.get("RAILTWIN_FMU", REPO / "dist" / "railtwin.fmu"))
-    if not p.is_file():
-        pytest.fail(f"{p} is missing: build it with scripts/build-fmu.sh (scripts/test.sh does)")
+    """The packaged FMU: $RAILTWIN_FMU, else dist/railtwin.fmu (scripts/build-fmu.sh)."""
+    p = pathlib.Path(os.environ.get("RAILTWIN_FMU", REPO / "dist" / "railtwin.fmu"))
+    assert p.is_file(), f"{p} does not exist: build it with scripts/build-fmu.sh"
     return str(p)
+
+
+@pytest.fixture(scope="session")
+def railtwin_cli() -> str:
+    """The railtwin command line (built by scripts/build-fmu.sh)."""
+    exe = REPO / "target" / "release" / "railtwin"
+    if not exe.is_file():
+        subprocess.run(["cargo", "build", "--release", "-p", "railtwin-cli"], cwd=REPO, check=True)
+    return str(exe)
