@@ -63,6 +63,10 @@ def main() -> int:
           "not counted; FMU shipping counted; round 1 also instantiates the FMUs)")
     print(f"CPU time of the runs, serial / Dask     : {serial['cpu_s'].sum():.2f} s / "
           f"{dask['cpu_s'].sum():.2f} s (equal: no Dask overhead in the runs themselves)")
+    per_worker = dask.groupby("worker")["cpu_s"].sum()
+    print(f"CPU time per worker                   : {', '.join(f'{x:.2f} s' for x in per_worker)} "
+          f"-> on {a.workers} idle cores the ratio would be ~{per_worker.max() / serial['cpu_s'].sum():.2f} "
+          "(CPU-bound estimate: busiest worker's CPU over the serial CPU)")
     print(f"load average before / after           : {load0} / {os.getloadavg()}")
     print(f"ratio Dask / serial                   : {t_dask / t_serial:7.3f} (target <= 0.65)")
     print(f"all runs ok: {ok}; Dask results identical to serial: {same}")

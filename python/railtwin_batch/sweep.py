@@ -280,9 +280,10 @@ def run_dask(
         t1 = time.perf_counter()
         batch = uuid.uuid4().hex[:8]
         futures = {}
-        for s in specs:
+        # Longest runs first (simulated time ~ cost): the workers finish together.
+        for s in sorted(specs, key=lambda s: -s.stop_time_s):
             f = client.submit(run_one_shipped, s, blob_f, key=f"railtwin-run-{batch}-{s.run_id}",
-                              pure=False, retries=0)
+                              pure=False, retries=0, priority=s.stop_time_s)
             futures[f.key] = (f, s)
         rows = []
         with _progress(len(specs), progress, "runs (dask)") as bar:
