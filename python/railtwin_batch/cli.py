@@ -10,6 +10,7 @@ import argparse
 import json
 import os
 import sys
+import textwrap
 import time
 import zipfile
 from pathlib import Path
@@ -27,8 +28,19 @@ then, for example:
 """
 
 
-class _Fmt(argparse.ArgumentDefaultsHelpFormatter, argparse.RawDescriptionHelpFormatter):
-    pass
+class _Fmt(argparse.RawDescriptionHelpFormatter):
+    """Keeps the description's line breaks; shows defaults that say something."""
+
+    def _get_help_string(self, action):
+        h = action.help or ""
+        hidden = action.default is None or action.default is False or action.default == argparse.SUPPRESS
+        if not hidden and "%(default)" not in h:
+            h += " (default: %(default)s)"
+        return h
+
+
+def _wrap(text: str) -> str:
+    return textwrap.fill(text, width=88)
 
 
 def _common(p: argparse.ArgumentParser, out_default: str, step_default: float) -> None:
@@ -46,9 +58,9 @@ def _common(p: argparse.ArgumentParser, out_default: str, step_default: float) -
 def build_parser() -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(
         prog="railtwin-batch",
-        description="Drive the railtwin FMU (FMI 2.0 co-simulation) from Python: validate it "
+        description=_wrap("Drive the railtwin FMU (FMI 2.0 co-simulation) from Python: validate it "
                     "against the paper (Wang, Mao & Hu 2015) and run parameter sweeps and "
-                    "Monte Carlo designs on Dask.",
+                    "Monte Carlo designs on Dask."),
         epilog=EPILOG_TOP,
         formatter_class=_Fmt,
     )
@@ -58,15 +70,15 @@ def build_parser() -> argparse.ArgumentParser:
         "validate-paper",
         help="run the paper's four cases through the FMU and check the numbers",
         formatter_class=_Fmt,
-        description="Runs the paper's Section 5 through the FMU with fmpy: gamma = 0, 0.5, 1 "
+        description=_wrap("Runs the paper's Section 5 through the FMU with fmpy: gamma = 0, 0.5, 1 "
                     "for the fastener at 65.2 m at 80 km/h and the 62 km/h validation case, "
                     "100 m of travel from x_front = 0. Prints the FMU's numbers beside the "
                     "paper's (and the in-process Rust model's), writes Figs. 5-8 "
                     "(fig5_rail_displacement_62kmh.png, fig6_contact_force_w1.png, "
                     "fig7_carbody_acceleration.png, fig8_rail_displacement_fsf.png), "
                     "validate.json and one time-series CSV per case into --out-dir. Exits 1 "
-                    "when a force or displacement is more than 1 %% from the paper (the "
-                    "carbody acceleration ratios are reported, not checked).",
+                    "when a force or displacement is more than 1 % from the paper (the "
+                    "carbody acceleration ratios are reported, not checked)."),
         epilog="Example:\n  railtwin-batch validate-paper --fmu dist/railtwin.fmu --out-dir out/validate",
     )
     _common(v, "out/validate-paper", 1e-4)
@@ -75,7 +87,7 @@ def build_parser() -> argparse.ArgumentParser:
         "sweep",
         help="run a grid or Monte Carlo design on Dask",
         formatter_class=_Fmt,
-        description="Runs a design through the FMU on Dask (an in-process LocalCluster by "
+        description=_wrap("Runs a design through the FMU on Dask (an in-process LocalCluster by "
                     "default, or --scheduler tcp://HOST:PORT), one FMU instance per worker "
                     "thread, reset between runs. Writes results.csv (one row per run: its "
                     "inputs; contact_force_max_n (all wheelsets), contact_force_w1_min_n/"
@@ -85,7 +97,7 @@ def build_parser() -> argparse.ArgumentParser:
                     "ok/failed/stopped, message (the FMU's log text), wall_s, worker) and "
                     "plots: heatmap_x<pos>.png over gamma and speed for a grid, "
                     "histograms.png and kf_factors.csv for Monte Carlo. A failed run is a "
-                    "row with its message; the other runs go on.",
+                    "row with its message; the other runs go on."),
         epilog="Value lists: a comma list (0,0.5,1) or start:stop:count (0:1:11).\n"
                "Examples:\n"
                "  railtwin-batch sweep --gamma 0:1:11 --speed 40:120:9\n"
@@ -259,8 +271,14 @@ def cmd_sweep(args) -> int:
         df = run_serial(specs, str(fmu), progress=progress)
     else:
         timing = BatchTiming()
-        df = run_dask(specs, str(fmu), scheduler=args.scheduler, n_workers=args.workers,
-                      threads_per_worker=args.threads_per_worker, progress=progress, timing=timing)
+        try:
+            df = run_dask(specs, str(fmu), scheduler=args.scheduler, n_workers=args.workers,
+                          threads_per_worker=args.threads_per_worker, progress=progress,
+                          timing=timing)
+        except (OSError, TimeoutError) as e:
+            if not args.scheduler:
+                raise
+            raise BadInput(f"--scheduler {args.scheduler}: cannot reach the Dask scheduler: {e}") from None
     wall = time.perf_counter() - t0
     path = write_csv(df, out / "results.csv")
     print(f"wrote {path}")
