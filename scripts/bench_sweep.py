@@ -10,9 +10,15 @@ their ratio, and checks that both give the same numbers.
 """
 
 import argparse
+import contextlib
+import json
 import os
+import shutil
+import subprocess
 import sys
+import tempfile
 import time
+from pathlib import Path
 
 import numpy as np
 from fmpy import read_model_description
@@ -22,17 +28,58 @@ from railtwin_batch.fmu_runner import SUMMARY_COLUMNS
 from railtwin_batch.track import TrackGrid
 
 
+@contextlib.contextmanager
+def _cluster(a):
+    """Address of a Dask cluster of a.workers workers x 1 thread."""
+    from distributed import LocalCluster
+
+    if not a.own_sessions:
+        with LocalCluster(n_workers=a.workers, threads_per_worker=1, processes=True,
+                          dashboard_address=None) as cluster:
+            yield cluster.scheduler_address
+        return
+    dask = str(Path(sys.executable).with_name("dask"))
+    tmp = tempfile.mkdtemp(prefix="railtwin-bench-")
+    sched_file = os.path.join(tmp, "scheduler.json")
+    quiet = dict(stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
+    procs = [subprocess.Popen([dask, "scheduler", "--port", "0", "--no-dashboard",
+                               "--scheduler-file", sched_file], **quiet)]
+    try:
+        for _ in range(600):
+            if os.path.exists(sched_file):
+                break
+            time.sleep(0.1)
+        for _ in range(a.workers):
+            procs.append(subprocess.Popen([dask, "worker", "--scheduler-file", sched_file,
+                                           "--nthreads", "1", "--nworkers", "1",
+                                           "--no-dashboard"], **quiet))
+        with open(sched_file) as f:
+            yield json.load(f)["address"]
+    finally:
+        for p in reversed(procs):
+            p.terminate()
+        for p in procs:
+            p.wait(timeout=30)
+        shutil.rmtree(tmp, ignore_errors=True)
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--fmu", default=os.environ.get("RAILTWIN_FMU", "dist/railtwin.fmu"))
     ap.add_argument("--distance", type=float, default=100.0, help="travel per run, m")
     ap.add_argument("--step", type=float, default=1e-3, help="communication step, s")
     ap.add_argument("--workers", type=int, default=2)
+    ap.add_argument("--own-sessions", action="store_true",
+                    help="run the scheduler and each worker as separate `dask` processes in their "
+                         "own sessions (setsid), as on a cluster, instead of a LocalCluster "
+                         "spawned from this process: with Linux sched_autogroup all processes of "
+                         "one session share one CPU slice when other sessions keep the machine "
+                         "busy, so a LocalCluster cannot get more CPU than the serial run")
     ap.add_argument("--repeat", type=int, default=1,
                     help="alternate serial and Dask this many times; report the fastest of each "
                          "(the machine may be shared)")
     a = ap.parse_args()
-    from distributed import Client, LocalCluster
+    from distributed import Client
 
     md = read_model_description(a.fmu)
     grid = TrackGrid.from_start_values({v.name: float(v.start) for v in md.modelVariables
@@ -42,8 +89,8 @@ def main() -> int:
     load0 = os.getloadavg()
     t_serial, t_dask, t_start = float("inf"), float("inf"), 0.0
     t0 = time.perf_counter()
-    with LocalCluster(n_workers=a.workers, threads_per_worker=1, processes=True,
-                      dashboard_address=None) as cluster, Client(cluster) as client:
+    with _cluster(a) as address, Client(address) as client:
+        client.wait_for_workers(a.workers, timeout=120)
         t_start = time.perf_counter() - t0
         for _ in range(a.repeat):
             t0 = time.perf_counter()
@@ -55,6 +102,8 @@ def main() -> int:
     same = all(np.array_equal(dask[c].to_numpy(), serial[c].to_numpy(), equal_nan=True)
                for c in SUMMARY_COLUMNS)
     ok = (serial["status"] == "ok").all() and (dask["status"] == "ok").all()
+    where = "own sessions (dask scheduler/worker processes)" if a.own_sessions else "LocalCluster"
+    print(f"Dask cluster: {where}")
     print(f"best of {a.repeat}: {len(specs)} runs of {a.distance:g} m, communication step {a.step:g} s, {os.cpu_count()} cores")
     print(f"serial, one process, one FMU instance : {t_serial:7.2f} s "
           f"(sum of per-run wall {serial['wall_s'].sum():.2f} s)")
