@@ -55,9 +55,9 @@ def test_24_runs_on_two_workers_equal_the_serial_runs(fmu_path, grid, client):
     assert (serial["status"] == "ok").all(), serial[["run_id", "message"]]
     assert (dask["status"] == "ok").all(), dask[["run_id", "message"]]
     assert list(dask["run_id"]) == list(range(24))
+    # Same binary, same inputs, deterministic model: bit-identical, whichever instance ran it.
     for col in SUMMARY_COLUMNS:
-        np.testing.assert_allclose(dask[col].to_numpy(), serial[col].to_numpy(), rtol=1e-12, atol=0,
-                                   err_msg=col)
+        np.testing.assert_array_equal(dask[col].to_numpy(), serial[col].to_numpy(), err_msg=col)
     # Both workers took part, each with ONE FMU instance for all its runs (reset between).
     assert dask["worker"].nunique() == 2
     assert (dask["n_instantiations"] == 1).all()
