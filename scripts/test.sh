@@ -15,6 +15,10 @@ fi
 if ! .venv/bin/python -c "import fmpy, fmu_manipulation_toolbox, pytest, numpy" 2>/dev/null; then
     .venv/bin/pip install -q fmpy fmu-manipulation-toolbox pytest numpy
 fi
+# railtwin-batch (python/): validate-paper and sweeps on Dask; tests in tests/python/test_sweep.py etc.
+if ! .venv/bin/python -c "import railtwin_batch, distributed, pandas, matplotlib, tqdm" 2>/dev/null; then
+    .venv/bin/pip install -q -e python/
+fi
 
 echo "== FMU (glibc 2.17 build, packaged to dist/railtwin.fmu)"
 bash scripts/build-fmu.sh dist/railtwin.fmu
