@@ -23,6 +23,9 @@ use rayon::prelude::*;
 use crate::error::IdentifyError;
 use crate::experiment::{Candidate, ExperimentSet, Place, Quantity, Sensor};
 
+/// Fewest sensitivity columns in one parallel chunk of [`InProcessModel`].
+const MIN_CHUNK: usize = 4;
+
 /// Finite-difference step on gamma of the black-box Jacobian.
 pub const FD_STEP: f64 = 1e-3;
 
@@ -312,9 +315,11 @@ impl ForwardModel for InProcessModel {
         columns: &[usize],
     ) -> Result<(DVector<f64>, DMatrix<f64>), IdentifyError> {
         // Split the columns in as many chunks as there are threads; each chunk runs its own
-        // simulation with its sensitivities (the primal is cheap beside them).
+        // simulation with its sensitivities (the primal is cheap beside them). A step of the
+        // sensitivities has a fixed cost of about 12 columns' worth, so chunks hold at least
+        // MIN_CHUNK columns: a few columns run as one chunk.
         let threads = rayon::current_num_threads().max(1);
-        let chunk = columns.len().div_ceil(threads).max(1);
+        let chunk = columns.len().div_ceil(threads).max(MIN_CHUNK);
         let chunks: Vec<&[usize]> = if columns.is_empty() {
             vec![&[]]
         } else {
