@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="railtwin" guid="{f8ff69bd-9ed1-2219-3220-85757fba7c4c}" description="Metro vehicle (10 DOF) on a direct-fixation track with failed rail fasteners: Euler-Bernoulli rail of Hermite elements on discrete fasteners, Hertz contact, Newmark-beta (Wang, Mao &amp; Hu 2015, corrected as in MODEL_NOTES.md)" version="0.1.0" generationTool="railtwin-fmu (generated from fmu/src/variables.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="railtwin" guid="{a8825cff-5899-f6f1-b073-12894916536a}" description="Metro vehicle (10 DOF) on a direct-fixation track with failed rail fasteners: Euler-Bernoulli rail of Hermite elements on discrete fasteners, Hertz contact, Newmark-beta (Wang, Mao &amp; Hu 2015, corrected as in MODEL_NOTES.md)" version="0.1.0" generationTool="railtwin-fmu (generated from fmu/src/variables.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="railtwin" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -1840,7 +1840,7 @@
     <ScalarVariable name="sensor_rail_displacement_m[15]" valueReference="595" description="Rail displacement at sensor 15 (at sensor_x_m[15], downward positive)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="coupling_iterations" valueReference="596" description="Wheel/rail coupling iterations of the last internal time step" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="coupling_iterations" valueReference="596" description="Wheel/rail coupling iterations of the last internal time step" causality="local" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
   </ModelVariables>
@@ -1882,7 +1882,6 @@
       <Unknown index="594"/>
       <Unknown index="595"/>
       <Unknown index="596"/>
-      <Unknown index="597"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="561"/>
@@ -1921,7 +1920,6 @@
       <Unknown index="594"/>
       <Unknown index="595"/>
       <Unknown index="596"/>
-      <Unknown index="597"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

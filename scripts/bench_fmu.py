@@ -4,7 +4,7 @@ communication step, against `railtwin simulate` of the same case (a CSV row ever
 
     .venv/bin/python scripts/bench_fmu.py [dist/railtwin.fmu]
 
-Prints the best of three wall times of each and their ratio (target: fmpy <= 1.5 x CLI).
+Prints the best of seven wall times of each (the runs alternating) and their ratio (target: fmpy <= 1.5 x CLI).
 """
 
 import pathlib
@@ -18,13 +18,16 @@ from fmpy import extract, read_model_description, simulate_fmu
 REPO = pathlib.Path(__file__).resolve().parents[1]
 
 
-def best_of(n, f):
-    times = []
+def best_of_alternating(n, fs):
+    """Best wall time of each function over n rounds, the functions alternating within each
+    round, so that a machine whose speed drifts (a shared VM) treats them alike."""
+    best = [float("inf")] * len(fs)
     for _ in range(n):
-        t = time.perf_counter()
-        f()
-        times.append(time.perf_counter() - t)
-    return min(times)
+        for i, f in enumerate(fs):
+            t = time.perf_counter()
+            f()
+            best[i] = min(best[i], time.perf_counter() - t)
+    return best
 
 
 def main():
@@ -34,14 +37,16 @@ def main():
         sc = pathlib.Path(tmp) / "paper.toml"
         sc.write_text("[output]\nevery_n_steps = 10\n")
         out = pathlib.Path(tmp) / "paper.csv"
-        t_cli = best_of(3, lambda: subprocess.run([str(cli), "simulate", "--scenario", str(sc), "--out", str(out)],
-                                                  check=True, stdout=subprocess.DEVNULL))
-    t_fmpy = best_of(3, lambda: simulate_fmu(fmu, output_interval=1e-3))
-    d = extract(fmu)
-    md = read_model_description(d)
-    t_fmpy_unpacked = best_of(3, lambda: simulate_fmu(d, model_description=md, output_interval=1e-3))
-    t_fmpy_4 = best_of(3, lambda: simulate_fmu(d, model_description=md, output_interval=1e-3,
-                                               output=[f"contact_force_n[{j}]" for j in range(1, 5)]))
+        d = extract(fmu)
+        md = read_model_description(d)
+        t_cli, t_fmpy, t_fmpy_unpacked, t_fmpy_4 = best_of_alternating(7, [
+            lambda: subprocess.run([str(cli), "simulate", "--scenario", str(sc), "--out", str(out)],
+                                   check=True, stdout=subprocess.DEVNULL),
+            lambda: simulate_fmu(fmu, output_interval=1e-3),
+            lambda: simulate_fmu(d, model_description=md, output_interval=1e-3),
+            lambda: simulate_fmu(d, model_description=md, output_interval=1e-3,
+                                 output=[f"contact_force_n[{j}]" for j in range(1, 5)]),
+        ])
     print(f"railtwin simulate (process, 45000 steps, CSV every 1 ms): {t_cli:.3f} s")
     print(f"fmpy simulate_fmu, 1 ms step, all outputs, from the .fmu:  {t_fmpy:.3f} s  ({t_fmpy / t_cli:.2f} x)")
     print(f"fmpy simulate_fmu, 1 ms step, all outputs, pre-extracted:  {t_fmpy_unpacked:.3f} s  ({t_fmpy_unpacked / t_cli:.2f} x)")

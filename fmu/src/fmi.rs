@@ -425,7 +425,7 @@ impl<M: Model> Instance<M> {
         for (vr, x) in vrs.iter().zip(values) {
             let v = self.var(func, *vr, ty)?;
             let phase_ok = match (v.causality, v.variability) {
-                (Causality::Output, _) => false,
+                (Causality::Output | Causality::Local, _) => false,
                 (Causality::Parameter, Variability::Fixed) => {
                     matches!(self.phase, Phase::Instantiated | Phase::InitializationMode)
                 }
@@ -434,6 +434,8 @@ impl<M: Model> Instance<M> {
             if !phase_ok {
                 let why = if v.causality == Causality::Output {
                     "it is an output".to_string()
+                } else if v.causality == Causality::Local {
+                    "it is a computed (local) variable".to_string()
                 } else {
                     format!("it is a fixed parameter and the phase is {:?} (set it before fmi2ExitInitializationMode)", self.phase)
                 };

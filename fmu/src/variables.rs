@@ -54,6 +54,8 @@ pub enum Causality {
     Parameter,
     Input,
     Output,
+    /// Readable, not an output: solver diagnostics (hosts do not record them by default).
+    Local,
 }
 
 /// FMI variability.
@@ -322,6 +324,13 @@ impl Builder {
     }
 
     fn output(&mut self, name: String, unit: Option<&'static str>, description: String, o: Output) {
+        // The coupling iterations are a diagnostic of the solver, not a response of the track:
+        // a local variable, readable by any host, but not recorded by default.
+        let causality = if o == Output::Iterations {
+            Causality::Local
+        } else {
+            Causality::Output
+        };
         let ty = if o == Output::Iterations {
             VarType::Integer
         } else {
@@ -335,7 +344,7 @@ impl Builder {
         self.push(
             name,
             ty,
-            Causality::Output,
+            causality,
             variability,
             Some(Initial::Calculated),
             None,
