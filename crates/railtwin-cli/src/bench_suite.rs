@@ -29,23 +29,42 @@ struct Row {
     rail_dofs: usize,
     solved_dofs: usize,
     steps: u64,
+    /// Fastest block of steps, s per step.
     step_s: f64,
+    /// Whole run(s), s per step.
+    mean_step_s: f64,
     distance_m: f64,
 }
 
-/// Times `steps` steps of `sc` (best of `runs`).
+/// Steps per timed block: the paper case's whole run.
+const BLOCK_STEPS: u64 = 45_000;
+
+/// Times `sc` over `runs` runs in blocks of [`BLOCK_STEPS`] steps. The fastest block is the
+/// figure compared between cases (the machine's speed drifts; every case gets its best
+/// moment alike), the whole-run mean is printed beside it.
 fn time_case(case: &str, sc: &Scenario, runs: u32) -> Result<Row, CliError> {
     let model_err = |source| CliError::Model {
         context: case.to_string(),
         source,
     };
+    let n = sc.run.n_steps();
     let mut best = f64::INFINITY;
+    let mut total = 0.0;
     let mut stats = None;
     for _ in 0..runs {
         let mut sim = Simulation::new(sc).map_err(model_err)?;
-        let t = Instant::now();
-        run_to_end(&mut sim).map_err(CliError::RunFailed)?;
-        best = best.min(t.elapsed().as_secs_f64());
+        let mut done = 0;
+        while done < n {
+            let block = BLOCK_STEPS.min(n - done);
+            let t = Instant::now();
+            for _ in 0..block {
+                sim.step().map_err(CliError::RunFailed)?;
+            }
+            let dt = t.elapsed().as_secs_f64();
+            total += dt;
+            best = best.min(dt / block as f64);
+            done += block;
+        }
         std::hint::black_box(sim.contact_force_n());
         stats = Some(sim.solver_stats());
     }
@@ -54,8 +73,9 @@ fn time_case(case: &str, sc: &Scenario, runs: u32) -> Result<Row, CliError> {
         case: case.to_string(),
         rail_dofs: stats.rail_dofs,
         solved_dofs: stats.window_dofs,
-        steps: sc.run.n_steps(),
-        step_s: best / sc.run.n_steps() as f64,
+        steps: n,
+        step_s: best,
+        mean_step_s: total / (n as f64 * f64::from(runs)),
         distance_m: sc.run.distance_m,
     })
 }
@@ -90,20 +110,29 @@ pub fn run(runs: u32) -> Result<(), CliError> {
         ),
     ];
     println!(
-        "{:<36} {:>9} {:>8} {:>9} {:>9} {:>11} {:>13} {:>12}",
-        "case", "rail DOF", "solved", "steps", "us/step", "steps/s", "DOF-steps/s", "us/m travel"
+        "{:<36} {:>9} {:>8} {:>9} {:>9} {:>9} {:>11} {:>13} {:>12}",
+        "case",
+        "rail DOF",
+        "solved",
+        "steps",
+        "us/step",
+        "(mean)",
+        "steps/s",
+        "DOF-steps/s",
+        "us/m travel"
     );
     let mut rows = Vec::new();
     for (name, sc, r) in &cases {
         let row = time_case(name, sc, *r)?;
         let per_m = row.step_s * row.steps as f64 / row.distance_m * 1e6;
         println!(
-            "{:<36} {:>9} {:>8} {:>9} {:>9.3} {:>11.0} {:>13.3e} {:>12.1}",
+            "{:<36} {:>9} {:>8} {:>9} {:>9.3} {:>9.3} {:>11.0} {:>13.3e} {:>12.1}",
             row.case,
             row.rail_dofs,
             row.solved_dofs,
             row.steps,
             row.step_s * 1e6,
+            row.mean_step_s * 1e6,
             1.0 / row.step_s,
             row.solved_dofs as f64 / row.step_s,
             per_m
