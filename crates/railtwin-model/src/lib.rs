@@ -32,7 +32,8 @@ pub mod verify;
 
 pub use error::ModelError;
 pub use scenario::{
-    ContactParams, FailedFastener, OutputParams, RunParams, Scenario, TrackParams, VehicleParams,
+    ContactParams, FailedFastener, FastenerStiffness, OutputParams, RunParams, Scenario,
+    TrackParams, VehicleParams,
 };
 pub use sensitivity::Sensitivities;
 pub use simulation::{ModelState, Simulation, SolverStats, StepInfo, STATE_VERSION};

@@ -96,7 +96,9 @@ pub struct Fastener {
     pub x_m: f64,
     /// Invalidation factor gamma in [0, 1].
     pub gamma: f64,
-    /// Stiffness `(1 - gamma) k_f`, N/m.
+    /// Stiffness factor of the healthy fastener (1 = nominal `k_f`).
+    pub stiffness_factor: f64,
+    /// Stiffness `(1 - gamma) factor k_f`, N/m.
     pub stiffness_n_per_m: f64,
     /// Damping `(1 - gamma) c_f`, N s/m.
     pub damping_n_s_per_m: f64,
@@ -142,16 +144,23 @@ impl RailBeam {
                 continue;
             }
             let node = node as usize;
+            let here = |xf: f64| (xf - x).abs() <= 1e-6 * t.fastener_spacing_m;
             let gamma = t
                 .failed_fasteners
                 .iter()
-                .find(|ff| (ff.x_m - x).abs() <= 1e-6 * t.fastener_spacing_m)
+                .find(|ff| here(ff.x_m))
                 .map_or(0.0, |ff| ff.gamma);
+            let stiffness_factor = t
+                .fastener_stiffness
+                .iter()
+                .find(|fs| here(fs.x_m))
+                .map_or(1.0, |fs| fs.factor);
             fasteners.push(Fastener {
                 node,
                 x_m: x,
                 gamma,
-                stiffness_n_per_m: (1.0 - gamma) * t.fastener_stiffness_n_per_m,
+                stiffness_factor,
+                stiffness_n_per_m: (1.0 - gamma) * stiffness_factor * t.fastener_stiffness_n_per_m,
                 damping_n_s_per_m: (1.0 - gamma) * t.fastener_damping_n_s_per_m,
             });
         }

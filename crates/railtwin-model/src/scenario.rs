@@ -169,6 +169,10 @@ pub struct TrackParams {
     pub fastener_damping_n_s_per_m: f64,
     /// Failed fasteners: position and invalidation factor gamma (Eqs. 18-19).
     pub failed_fasteners: Vec<FailedFastener>,
+    /// Fasteners whose stiffness differs from `fastener_stiffness_n_per_m` (a random track
+    /// bed, as in Mehrali et al., ref. 11 of the paper): `k = factor (1 - gamma) k_f`. The
+    /// damping is not changed. Fasteners not listed have factor 1.
+    pub fastener_stiffness: Vec<FastenerStiffness>,
 }
 
 impl Default for TrackParams {
@@ -190,6 +194,7 @@ impl Default for TrackParams {
                 x_m: 65.2,
                 gamma: 1.0,
             }],
+            fastener_stiffness: Vec::new(),
         }
     }
 }
@@ -202,6 +207,19 @@ pub struct FailedFastener {
     pub x_m: f64,
     /// Invalidation factor gamma, dimensionless, in [0, 1].
     pub gamma: f64,
+}
+
+/// Largest stiffness factor of a fastener, dimensionless.
+pub const MAX_STIFFNESS_FACTOR: f64 = 100.0;
+
+/// One fastener whose stiffness is `factor` times the nominal `k_f`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FastenerStiffness {
+    /// Position of the fastener, m (on the fastener grid).
+    pub x_m: f64,
+    /// Stiffness factor, dimensionless, in [0, 100] (1 = nominal).
+    pub factor: f64,
 }
 
 /// Wheel/rail contact (Eq. 11).
@@ -409,28 +427,21 @@ impl Scenario {
             &format!("at least x_start_m + {min_len} m (two elements)"),
         )?;
         let on_rail = |x: f64| x >= t.x_start_m && x <= t.x_end_m;
-        let mut seen: Vec<i64> = Vec::with_capacity(t.failed_fasteners.len());
-        for (i, ff) in t.failed_fasteners.iter().enumerate() {
-            let key_x = format!("track.failed_fasteners[{i}].x_m");
-            let key_g = format!("track.failed_fasteners[{i}].gamma");
-            check(
-                &key_g,
-                ff.gamma,
-                (0.0..=1.0).contains(&ff.gamma),
-                "0 <= gamma <= 1",
-            )?;
+        // A listed fastener: on the rail, on the fastener grid, listed once per list.
+        let fastener = |list: &str, i: usize, x_m: f64, seen: &mut Vec<i64>| {
+            let key_x = format!("track.{list}[{i}].x_m");
             check(
                 &key_x,
-                ff.x_m,
-                on_rail(ff.x_m),
+                x_m,
+                on_rail(x_m),
                 &format!("on the rail, {} <= x_m <= {}", t.x_start_m, t.x_end_m),
             )?;
-            let Some(k) = grid_index(ff.x_m, t.first_fastener_x_m, t.fastener_spacing_m) else {
-                let k = ((ff.x_m - t.first_fastener_x_m) / t.fastener_spacing_m).floor();
+            let Some(k) = grid_index(x_m, t.first_fastener_x_m, t.fastener_spacing_m) else {
+                let k = ((x_m - t.first_fastener_x_m) / t.fastener_spacing_m).floor();
                 let below = t.first_fastener_x_m + k * t.fastener_spacing_m;
                 return Err(ModelError::InvalidParameter {
                     key: key_x,
-                    value: format!("{}", ff.x_m),
+                    value: format!("{x_m}"),
                     allowed: format!(
                         "a fastener position first_fastener_x_m + k * {} m, such as {below:.6} or {:.6}",
                         t.fastener_spacing_m,
@@ -441,11 +452,32 @@ impl Scenario {
             if seen.contains(&k) {
                 return Err(ModelError::InvalidParameter {
                     key: key_x,
-                    value: format!("{}", ff.x_m),
-                    allowed: "a fastener not already listed in track.failed_fasteners".into(),
+                    value: format!("{x_m}"),
+                    allowed: format!("a fastener not already listed in track.{list}"),
                 });
             }
             seen.push(k);
+            Ok(())
+        };
+        let mut seen: Vec<i64> = Vec::with_capacity(t.failed_fasteners.len());
+        for (i, ff) in t.failed_fasteners.iter().enumerate() {
+            check(
+                &format!("track.failed_fasteners[{i}].gamma"),
+                ff.gamma,
+                (0.0..=1.0).contains(&ff.gamma),
+                "0 <= gamma <= 1",
+            )?;
+            fastener("failed_fasteners", i, ff.x_m, &mut seen)?;
+        }
+        let mut seen: Vec<i64> = Vec::with_capacity(t.fastener_stiffness.len());
+        for (i, fs) in t.fastener_stiffness.iter().enumerate() {
+            check(
+                &format!("track.fastener_stiffness[{i}].factor"),
+                fs.factor,
+                (0.0..=MAX_STIFFNESS_FACTOR).contains(&fs.factor),
+                &format!("0 <= factor <= {MAX_STIFFNESS_FACTOR}"),
+            )?;
+            fastener("fastener_stiffness", i, fs.x_m, &mut seen)?;
         }
         for (i, &x) in self.output.rail_sensors_x_m.iter().enumerate() {
             check(

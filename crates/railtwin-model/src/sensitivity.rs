@@ -188,7 +188,7 @@ impl Sensitivities {
                 })?;
             params.push(Param {
                 dof: rail.u_dof(f.node),
-                kf_n_per_m: sc.track.fastener_stiffness_n_per_m,
+                kf_n_per_m: f.stiffness_factor * sc.track.fastener_stiffness_n_per_m,
                 cf_n_s_per_m: sc.track.fastener_damping_n_s_per_m,
             });
         }

@@ -278,6 +278,7 @@ pub fn discrete_beam_transfer_matrix(
     p_n: f64,
     ei: f64,
     kf: f64,
+    k_centre: f64,
     spacing_m: f64,
     spans: usize,
     at_span: usize,
@@ -291,9 +292,9 @@ pub fn discrete_beam_transfer_matrix(
             y[3],
         ]
     };
-    // Shoot from x = 0+ with (w0, w0'') = given, w' = 0, w''' = (P - k w0) / (2 EI).
+    // Shoot from x = 0+ with (w0, w0'') = given, w' = 0, w''' = (P - k_centre w0) / (2 EI).
     let shoot = |w0: f64, w2: f64, p: f64, upto: usize| {
-        let mut y = [w0, 0.0, w2, (p - kf * w0) / (2.0 * ei)];
+        let mut y = [w0, 0.0, w2, (p - k_centre * w0) / (2.0 * ei)];
         for i in 1..=upto {
             y = span(y);
             if i < spans {
@@ -330,6 +331,7 @@ pub fn rail_static_discrete_support() -> Vec<Check> {
         let reference = discrete_beam_transfer_matrix(
             p,
             ei,
+            t.fastener_stiffness_n_per_m,
             t.fastener_stiffness_n_per_m,
             t.fastener_spacing_m,
             spans,
