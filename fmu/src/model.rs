@@ -7,7 +7,9 @@
 //! steps of `run.dt_s`, then one shorter step that lands on the communication point exactly;
 //! the model's time is `anchor + n * dt`, never accumulated.
 
-use railtwin_model::{FailedFastener, ModelError, ModelState, Scenario, Simulation};
+use railtwin_model::{
+    FailedFastener, FastenerStiffness, ModelError, ModelState, Scenario, Simulation,
+};
 use serde::{Deserialize, Serialize};
 
 use crate::fmi::{Model, StepOutcome};
@@ -77,6 +79,7 @@ pub fn scenario_from_values(values: &[f64]) -> Result<Scenario, String> {
     let t = table();
     let mut sc = Scenario::default();
     let mut gammas = [0.0; N_FASTENER_GAMMAS];
+    let mut factors = [1.0; N_FASTENER_GAMMAS];
     let mut sensors = [0.0; N_SENSORS];
     for v in &t.vars {
         let x = values[v.vr as usize];
@@ -84,6 +87,7 @@ pub fn scenario_from_values(values: &[f64]) -> Result<Scenario, String> {
             Binding::ScenarioReal { set, .. } => set(&mut sc, x),
             Binding::ScenarioInt { set, .. } => set(&mut sc, x as u32),
             Binding::FastenerGamma(i) => gammas[i] = x,
+            Binding::FastenerStiffness(i) => factors[i] = x,
             Binding::SensorX(i) => sensors[i] = x,
             Binding::Irregularity(_) | Binding::Output(_) => {}
         }
@@ -111,6 +115,25 @@ pub fn scenario_from_values(values: &[f64]) -> Result<Scenario, String> {
         sc.track
             .failed_fasteners
             .push(FailedFastener { x_m, gamma: g });
+    }
+    sc.track.fastener_stiffness.clear();
+    for (i, &f) in factors.iter().enumerate() {
+        if f == 1.0 {
+            continue;
+        }
+        let Some(&x_m) = positions.get(i) else {
+            return Err(format!(
+                "fastener_stiffness_factor[{i}] = {f}, but the configured rail [{}, {}] m has only {} fasteners \
+                 (fastener_stiffness_factor[0] .. [{}]); set it to 1 or lengthen the track",
+                sc.track.x_start_m,
+                sc.track.x_end_m,
+                positions.len(),
+                positions.len().saturating_sub(1)
+            ));
+        };
+        sc.track
+            .fastener_stiffness
+            .push(FastenerStiffness { x_m, factor: f });
     }
     sc.validate().map_err(|e| rename_keys(&e.to_string()))?;
     let elements = (sc.track.x_end_m - sc.track.x_start_m) / sc.element_length_m();

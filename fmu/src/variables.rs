@@ -23,6 +23,7 @@
 use std::collections::HashMap;
 use std::sync::OnceLock;
 
+use railtwin_model::scenario::MAX_STIFFNESS_FACTOR;
 use railtwin_model::Scenario;
 use sha2::{Digest, Sha256};
 
@@ -110,6 +111,8 @@ pub enum Binding {
     },
     /// `fastener_gamma[i]`: the i-th fastener from the rail start.
     FastenerGamma(usize),
+    /// `fastener_stiffness_factor[i]`: the i-th fastener from the rail start.
+    FastenerStiffness(usize),
     /// `sensor_x_m[i]`.
     SensorX(usize),
     /// `rail_irregularity_m[j]`: input, wheelset `j` (0-based).
@@ -743,6 +746,25 @@ fn build() -> Table {
         "Wheel/rail coupling iterations of the last internal time step".into(),
         Output::Iterations,
     );
+    // --- fastener stiffness factors (after every other variable, so that the value
+    // references of the variables above stay as they were) ---
+    for i in 0..N_FASTENER_GAMMAS {
+        b.push(
+            format!("fastener_stiffness_factor[{i}]"),
+            VarType::Real,
+            Causality::Parameter,
+            Variability::Fixed,
+            Some(Initial::Exact),
+            Some(1.0),
+            (Some(0.0), Some(MAX_STIFFNESS_FACTOR)),
+            None,
+            format!(
+                "Stiffness factor of fastener {i} counted from the rail start \
+                 (k = factor (1 - gamma) k_f; 1 = nominal; a random track bed draws these)"
+            ),
+            Binding::FastenerStiffness(i),
+        );
+    }
 
     let by_name = b.vars.iter().map(|v| (v.name.clone(), v.vr)).collect();
     let guid = guid_of(&b.vars);
@@ -796,6 +818,7 @@ fn binding_tag(b: &Binding) -> String {
         Binding::ScenarioReal { .. } => "scenario-real".into(),
         Binding::ScenarioInt { .. } => "scenario-int".into(),
         Binding::FastenerGamma(i) => format!("gamma {i}"),
+        Binding::FastenerStiffness(i) => format!("stiffness factor {i}"),
         Binding::SensorX(i) => format!("sensor {i}"),
         Binding::Irregularity(j) => format!("irregularity {j}"),
         Binding::Output(o) => format!("{o:?}"),

@@ -258,12 +258,10 @@ def cmd_sweep(args) -> int:
         grid.index_of(args.sensor_x)
         specs, factors = monte_carlo_design(args.n_runs, args.seed, dist, grid, speed_kmh=speeds[0],
                                             sensor_x_m=args.sensor_x, **common)
-        clipped = sum(s.inputs["n_clipped_stiffer"] for s in specs)
+        clipped = sum(s.inputs["n_clipped_negative"] for s in specs)
         if clipped:
-            print(f"note: {clipped} of {len(specs) * len(grid.positions_m())} draws were stiffer "
-                  "than nominal (kf_i/kf > 1) and run as healthy fasteners: the FMU has only "
-                  "fastener_gamma[i] (k_i = (1 - gamma_i) kf), no per-fastener stiffness above kf",
-                  file=sys.stderr)
+            print(f"note: {clipped} of {len(specs) * len(grid.positions_m())} draws were negative "
+                  "and run as fasteners of zero stiffness (kf_i = 0)", file=sys.stderr)
     print(f"{len(specs)} runs ({args.design}) through {fmu}", file=sys.stderr)
     t0 = time.perf_counter()
     progress = not args.no_progress

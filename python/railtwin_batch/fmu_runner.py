@@ -72,8 +72,10 @@ class RunSpec:
         step_s: communication step, s (the internal Newmark step is ``dt_s``).
         dt_s: internal time step, s (None: the FMU's default, the paper's 1e-4 s).
         settle_m: metres of travel left out of the extremes (start-up transient), m.
-        fastener_gamma: optional per-fastener gammas by index ``i`` of ``fastener_gamma[i]``
-            (Monte Carlo designs); overrides ``failed_fasteners`` where both name a fastener.
+        fastener_gamma: optional per-fastener gammas by index ``i`` of ``fastener_gamma[i]``;
+            overrides ``failed_fasteners`` where both name a fastener.
+        fastener_stiffness: optional per-fastener stiffness factors by index ``i`` of
+            ``fastener_stiffness_factor[i]`` (Monte Carlo designs; k_i = s_i (1 - gamma_i) kf).
         extra: other FMU parameters by FMU variable name (e.g. ``track.elements_per_spacing``).
         inputs: descriptive inputs copied into the result row (gamma, failure_x_m, seed ...).
     """
@@ -88,6 +90,7 @@ class RunSpec:
     dt_s: Optional[float] = None
     settle_m: float = 0.0
     fastener_gamma: Dict[int, float] = field(default_factory=dict)
+    fastener_stiffness: Dict[int, float] = field(default_factory=dict)
     extra: Dict[str, float] = field(default_factory=dict)
     inputs: Dict[str, object] = field(default_factory=dict)
 
@@ -258,9 +261,13 @@ class FmuRunner:
     # ----- running -------------------------------------------------------------------------
 
     def start_values(self, spec: RunSpec) -> Dict[str, float]:
-        """The FMU parameter values of a run (every fastener gamma is set: after a reset the
-        FMU's own defaults, with the paper's failed fastener, would otherwise remain)."""
+        """The FMU parameter values of a run (every fastener gamma and stiffness factor is set:
+        after a reset the FMU's own defaults, with the paper's failed fastener, would otherwise
+        remain, or the previous run's factors)."""
         gammas = [0.0] * self.n_gammas
+        factors = [1.0] * self.n_gammas
+        for i, f in spec.fastener_stiffness.items():
+            factors[int(i)] = float(f)
         for x_m, g in spec.failed_fasteners.items():
             gammas[self.grid.index_of(x_m)] = float(g)
         for i, g in spec.fastener_gamma.items():
@@ -275,6 +282,8 @@ class FmuRunner:
         values.update(spec.extra)
         for i, g in enumerate(gammas):
             values[names.fastener_gamma(i)] = g
+        for i, f in enumerate(factors):
+            values[names.fastener_stiffness_factor(i)] = f
         return values
 
     def _set(self, values: Dict[str, float]) -> None:

@@ -19,6 +19,11 @@ def fastener_gamma(i: int) -> str:
     return f"fastener_gamma[{i}]"
 
 
+def fastener_stiffness_factor(i: int) -> str:
+    """Stiffness factor of the i-th fastener from the rail start (k = factor (1 - gamma) kf)."""
+    return f"fastener_stiffness_factor[{i}]"
+
+
 def sensor_x(i: int) -> str:
     """Position of rail sensor i, m."""
     return f"sensor_x_m[{i}]"

@@ -110,9 +110,9 @@ def monte_carlo_design(
 ) -> Tuple[List[RunSpec], pd.DataFrame]:
     """Random fastener stiffness along the whole rail, one draw of every fastener per run.
 
-    The FMU has one per-fastener parameter, ``fastener_gamma[i]`` (k_i = (1 - gamma_i) kf), so
-    a factor s maps to gamma = 1 - s, clipped to [0, 1]: draws stiffer than nominal (s > 1)
-    become healthy fasteners (counted in ``n_clipped_stiffer``). Run r's draws come from
+    Each fastener's factor s_i goes to the FMU's ``fastener_stiffness_factor[i]``
+    (k_i = s_i kf); draws below 0 are clipped to 0 (counted in ``n_clipped_negative``) and
+    draws above the FMU's upper limit (100) to it. Run r's draws come from
     ``numpy.random.default_rng([seed, r])``: reproducible whatever the order of execution.
     Returns the specs and the drawn factors (one row per run, one column per fastener)."""
     if n_runs < 1:
@@ -125,7 +125,7 @@ def monte_carlo_design(
         rng = np.random.default_rng([seed, r])
         s = dist.draw(rng, n_f)
         draws.append(s)
-        gamma = np.clip(1.0 - s, 0.0, 1.0)
+        factor = np.clip(s, 0.0, 100.0)
         specs.append(
             RunSpec(
                 run_id=r,
@@ -136,16 +136,15 @@ def monte_carlo_design(
                 step_s=step_s,
                 dt_s=dt_s,
                 settle_m=settle_m,
-                fastener_gamma={i: float(g) for i, g in enumerate(gamma)},
+                fastener_stiffness={i: float(f) for i, f in enumerate(factor)},
                 inputs={
                     "seed": seed,
                     "kf_dist": dist.kind,
                     "kf_factor_min": float(s.min()),
                     "kf_factor_mean": float(s.mean()),
-                    # after clipping to what fastener_gamma can express, s in [0, 1]
-                    "kf_factor_mean_effective": float((1.0 - gamma).mean()),
+                    # after clipping to what the FMU accepts, s in [0, 100]
+                    "kf_factor_mean_effective": float(factor.mean()),
                     "kf_factor_at_sensor": float(s[grid.index_of(sensor_x_m)]),
-                    "n_clipped_stiffer": int((s > 1.0).sum()),
                     "n_clipped_negative": int((s < 0.0).sum()),
                 },
             )

@@ -97,15 +97,16 @@ def test_invalid_gamma_is_a_failed_run_with_the_fmus_message(fmu_path, grid, cli
     np.testing.assert_array_equal(good["rail_u_fsf_max_m"].to_numpy(), serial["rail_u_fsf_max_m"].to_numpy())
 
 
-def test_monte_carlo_design_is_reproducible_and_maps_stiffness_to_gamma(grid):
+def test_monte_carlo_design_is_reproducible_and_sets_stiffness_factors(grid):
     dist = sweep.StiffnessDistribution("normal", mean=0.9, cov=0.1)
     a, fa = sweep.monte_carlo_design(5, 3, dist, grid, **SHORT)
     b, fb = sweep.monte_carlo_design(5, 3, dist, grid, **SHORT)
     pd.testing.assert_frame_equal(fa, fb)
     s = fa.iloc[2, 1:].to_numpy()
-    g = np.array([a[2].fastener_gamma[i] for i in range(len(s))])
-    np.testing.assert_array_equal(g, np.clip(1 - s, 0, 1))  # k_i = (1 - gamma_i) kf = s_i kf
-    assert a[2].inputs["n_clipped_stiffer"] == int((s > 1).sum())
+    f = np.array([a[2].fastener_stiffness[i] for i in range(len(s))])
+    np.testing.assert_array_equal(f, np.clip(s, 0, 100))  # k_i = s_i kf, stiffer ones too
+    assert (s > 1).any(), "a normal draw of mean 0.9 and cov 0.1 has factors above 1"
+    assert a[2].inputs["n_clipped_negative"] == int((s < 0).sum())
     assert abs(fa.iloc[:, 1:].to_numpy().mean() - 0.9) < 0.01  # 5 x 265 draws
 
 
@@ -119,6 +120,18 @@ def test_monte_carlo_runs(fmu_path, grid):
     # 0.75^(-3/4) = 1.24; at least 10 % more than on the nominal track.
     u0 = nominal["rail_u_under_wheel_max_m"].iloc[0]
     assert (df["rail_u_under_wheel_max_m"] > 1.1 * u0).all(), (df["rail_u_under_wheel_max_m"], u0)
+
+
+def test_monte_carlo_stiffer_track_deflects_less(fmu_path, grid):
+    # Every fastener at 1.5 .. 2 kf (mean 1.75): a stiffer track, which fastener_gamma alone
+    # cannot express. Winkler: deflection ~ k^(-3/4), 1.75^(-3/4) = 0.66; at least 20 % less.
+    dist = sweep.StiffnessDistribution("uniform", low=1.5, high=2.0)
+    specs, _ = sweep.monte_carlo_design(1, 4, dist, grid, **SHORT)
+    df = sweep.run_serial(specs, fmu_path)
+    assert (df["status"] == "ok").all(), df["message"]
+    nominal = sweep.run_serial(sweep.grid_design([0.0], [80.0], [65.2], grid, **SHORT), fmu_path)
+    u0 = nominal["rail_u_under_wheel_max_m"].iloc[0]
+    assert (df["rail_u_under_wheel_max_m"] < 0.8 * u0).all(), (df["rail_u_under_wheel_max_m"], u0)
 
 
 def test_sweep_cli_writes_results_and_heatmap(fmu_path, tmp_path):

@@ -14,10 +14,15 @@ fn rail(factor: Option<f64>, gamma: Option<f64>) -> RailBeam {
     sc.track.x_end_m = 15.0;
     sc.run.distance_m = 5.0;
     if let Some(f) = factor {
-        sc.track.fastener_stiffness.push(FastenerStiffness { x_m: 0.0, factor: f });
+        sc.track.fastener_stiffness.push(FastenerStiffness {
+            x_m: 0.0,
+            factor: f,
+        });
     }
     if let Some(g) = gamma {
-        sc.track.failed_fasteners.push(FailedFastener { x_m: 0.0, gamma: g });
+        sc.track
+            .failed_fasteners
+            .push(FailedFastener { x_m: 0.0, gamma: g });
     }
     sc.validate().unwrap();
     RailBeam::new(&sc)
@@ -46,7 +51,10 @@ fn stiffness_factor_matches_transfer_matrix() {
             24,
             0,
         );
-        assert!((fe - tm).abs() <= 1e-9 * tm, "factor {s}: FE {fe} vs transfer matrix {tm}");
+        assert!(
+            (fe - tm).abs() <= 1e-9 * tm,
+            "factor {s}: FE {fe} vs transfer matrix {tm}"
+        );
     }
     // a stiffer fastener deflects less than a nominal one
     let nominal = deflection_under_load(&rail(None, None), p);
@@ -64,11 +72,23 @@ fn stiffness_factor_one_minus_gamma_equals_gamma_in_statics() {
 #[test]
 fn stiffness_factor_out_of_range_is_rejected() {
     let mut sc = Scenario::default();
-    sc.track.fastener_stiffness.push(FastenerStiffness { x_m: 65.2, factor: -0.1 });
+    sc.track.fastener_stiffness.push(FastenerStiffness {
+        x_m: 65.2,
+        factor: -0.1,
+    });
     let e = sc.validate().unwrap_err().to_string();
-    assert!(e.contains("track.fastener_stiffness[0].factor") && e.contains("-0.1"), "{e}");
+    assert!(
+        e.contains("track.fastener_stiffness[0].factor") && e.contains("-0.1"),
+        "{e}"
+    );
     let mut sc = Scenario::default();
-    sc.track.fastener_stiffness.push(FastenerStiffness { x_m: 65.3, factor: 1.2 });
+    sc.track.fastener_stiffness.push(FastenerStiffness {
+        x_m: 65.3,
+        factor: 1.2,
+    });
     let e = sc.validate().unwrap_err().to_string();
-    assert!(e.contains("track.fastener_stiffness[0].x_m") && e.contains("65.2"), "{e}");
+    assert!(
+        e.contains("track.fastener_stiffness[0].x_m") && e.contains("65.2"),
+        "{e}"
+    );
 }
