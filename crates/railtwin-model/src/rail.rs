@@ -186,6 +186,17 @@ impl RailBeam {
         rail
     }
 
+    /// The LDL^T factor of the static stiffness `K_T` (rail bending plus fasteners).
+    pub fn static_factor(&self) -> Result<crate::banded::BandedLdl, crate::ModelError> {
+        self.stiffness
+            .factor()
+            .ok_or_else(|| crate::ModelError::InvalidParameter {
+                key: "track".into(),
+                value: "the assembled rail".into(),
+                allowed: "a positive-definite static stiffness".into(),
+            })
+    }
+
     /// Number of nodes.
     pub fn n_nodes(&self) -> usize {
         self.n_elements + 1

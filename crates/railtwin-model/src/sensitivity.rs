@@ -259,14 +259,7 @@ impl Sensitivities {
         let (n, m) = (self.n, self.m);
         let rail = sim.rail();
         let u0 = &sim.state().rail_q;
-        let k = rail
-            .stiffness
-            .factor()
-            .ok_or_else(|| ModelError::InvalidParameter {
-                key: "track".into(),
-                value: "the assembled rail".into(),
-                allowed: "a positive-definite static stiffness".into(),
-            })?;
+        let k = rail.static_factor()?;
         // K s0 = k_f u0_i e_i
         let mut forcing = vec![0.0; n * m];
         for (p, par) in self.params.iter().enumerate() {

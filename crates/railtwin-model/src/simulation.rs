@@ -389,15 +389,7 @@ impl Simulation {
         for (p, f) in self.wheel_points.iter().zip(loads) {
             p.spread(f, &mut u);
         }
-        let k = s
-            .rail
-            .stiffness
-            .factor()
-            .ok_or_else(|| ModelError::InvalidParameter {
-                key: "track".into(),
-                value: "the assembled rail".into(),
-                allowed: "a positive-definite static stiffness".into(),
-            })?;
+        let k = s.rail.static_factor()?;
         k.solve_in_place(&mut u);
         let mut zw = [0.0; 4];
         for j in 0..4 {
