@@ -19,8 +19,8 @@ use crate::CliError;
         default is the paper's value: without --scenario (or with an empty file) the run is \
         the paper's gamma = 1 case at 80 km/h (fastener at x = 65.2 m fully failed, 100 m run, \
         dt = 1e-4 s, one beam element per fastener spacing).\n\n\
-        The CSV has one row at t = 0 (static equilibrium) and one every output.every_n_steps \
-        steps, with the columns: time_s, x_front_m, contact_force_w1_n..contact_force_w4_n, \
+        The CSV has one row at t = 0 (static equilibrium), one every output.every_n_steps \
+        steps and one at the last step, with the columns: time_s, x_front_m, contact_force_w1_n..contact_force_w4_n, \
         carbody_z_m, carbody_pitch_rad, carbody_acc_m_s2, bogie1_z_m, bogie1_pitch_rad, \
         bogie2_z_m, bogie2_pitch_rad, wheelset1_z_m..wheelset4_z_m, rail_u_w1_m..rail_u_w4_m \
         (rail under each wheel), rail_u_x<pos>_m (each sensor of output.rail_sensors_x_m), \
@@ -96,7 +96,10 @@ pub fn run(args: SimulateArgs) -> Result<(), CliError> {
             progress: pb,
         },
     )?;
-    let rows = out.summary.steps / u64::from(sc.output.every_n_steps) + 1;
+    let every = u64::from(sc.output.every_n_steps);
+    let steps = out.summary.steps;
+    // t = 0, every `every` steps, and the last step if it is not one of those
+    let rows = steps / every + 1 + u64::from(steps % every != 0);
     println!(
         "wrote {} ({} rows of {} columns, {} steps of {} s in {:.2} s)",
         out.csv.as_deref().unwrap_or(&args.out).display(),

@@ -21,7 +21,7 @@
 //!
 //! `<pos>` is the position in metres as written by Rust's shortest round-trip formatting
 //! (`65.2`, `-3`, `12.5`). Rows: one at t = 0 (the static equilibrium), then one every
-//! `output.every_n_steps` steps. Floats are written at full round-trip precision
+//! `output.every_n_steps` steps, and one at the last step of the run. Floats are written at full round-trip precision
 //! (shortest representation that parses back to the same `f64`).
 
 use std::path::{Path, PathBuf};

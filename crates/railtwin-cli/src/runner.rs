@@ -128,7 +128,7 @@ pub fn run(sc: &Scenario, opts: RunOptions) -> Result<RunOutput, CliError> {
             t.push(&sample);
         }
         if let Some(w) = csv.as_mut() {
-            if w.wants(step) {
+            if w.wants(step) || step == n_steps {
                 w.write(&sample)?;
             }
         }

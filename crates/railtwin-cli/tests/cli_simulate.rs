@@ -96,13 +96,14 @@ fn simulate_writes_the_documented_csv() {
     assert_eq!(header, COLUMNS);
     let col = |name: &str| COLUMNS.iter().position(|c| *c == name).unwrap();
 
-    // 900 steps, a row at t = 0 and every 7 steps: 0, 7, ..., 896.
-    assert_eq!(rows.len(), 900 / 7 + 1);
+    // 900 steps, a row at t = 0, every 7 steps (0, 7, ..., 896) and at the last step (900).
+    assert_eq!(rows.len(), 900 / 7 + 2);
     let v_m_s = 80.0 / 3.6;
     for (i, r) in rows.iter().enumerate() {
         assert_eq!(r.len(), COLUMNS.len());
         assert!(r.iter().all(|v| v.is_finite()), "row {i}: {r:?}");
-        let t = (7 * i) as f64 * 1e-4;
+        let step = if i + 1 == rows.len() { 900 } else { 7 * i };
+        let t = step as f64 * 1e-4;
         assert!((r[col("time_s")] - t).abs() < 1e-12, "row {i}");
         assert!((r[col("x_front_m")] - v_m_s * t).abs() < 1e-9, "row {i}");
         let it = r[col("iterations")];
@@ -158,7 +159,8 @@ fn csv_values_round_trip_the_model_exactly() {
     let sc: Scenario = toml::from_str(SCENARIO).unwrap();
     let mut sim = Simulation::new(&sc).unwrap();
     let last = rows.last().unwrap();
-    let steps = (rows.len() - 1) * 7;
+    // the last row is the run's last step
+    let steps = sc.run.n_steps();
     for _ in 0..steps {
         sim.step().unwrap();
     }
