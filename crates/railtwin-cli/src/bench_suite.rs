@@ -166,11 +166,15 @@ pub fn run(runs: u32) -> Result<(), CliError> {
         }
         Ok(t.elapsed().as_secs_f64())
     };
-    let one = time_batch(Some(1))?;
+    // Alternating rounds, the fastest of each: the machine's speed drifts.
     let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
-    let all = time_batch(None)?;
+    let (mut one, mut all) = (f64::INFINITY, f64::INFINITY);
+    for _ in 0..3 {
+        one = one.min(time_batch(Some(1))?);
+        all = all.min(time_batch(None)?);
+    }
     println!(
-        "batch of 16 paper cases (whole rail): 1 thread {one:.3} s, {cores} threads {all:.3} s, ratio {:.3}",
+        "batch of 16 paper cases (whole rail), fastest of 3 alternating rounds: 1 thread {one:.3} s, {cores} threads {all:.3} s, ratio {:.3}",
         all / one
     );
     peak_memory_of_long_run()
