@@ -317,7 +317,7 @@ pub fn identify<M: ForwardModel + ?Sized>(
             for &k in &eliminated {
                 sc[k].0 = 0.0;
             }
-            let (best, &(score, step, _)) = sc
+            let (best, &(score, _, _)) = sc
                 .iter()
                 .enumerate()
                 .max_by(|x, y| x.1 .0.total_cmp(&y.1 .0))
@@ -406,7 +406,6 @@ pub fn identify<M: ForwardModel + ?Sized>(
                 active.push(k);
                 gamma[k] = sc[k].1.clamp(0.01, 1.0);
             }
-            let _ = step;
             iterations += fit(
                 model,
                 &measured,

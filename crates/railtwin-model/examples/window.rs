@@ -1,3 +1,6 @@
+//! The moving window and the paper's rail against a long rail (ends 145 m beyond the vehicle):
+//! the relative contact-force and FSF-displacement differences per fifth of the run, as in the
+//! README's speed section. `cargo run --release -p railtwin-model --example window`
 use railtwin_model::{Scenario, Simulation};
 fn run(sc: &Scenario) -> (Vec<f64>, Vec<f64>) {
     let mut s = Simulation::new(sc).unwrap();

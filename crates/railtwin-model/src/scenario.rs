@@ -293,14 +293,6 @@ impl Scenario {
         self.track.fastener_spacing_m / f64::from(self.track.elements_per_spacing.max(1))
     }
 
-    /// Decay rate of a static wheel load's influence along the healthy rail,
-    /// `beta = (k / (4 E I))^(1/4)` with `k = k_f / l_s`, 1/m.
-    pub fn rail_decay_rate_per_m(&self) -> f64 {
-        let t = &self.track;
-        let k = t.fastener_stiffness_n_per_m / t.fastener_spacing_m;
-        (k / (4.0 * t.rail_youngs_modulus_pa * t.rail_second_moment_m4)).powf(0.25)
-    }
-
     /// Checks every value against its allowed range, and the geometry of the run (grids, the
     /// vehicle staying on the rail, sensors on the rail). The error names the key.
     pub fn validate(&self) -> Result<(), ModelError> {

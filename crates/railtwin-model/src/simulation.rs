@@ -285,8 +285,11 @@ impl Structure {
 /// Scratch vectors of the step (allocated once).
 #[derive(Debug, Clone)]
 struct Scratch {
+    /// Effective load of the track, then its solution.
     rhs: Vec<f64>,
-    free: Vec<f64>,
+    /// Damping part of the history load, `C_T h_c`.
+    damp: Vec<f64>,
+    /// Mass part of the history, `h_m`.
     hist_m: Vec<f64>,
 }
 
@@ -368,7 +371,7 @@ impl Simulation {
             },
             scratch: Scratch {
                 rhs: vec![0.0; n],
-                free: vec![0.0; n],
+                damp: vec![0.0; n],
                 hist_m: vec![0.0; n],
             },
         };
@@ -689,7 +692,7 @@ fn advance(
         op.ensure_columns(w, p);
     }
     let nm = op.nm;
-    let (rhs, damp, hist_m) = (&mut buf.rhs[..m], &mut buf.free[..m], &mut buf.hist_m[..m]);
+    let (rhs, damp, hist_m) = (&mut buf.rhs[..m], &mut buf.damp[..m], &mut buf.hist_m[..m]);
     let (q, v, acc) = (&st.rail_q[lo..hi], &st.rail_v[lo..hi], &st.rail_a[lo..hi]);
     let c = &s.rail.damping_diag[lo..hi];
     // 1. track history load over the window: rhs = M_T h_m + C_T h_c

@@ -27,13 +27,20 @@ pub struct Check {
 }
 
 impl Check {
-    fn relative(name: &'static str, what: String, value: f64, reference: f64, tol: f64) -> Self {
-        let error = ((value - reference) / reference).abs();
+    fn new(
+        name: &'static str,
+        what: String,
+        value: f64,
+        reference: f64,
+        error: f64,
+        tol: f64,
+    ) -> Self {
         Self {
             name,
             what,
             value,
             reference,
+            // a NaN error (a failed computation) fails the check
             error: if error.is_finite() {
                 error
             } else {
@@ -43,20 +50,14 @@ impl Check {
         }
     }
 
+    fn relative(name: &'static str, what: String, value: f64, reference: f64, tol: f64) -> Self {
+        let error = ((value - reference) / reference).abs();
+        Self::new(name, what, value, reference, error, tol)
+    }
+
     fn absolute(name: &'static str, what: String, value: f64, reference: f64, tol: f64) -> Self {
         let error = (value - reference).abs();
-        Self {
-            name,
-            what,
-            value,
-            reference,
-            error: if error.is_finite() {
-                error
-            } else {
-                f64::INFINITY
-            },
-            tolerance: tol,
-        }
+        Self::new(name, what, value, reference, error, tol)
     }
 
     /// Whether the check passes.
