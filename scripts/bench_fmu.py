@@ -4,10 +4,13 @@ communication step, against `railtwin simulate` of the same case (a CSV row ever
 
     .venv/bin/python scripts/bench_fmu.py [dist/railtwin.fmu]
 
-Prints the best of seven wall times of each (the runs alternating) and their ratio (target: fmpy <= 1.5 x CLI).
+Prints the best of seven wall times of each (the runs alternating) and their ratio (target: fmpy <= 1.5 x CLI),
+then where fmpy's extra time goes: reading modelDescription.xml from the .fmu, unpacking it, and
+fmpy's own Python per communication step (the FMU's native time is the CLI's: see the README).
 """
 
 import pathlib
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -51,6 +54,16 @@ def main():
     print(f"fmpy simulate_fmu, 1 ms step, all outputs, from the .fmu:  {t_fmpy:.3f} s  ({t_fmpy / t_cli:.2f} x)")
     print(f"fmpy simulate_fmu, 1 ms step, all outputs, pre-extracted:  {t_fmpy_unpacked:.3f} s  ({t_fmpy_unpacked / t_cli:.2f} x)")
     print(f"fmpy simulate_fmu, 1 ms step, 4 outputs, pre-extracted:    {t_fmpy_4:.3f} s  ({t_fmpy_4 / t_cli:.2f} x)")
+
+    def unpack():
+        shutil.rmtree(extract(fmu))
+
+    t_md, t_unpack = best_of_alternating(15, [lambda: read_model_description(fmu), unpack])
+    n_steps = 4500
+    print(f"  of which fmpy reads modelDescription.xml from the .fmu ({len(md.modelVariables)} variables): {t_md * 1e3:.1f} ms")
+    print(f"  and unpacks and removes the .fmu: {t_unpack * 1e3:.1f} ms")
+    print(f"  fmpy's loop with all outputs, beyond the CLI, per 1 ms communication step: "
+          f"{(t_fmpy_unpacked - t_cli) / n_steps * 1e6:.1f} us ({n_steps} steps)")
 
 
 if __name__ == "__main__":

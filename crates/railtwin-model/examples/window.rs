@@ -1,69 +1,85 @@
-//! The moving window and the paper's rail against a long rail (ends 145 m beyond the vehicle):
-//! the relative contact-force and FSF-displacement differences per fifth of the run, as in the
-//! README's speed section. `cargo run --release -p railtwin-model --example window`
+//! How far the moving window is from the full-track solve, and why: the numbers of the README's
+//! speed section. `cargo run --release -p railtwin-model --example window`
+//!
+//! 1. The paper's rail (ends 25 m beyond the vehicle) against a long rail (ends 145 m beyond):
+//!    the reference itself is a truncation.
+//! 2. The window against the full paper rail for margins of 25 to 130 m: the largest relative
+//!    contact-force difference and the largest sensor difference relative to the sensor's peak.
+//! 3. The full rail for the start-up, then the window: what is left once the start-up waves
+//!    have gone (the rail outside the window is put at rest at the switch, as the window
+//!    assumes).
 use railtwin_model::{Scenario, Simulation};
-fn run(sc: &Scenario) -> (Vec<f64>, Vec<f64>) {
-    let mut s = Simulation::new(sc).unwrap();
-    let mut f = Vec::new();
-    let mut u = Vec::new();
-    for _ in 0..sc.run.n_steps() {
-        s.step().unwrap();
-        f.push(s.contact_force_n()[0]);
-        u.push(s.rail_displacement_at_m(65.2));
+
+#[path = "../tests/common/history.rs"]
+mod history;
+use history::{difference, History};
+
+/// Runs `sc`; with `full_until_step`, the whole rail is solved up to that step and the
+/// scenario's own (windowed) solve continues from its state. Also returns us per step.
+fn run(sc: &Scenario, full_until_step: u64) -> (History, f64) {
+    let mut full = sc.clone();
+    full.run.moving_window = false;
+    let mut sim = Simulation::new(if full_until_step > 0 { &full } else { sc }).unwrap();
+    let mut h = History::default();
+    let t = std::time::Instant::now();
+    for i in 0..sc.run.n_steps() {
+        if i == full_until_step && full_until_step > 0 {
+            sim = switch_to_window(sc, &sim);
+        }
+        sim.step().unwrap();
+        h.record(&sim);
     }
-    (f, u)
+    (h, t.elapsed().as_secs_f64() / sc.run.n_steps() as f64 * 1e6)
 }
-fn cmp(name: &str, a: &(Vec<f64>, Vec<f64>), b: &(Vec<f64>, Vec<f64>)) {
-    let n = a.0.len();
-    let mut ef = [0.0f64; 5];
-    let mut eu = [0.0f64; 5];
-    let umax = b.1.iter().cloned().fold(0.0, f64::max);
-    for i in 0..n {
-        let k = i * 5 / n;
-        ef[k] = ef[k].max((a.0[i] - b.0[i]).abs() / b.0[i]);
-        eu[k] = eu[k].max((a.1[i] - b.1[i]).abs() / umax);
+
+/// A windowed model of `sc` that continues the full-rail run `from`, with the rail beyond the
+/// window's margins at rest.
+fn switch_to_window(sc: &Scenario, from: &Simulation) -> Simulation {
+    let mut st = from.state().clone();
+    let le = sc.element_length_m();
+    let xw = from.wheelset_x_m();
+    let reach = sc.run.window_margin_m + 4.0 * sc.track.fastener_spacing_m;
+    for i in 0..st.rail_q.len() {
+        let x = sc.track.x_start_m + (i / 2 + 1) as f64 * le;
+        if x > xw[0] + reach || x < xw[3] - reach {
+            (st.rail_q[i], st.rail_v[i], st.rail_a[i]) = (0.0, 0.0, 0.0);
+        }
     }
-    println!(
-        "{name}: force err per fifth {:?}  u_fsf err {:?}",
-        ef.map(|e| format!("{e:.1e}")),
-        eu.map(|e| format!("{e:.1e}"))
-    );
+    let mut sim = Simulation::new(sc).unwrap();
+    sim.set_state(&st).unwrap();
+    sim
 }
+
 fn main() {
-    let base = Scenario::default();
-    let mut long = base.clone();
-    long.track.x_start_m = -39.8 - 40.0;
-    long.track.x_end_m = 125.2 + 40.0;
-    let mut vlong = base.clone();
-    vlong.track.x_start_m = -39.8 - 120.0;
-    vlong.track.x_end_m = 125.2 + 120.0;
-    let rb = run(&base);
-    let rl = run(&long);
-    let rv = run(&vlong);
-    cmp("full 25 m ends vs 145 m ends", &rb, &rv);
-    cmp("full 65 m ends vs 145 m ends", &rl, &rv);
-    for margin in [18.5, 25.0, 35.0] {
-        let mut wl = vlong.clone();
-        wl.run.moving_window = true;
-        wl.run.window_margin_m = margin;
-        let mut w = base.clone();
+    let mut paper = Scenario::default();
+    paper.output.rail_sensors_x_m = vec![10.0, 25.0, 40.3, 55.0, 65.2, 65.5, 80.0, 90.0, 99.0];
+    let (full, full_us) = run(&paper, 0);
+    let mut long = paper.clone();
+    long.track.x_start_m -= 120.0;
+    long.track.x_end_m += 120.0;
+    let (f, u) = difference(&full, &run(&long, 0).0);
+    println!("1. paper rail vs rail with ends 145 m beyond: force {f:.1e}, sensors {u:.1e}");
+    println!("2. window vs full paper rail ({:.2} us/step):", full_us);
+    for margin in [25.0, 40.0, 60.0, 80.0, 100.0, 130.0] {
+        let mut w = paper.clone();
         w.run.moving_window = true;
         w.run.window_margin_m = margin;
-        cmp(
-            &format!("window {margin} m on 145 m ends vs 145 m ends"),
-            &run(&wl),
-            &rv,
-        );
-        cmp(
-            &format!("window {margin} m on paper rail vs full paper rail"),
-            &run(&w),
-            &rb,
-        );
-        let t = std::time::Instant::now();
-        run(&w);
+        let (h, us) = run(&w, 0);
+        let (f, u) = difference(&h, &full);
         println!(
-            "   {:.2} us/step",
-            t.elapsed().as_secs_f64() / w.run.n_steps() as f64 * 1e6
+            "   margin {margin:5.1} m: force {f:.1e}, sensors {u:.1e}, {:.2} us/step",
+            us
         );
+    }
+    println!("3. full paper rail until t0, then the window, vs the full paper rail:");
+    let dt = paper.run.dt_s;
+    for t0_s in [0.05, 0.2] {
+        for margin in [25.0, 40.0, 60.0] {
+            let mut w = paper.clone();
+            w.run.moving_window = true;
+            w.run.window_margin_m = margin;
+            let (f, u) = difference(&run(&w, (t0_s / dt).round() as u64).0, &full);
+            println!("   t0 {t0_s} s, margin {margin:4.1} m: force {f:.1e}, sensors {u:.1e}");
+        }
     }
 }

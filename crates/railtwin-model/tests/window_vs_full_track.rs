@@ -3,61 +3,26 @@
 //! Both truncate the infinite rail: the paper's rail ends 25 m beyond the vehicle, the window
 //! 25 m beyond the outer wheelsets. A long rail (ends 145 m beyond) is the reference for
 //! both; the window must be about as faithful to it as the paper's own truncated rail.
-//! (Flexural waves excited by the start and the sleeper passing travel at up to ~3 km/s and
-//! decay only ~1/e per 20 m under the fastener damping, so neither truncation agrees with the
-//! long rail to 1e-6: see the README's speed section.)
+//! (Two rotation modes of the paper mesh, the pinned-pinned mode at 1.38 kHz and the mode with
+//! equal rotations at every node, aliased to 3.6 kHz, have zero displacement at every fastener
+//! node. The fastener dashpots, the only damping of the track, cannot damp them, so they cross the
+//! whole rail and neither truncation agrees with the long rail to 1e-6: see the README's speed
+//! section and `examples/window.rs`.)
 
 use railtwin_model::{FailedFastener, Scenario, Simulation};
 
-struct History {
-    force_n: Vec<[f64; 4]>,
-    sensors_m: Vec<Vec<f64>>,
-}
+#[path = "common/history.rs"]
+mod history;
+use history::{difference, History};
 
 fn run(sc: &Scenario) -> History {
     let mut sim = Simulation::new(sc).unwrap();
-    let n = sc.run.n_steps() as usize;
-    let ns = sc.output.rail_sensors_x_m.len();
-    let mut h = History {
-        force_n: Vec::with_capacity(n),
-        sensors_m: Vec::with_capacity(n),
-    };
-    for _ in 0..n {
+    let mut h = History::default();
+    for _ in 0..sc.run.n_steps() {
         sim.step().unwrap();
-        h.force_n.push(sim.contact_force_n());
-        let mut u = vec![0.0; ns];
-        sim.sensor_displacements_m(&mut u);
-        h.sensors_m.push(u);
+        h.record(&sim);
     }
     h
-}
-
-/// Largest relative difference of the contact forces, and of the sensor displacements
-/// relative to each sensor's largest displacement.
-fn difference(a: &History, reference: &History) -> (f64, f64) {
-    let mut f: f64 = 0.0;
-    for (x, y) in a.force_n.iter().zip(&reference.force_n) {
-        for k in 0..4 {
-            f = f.max((x[k] - y[k]).abs() / y[k].abs());
-        }
-    }
-    let ns = reference.sensors_m[0].len();
-    let mut u: f64 = 0.0;
-    for k in 0..ns {
-        let peak = reference
-            .sensors_m
-            .iter()
-            .map(|s| s[k].abs())
-            .fold(0.0, f64::max);
-        let d = a
-            .sensors_m
-            .iter()
-            .zip(&reference.sensors_m)
-            .map(|(x, y)| (x[k] - y[k]).abs())
-            .fold(0.0, f64::max);
-        u = u.max(d / peak);
-    }
-    (f, u)
 }
 
 fn check(name: &str, sc: Scenario) {
@@ -110,4 +75,53 @@ fn window_is_as_faithful_as_the_paper_rail_with_ten_failed_fasteners() {
         .collect();
     sc.output.rail_sensors_x_m = sc.track.failed_fasteners.iter().map(|f| f.x_m).collect();
     check("ten failed fasteners", sc);
+}
+
+/// The two modes named above are exact eigenmodes of the paper mesh away from its ends, with
+/// zero displacement at every node, so the fastener springs and dashpots do not act on them.
+/// Analytic values from the Hermite element matrices with `u = 0` at the nodes: per node, the
+/// stiffness row is `(E I / ls) (2 th_{k-1} + 8 th_k + 2 th_{k+1})` and the consistent-mass row
+/// `(m ls^3 / 420) (-3 th_{k-1} + 8 th_k - 3 th_{k+1})`; alternating rotations give
+/// `omega^2 = 4 / (14 / 420) E I / (m ls^4) = 120 E I / (m ls^4)` (the pinned-pinned mode),
+/// equal rotations `12 / (2 / 420) = 2520`.
+#[test]
+fn rotation_modes_of_the_paper_mesh_are_undamped_eigenmodes() {
+    let sc = Scenario::default();
+    let rail = railtwin_model::rail::RailBeam::new(&sc);
+    let t = &sc.track;
+    let ls = t.fastener_spacing_m;
+    let unit =
+        t.rail_youngs_modulus_pa * t.rail_second_moment_m4 / (t.rail_mass_kg_per_m * ls.powi(4));
+    let n = rail.n_dofs();
+    for (sign, factor) in [(-1.0_f64, 120.0), (1.0, 2520.0)] {
+        // DOFs u, th per interior node: u = 0, th = sign^node.
+        let phi: Vec<f64> = (0..n)
+            .map(|i| {
+                if i % 2 == 1 {
+                    sign.powi((i / 2) as i32)
+                } else {
+                    0.0
+                }
+            })
+            .collect();
+        let (mut k_phi, mut m_phi) = (vec![0.0; n], vec![0.0; n]);
+        rail.stiffness.mul_vec(&phi, &mut k_phi);
+        rail.mass.mul_vec(&phi, &mut m_phi);
+        let omega2 = factor * unit;
+        let scale = k_phi.iter().fold(0.0_f64, |a, v| a.max(v.abs()));
+        // Rows away from the clamped ends (two nodes in from each).
+        for i in 4..n - 4 {
+            let r = (k_phi[i] - omega2 * m_phi[i]).abs() / scale;
+            assert!(r < 1e-12, "mode {factor}: row {i}: residual {r:e}");
+            assert!(
+                rail.damping_diag[i] * phi[i] == 0.0,
+                "mode {factor}: a dashpot acts on DOF {i}"
+            );
+        }
+        let f_hz = omega2.sqrt() / (2.0 * std::f64::consts::PI);
+        // The frequencies the README quotes (1.48 kHz and 6.8 kHz before Newmark's period
+        // elongation).
+        let quoted = if factor == 120.0 { 1476.0 } else { 6761.0 };
+        assert!((f_hz - quoted).abs() < 1.0, "mode {factor}: {f_hz} Hz");
+    }
 }
