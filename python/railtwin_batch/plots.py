@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Dict, List
+from typing import Dict, List, Optional
 
 import matplotlib
 
@@ -24,50 +24,44 @@ def _save(fig, path: Path) -> Path:
     return path
 
 
+def _figure(series: Dict[str, Dict[str, np.ndarray]], x: str, y: str, y_scale: float, xlabel: str,
+            ylabel: str, title: str, path: Path, mark_x: Optional[float] = None) -> Path:
+    """One line per labelled series, `y * y_scale` over `x`."""
+    fig, ax = plt.subplots(figsize=(8, 4))
+    for label, s in series.items():
+        ax.plot(s[x], y_scale * s[y], lw=0.8, label=label)
+    if mark_x is not None:
+        ax.axvline(mark_x, color="k", lw=0.5, ls="--")
+    ax.set(xlabel=xlabel, ylabel=ylabel, title=title)
+    if len(series) > 1:
+        ax.legend()
+    ax.grid(alpha=0.3)
+    return _save(fig, path)
+
+
 def paper_figures(results: Dict[str, RunResult], out_dir: Path) -> List[Path]:
     """Figs. 5-8 of the paper from the four validate-paper runs."""
-    out = []
     labels = {"gamma0_80kmh": "gamma = 0", "gamma0.5_80kmh": "gamma = 0.5", "gamma1_80kmh": "gamma = 1"}
-
-    v = results["validation_62kmh"].series
-    fig, ax = plt.subplots(figsize=(8, 4))
-    ax.plot(v["time_s"], 1e3 * v[names.sensor_displacement(0)], lw=0.8)
-    ax.set(xlabel="time [s]", ylabel="rail displacement [mm] (down +)",
-           title="Fig. 5: rail displacement at x = 65.2 m, 62 km/h, no failed fastener")
-    ax.grid(alpha=0.3)
-    out.append(_save(fig, out_dir / "fig5_rail_displacement_62kmh.png"))
-
-    fig, ax = plt.subplots(figsize=(8, 4))
-    for name, label in labels.items():
-        s = results[name].series
-        ax.plot(s[names.X_FRONT], 1e-3 * s[names.contact_force(1)], lw=0.8, label=label)
-    ax.axvline(65.2, color="k", lw=0.5, ls="--")
-    ax.set(xlabel="position of wheelset 1 [m]", ylabel="contact force [kN]",
-           title="Fig. 6: wheelset-1 contact force, 80 km/h, FSF at 65.2 m")
-    ax.legend()
-    ax.grid(alpha=0.3)
-    out.append(_save(fig, out_dir / "fig6_contact_force_w1.png"))
-
-    fig, ax = plt.subplots(figsize=(8, 4))
-    for name, label in labels.items():
-        s = results[name].series
-        ax.plot(s["time_s"], s[names.CARBODY_ACC], lw=0.8, label=label)
-    ax.set(xlabel="time [s]", ylabel="carbody acceleration [m/s^2] (down +)",
-           title="Fig. 7: carbody vertical acceleration, 80 km/h")
-    ax.legend()
-    ax.grid(alpha=0.3)
-    out.append(_save(fig, out_dir / "fig7_carbody_acceleration.png"))
-
-    fig, ax = plt.subplots(figsize=(8, 4))
-    for name, label in labels.items():
-        s = results[name].series
-        ax.plot(s["time_s"], 1e3 * s[names.sensor_displacement(0)], lw=0.8, label=label)
-    ax.set(xlabel="time [s]", ylabel="rail displacement [mm] (down +)",
-           title="Fig. 8: rail displacement at the failed fastener (65.2 m), 80 km/h")
-    ax.legend()
-    ax.grid(alpha=0.3)
-    out.append(_save(fig, out_dir / "fig8_rail_displacement_fsf.png"))
-    return out
+    cases = {label: results[name].series for name, label in labels.items()}
+    u_fsf = names.sensor_displacement(0)
+    return [
+        _figure({"62 km/h": results["validation_62kmh"].series}, "time_s", u_fsf, 1e3,
+                "time [s]", "rail displacement [mm] (down +)",
+                "Fig. 5: rail displacement at x = 65.2 m, 62 km/h, no failed fastener",
+                out_dir / "fig5_rail_displacement_62kmh.png"),
+        _figure(cases, names.X_FRONT, names.contact_force(1), 1e-3,
+                "position of wheelset 1 [m]", "contact force [kN]",
+                "Fig. 6: wheelset-1 contact force, 80 km/h, FSF at 65.2 m",
+                out_dir / "fig6_contact_force_w1.png", mark_x=65.2),
+        _figure(cases, "time_s", names.CARBODY_ACC, 1.0,
+                "time [s]", "carbody acceleration [m/s^2] (down +)",
+                "Fig. 7: carbody vertical acceleration, 80 km/h",
+                out_dir / "fig7_carbody_acceleration.png"),
+        _figure(cases, "time_s", u_fsf, 1e3,
+                "time [s]", "rail displacement [mm] (down +)",
+                "Fig. 8: rail displacement at the failed fastener (65.2 m), 80 km/h",
+                out_dir / "fig8_rail_displacement_fsf.png"),
+    ]
 
 
 # Heatmap panels: column, scale to display units, colour-bar label.

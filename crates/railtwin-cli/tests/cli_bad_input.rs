@@ -3,15 +3,9 @@
 //! (and an existing output file untouched).
 
 use std::path::Path;
-use std::process::{Command, Output};
 
-fn railtwin(args: &[&str], dir: &Path) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_railtwin"))
-        .args(args)
-        .current_dir(dir)
-        .output()
-        .expect("the railtwin binary runs")
-}
+mod common;
+use common::railtwin;
 
 /// Files and directories in `dir` other than the scenario itself, sorted.
 fn outputs(dir: &Path) -> Vec<String> {

@@ -1,15 +1,8 @@
 //! `railtwin simulate` with several scenarios: a parallel batch whose CSVs are byte for byte
 //! those of the same scenarios run one at a time, checked before anything is written.
 
-use std::process::Command;
-
-fn railtwin(dir: &std::path::Path, args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_railtwin"))
-        .current_dir(dir)
-        .args(args)
-        .output()
-        .expect("railtwin runs")
-}
+mod common;
+use common::railtwin;
 
 fn scenario(gamma: f64) -> String {
     format!("[run]\ndistance_m = 3.0\n[output]\nevery_n_steps = 5\n[[track.failed_fasteners]]\nx_m = 2.7\ngamma = {gamma}\n")
@@ -23,7 +16,6 @@ fn batch_csvs_equal_single_runs() {
         std::fs::write(d.join(format!("{name}.toml")), scenario(g)).unwrap();
     }
     let out = railtwin(
-        d,
         &[
             "simulate",
             "--scenario",
@@ -37,6 +29,7 @@ fn batch_csvs_equal_single_runs() {
             "--jobs",
             "2",
         ],
+        d,
     );
     assert!(
         out.status.success(),
@@ -45,7 +38,6 @@ fn batch_csvs_equal_single_runs() {
     );
     for name in ["a", "b", "c"] {
         let single = railtwin(
-            d,
             &[
                 "simulate",
                 "--scenario",
@@ -53,6 +45,7 @@ fn batch_csvs_equal_single_runs() {
                 "--out",
                 &format!("{name}.csv"),
             ],
+            d,
         );
         assert!(single.status.success());
         let batch = std::fs::read(d.join("batch").join(format!("{name}.csv"))).unwrap();
@@ -69,7 +62,6 @@ fn batch_with_a_bad_scenario_writes_nothing() {
     std::fs::write(d.join("good.toml"), scenario(0.5)).unwrap();
     std::fs::write(d.join("bad.toml"), scenario(1.5)).unwrap();
     let out = railtwin(
-        d,
         &[
             "simulate",
             "--scenario",
@@ -79,6 +71,7 @@ fn batch_with_a_bad_scenario_writes_nothing() {
             "--out-dir",
             "batch",
         ],
+        d,
     );
     assert_eq!(out.status.code(), Some(2));
     let err = String::from_utf8_lossy(&out.stderr);

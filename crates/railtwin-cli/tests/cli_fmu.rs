@@ -1,16 +1,9 @@
 //! `railtwin fmu`: packaging, the generated model description, bad input (exit 2, no output).
 
 use std::io::Read;
-use std::path::Path;
-use std::process::{Command, Output};
 
-fn railtwin(args: &[&str], dir: &Path) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_railtwin"))
-        .args(args)
-        .current_dir(dir)
-        .output()
-        .expect("the railtwin binary runs")
-}
+mod common;
+use common::railtwin;
 
 fn committed_model_description() -> String {
     std::fs::read_to_string(concat!(

@@ -3,15 +3,9 @@
 //! experiment files (exit code 2, the file, line and column or key named, no result left).
 
 use std::path::Path;
-use std::process::{Command, Output};
 
-fn railtwin(args: &[&str], dir: &Path) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_railtwin"))
-        .args(args)
-        .current_dir(dir)
-        .output()
-        .expect("the railtwin binary runs")
-}
+mod common;
+use common::railtwin;
 
 const SMALL: &str = "[run]\nx_front_start_m = 10.0\ndistance_m = 20.0\n\n[track]\nx_start_m = -9.8\nx_end_m = 40.2\nfailed_fasteners = []\n";
 

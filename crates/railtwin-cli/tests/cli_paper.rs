@@ -3,7 +3,8 @@
 //! (MODEL_NOTES.md's table), and the CSVs and figures exist. Release builds only: in a debug
 //! build the four runs take minutes (`scripts/test.sh` runs the tests with `--release`).
 
-use std::process::Command;
+mod common;
+use common::railtwin;
 
 #[test]
 #[cfg_attr(
@@ -12,11 +13,7 @@ use std::process::Command;
 )]
 fn paper_reproduces_section_5() {
     let dir = tempfile::tempdir().unwrap();
-    let out = Command::new(env!("CARGO_BIN_EXE_railtwin"))
-        .args(["paper", "--out-dir", "p"])
-        .current_dir(dir.path())
-        .output()
-        .unwrap();
+    let out = railtwin(&["paper", "--out-dir", "p"], dir.path());
     let stdout = String::from_utf8_lossy(&out.stdout);
     assert!(
         out.status.success(),

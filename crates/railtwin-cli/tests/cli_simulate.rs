@@ -2,9 +2,11 @@
 //! starts at the static wheel load of Table 1, and holds the model's values exactly.
 
 use std::path::Path;
-use std::process::Command;
 
 use railtwin_model::{Scenario, Simulation};
+
+mod common;
+use common::railtwin;
 
 const SCENARIO: &str = r#"
 # 2 m at 80 km/h: 900 steps of 1e-4 s.
@@ -57,8 +59,8 @@ const COLUMNS: [&str; 27] = [
 
 fn run_simulate(dir: &Path) -> (Vec<String>, Vec<Vec<f64>>) {
     std::fs::write(dir.join("short.toml"), SCENARIO).unwrap();
-    let out = Command::new(env!("CARGO_BIN_EXE_railtwin"))
-        .args([
+    let out = railtwin(
+        &[
             "simulate",
             "--scenario",
             "short.toml",
@@ -66,10 +68,9 @@ fn run_simulate(dir: &Path) -> (Vec<String>, Vec<Vec<f64>>) {
             "res/run.csv",
             "--plots",
             "plots",
-        ])
-        .current_dir(dir)
-        .output()
-        .unwrap();
+        ],
+        dir,
+    );
     assert!(
         out.status.success(),
         "stderr: {}",

@@ -36,11 +36,12 @@ fn run(sc: &Scenario, full_until_step: u64) -> (History, f64) {
 /// window's margins at rest.
 fn switch_to_window(sc: &Scenario, from: &Simulation) -> Simulation {
     let mut st = from.state().clone();
-    let le = sc.element_length_m();
     let xw = from.wheelset_x_m();
+    // The window's margin and the slack it keeps ahead (four fastener spacings).
     let reach = sc.run.window_margin_m + 4.0 * sc.track.fastener_spacing_m;
     for i in 0..st.rail_q.len() {
-        let x = sc.track.x_start_m + (i / 2 + 1) as f64 * le;
+        // DOFs are `u, th` per interior node: DOF i belongs to node i / 2 + 1.
+        let x = from.rail().node_x_m(i / 2 + 1);
         if x > xw[0] + reach || x < xw[3] - reach {
             (st.rail_q[i], st.rail_v[i], st.rail_a[i]) = (0.0, 0.0, 0.0);
         }
