@@ -131,9 +131,11 @@ pub fn scenario_from_values(values: &[f64]) -> Result<Scenario, String> {
                 positions.len().saturating_sub(1)
             ));
         };
-        sc.track
-            .fastener_stiffness
-            .push(FastenerStiffness { x_m, factor: f });
+        sc.track.fastener_stiffness.push(FastenerStiffness {
+            x_m,
+            factor: f,
+            damping_factor: 1.0,
+        });
     }
     sc.validate().map_err(|e| rename_keys(&e.to_string()))?;
     let elements = (sc.track.x_end_m - sc.track.x_start_m) / sc.element_length_m();

@@ -60,17 +60,37 @@ Experiment file (units: m, s, N, positive downward):
   [search]
   x_min_m = 40.2                   # the fasteners identified; all others are healthy
   x_max_m = 90.2
-  threshold = 0.2                  # optional: detection threshold on gamma
-  method = \"sparse\"                # optional: sparse (locate then fit) | full
+  threshold = 0.2                  # optional: detection threshold on gamma (sparse, full)
+  method = \"sparse\"                # optional: sparse (locate then fit) | full |
+                                   #   field (field data: see below)
+  false_alarm_rate = 0.01          # field: P(any false detection on a healthy stretch)
+  robust = true                    # field: Huber weights against spikes
+
+  [nuisance]                       # field: what is estimated with the fasteners
+  speed = true                     #   per pass: train speed (stated +-5 %)
+  clock = true                     #   per pass: recorder clock offset (+-0.3 s)
+  carbody_mass = true              #   per pass: car body mass (passenger load)
+  gains = true                     #   per sensor: gain (relative gains average 1)
+  offsets = true                   #   per sensor: offset
+  fastener_stiffness = true        #   global: nominal fastener stiffness
+  fastener_damping = true          #   global: nominal fastener damping
 
   [[experiments]]                  # optional further passes, fitted jointly:
   run = { speed_kmh = 60.0 }       #   run keys of this pass
   measurements = { file = \"pass2.csv\", time_column = \"time_s\" }
   [[experiments.sensors]]          #   its sensors, as above
 
-Bad input (a missing column, a non-numeric or NaN cell, time not strictly increasing, a
-sensor off the rail, an empty search range or one wider than the track) exits with code 2
-and names the file and the line and column or key. Example:
+method = \"field\" is for recordings that no model reproduces exactly: every fastener may be
+softer or stiffer than nominal (a healthy population whose spread is estimated), a failure
+is a fastener the population does not explain (a test at false_alarm_rate), the nuisances
+above are fitted jointly, missing cells (NaN or empty) are masked, samples outside the run
+are left out (the overlap is fitted), dead or reversed sensors are flagged and left out,
+and each of these is reported as a warning with counts.
+
+Bad input (a missing column, a non-numeric cell, time not strictly increasing, a sensor
+off the rail, an empty search range or one wider than the track; with sparse or full also
+a NaN cell or a time outside the run) exits with code 2 and names the file and the line
+and column or key. Example:
   railtwin synth --out synth && railtwin identify --experiment synth/experiment.toml";
 
 /// The CLI's error for an identification error.
@@ -149,17 +169,7 @@ pub fn run(args: IdentifyArgs) -> Result<(), CliError> {
     std::io::Write::write_all(&mut tmp, json.as_bytes()).map_err(|e| CliError::io(&args.out, e))?;
     atomic_file::persist(tmp, &args.out)?;
 
-    println!(
-        "{} detection(s) (gamma > {}):",
-        r.detections.len(),
-        r.threshold
-    );
-    for d in &r.detections {
-        println!(
-            "  x = {:9.3} m   gamma = {:.3} +- {:.3}",
-            d.x_m, d.gamma, d.gamma_std
-        );
-    }
+    print_detections(r);
     println!(
         "residual rms {:.3} (in noise sigmas), {} forward runs ({} sensitivity columns), {} iterations, {} rounds, {:.1} s",
         r.residual_rms, r.forward_runs, r.sensitivity_columns, r.iterations, r.rounds, r.wall_s
@@ -170,6 +180,72 @@ pub fn run(args: IdentifyArgs) -> Result<(), CliError> {
         println!("plots: {} files in {}", written, dir.display());
     }
     Ok(())
+}
+
+/// The detections, and for the field method the test, the nuisances and the warnings.
+fn print_detections(r: &railtwin_identify::IdentifyResult) {
+    let Some(f) = &r.field else {
+        println!(
+            "{} detection(s) (gamma > {}):",
+            r.detections.len(),
+            r.threshold
+        );
+        for d in &r.detections {
+            println!(
+                "  x = {:9.3} m   gamma = {:.3} +- {:.3}",
+                d.x_m, d.gamma, d.gamma_std
+            );
+        }
+        return;
+    };
+    for w in &f.warnings {
+        eprintln!("warning: {w}");
+    }
+    for s in &f.flagged_sensors {
+        eprintln!("warning: sensor {s}");
+    }
+    for d in &f.degeneracies {
+        eprintln!("note: {d}");
+    }
+    println!(
+        "{} detection(s) (z > {:.2}: a healthy stretch gives a false alarm with probability {}; healthy spread of support {:.3}):",
+        r.detections.len(),
+        f.z_threshold,
+        f.false_alarm_rate,
+        f.healthy_scatter
+    );
+    for d in &r.detections {
+        let fe = r.fasteners.iter().find(|e| e.x_m == d.x_m);
+        println!(
+            "  x = {:9.3} m   gamma = {:.3} +- {:.3}   z = {:.1}   P(failed) = {:.3}",
+            d.x_m,
+            d.gamma,
+            d.gamma_std,
+            fe.and_then(|e| e.z).unwrap_or(f64::NAN),
+            fe.and_then(|e| e.p_fail).unwrap_or(f64::NAN)
+        );
+    }
+    println!("nuisance estimates:");
+    for n in f.nuisances.iter().filter(|n| !n.name.starts_with("offset")) {
+        let pass = n
+            .experiment
+            .map_or(String::new(), |p| format!(" (pass {})", p + 1));
+        println!(
+            "  {:<44} {:>14.6} +- {:<12.3e} {} (stated {}){pass}",
+            n.name, n.value, n.std, n.unit, n.nominal
+        );
+    }
+    let worst = r
+        .sensors
+        .iter()
+        .filter_map(|s| s.misfit_ratio.map(|m| (m, s)))
+        .max_by(|a, b| a.0.total_cmp(&b.0));
+    if let Some((m, s)) = worst {
+        println!(
+            "largest misfit: {} at {:.2} x its noise (1 = the model explains the data)",
+            s.column, m
+        );
+    }
 }
 
 /// Most signals plotted (measured vs fitted), in file order.
@@ -230,9 +306,11 @@ fn draw_plots(
             if written <= MAX_SIGNAL_PLOTS {
                 let meas: Vec<(f64, f64)> = (0..n)
                     .map(|k| (e.times_s[k], id.measured[offset + k]))
+                    .filter(|p| p.1.is_finite())
                     .collect();
                 let fit: Vec<(f64, f64)> = (0..n)
                     .map(|k| (e.times_s[k], id.fitted[offset + k]))
+                    .filter(|p| p.1.is_finite())
                     .collect();
                 let place = match s.place {
                     Place::Rail { x_m } => format!("x = {x_m} m"),

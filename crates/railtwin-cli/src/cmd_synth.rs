@@ -59,6 +59,199 @@ pub struct SynthArgs {
     /// Output directory.
     #[arg(long, value_name = "DIR", default_value = "synth")]
     pub out: PathBuf,
+    /// Field-like data in one flag: the data's rail 4 elements per spacing, healthy
+    /// stiffness scatter CoV 10 %, train 2 % faster than stated, clock offset 0.05 s, gains
+    /// +-5 %, offsets +-0.7 % of the peak, car body 25 % heavier (each overridable below).
+    #[arg(
+        long,
+        help_heading = "Field effects (the data differ from the model written to experiment.toml)"
+    )]
+    pub field_like: bool,
+    /// Beam elements per fastener spacing of the data's rail (the experiment file keeps the
+    /// scenario's mesh).
+    #[arg(
+        long,
+        value_name = "N",
+        help_heading = "Field effects (the data differ from the model written to experiment.toml)"
+    )]
+    pub data_elements_per_spacing: Option<u32>,
+    /// Coefficient of variation of healthy fastener stiffness (0.1 = 10 %).
+    #[arg(
+        long,
+        value_name = "COV",
+        help_heading = "Field effects (the data differ from the model written to experiment.toml)"
+    )]
+    pub scatter_cov: Option<f64>,
+    /// True speed / stated speed (1.02 = 2 % faster than the experiment file says).
+    #[arg(
+        long,
+        value_name = "FACTOR",
+        help_heading = "Field effects (the data differ from the model written to experiment.toml)"
+    )]
+    pub speed_factor: Option<f64>,
+    /// Clock offset, s: the record starts when the model's clock reads this.
+    #[arg(
+        long,
+        value_name = "S",
+        help_heading = "Field effects (the data differ from the model written to experiment.toml)"
+    )]
+    pub clock_offset_s: Option<f64>,
+    /// Sensor gains uniform in 1 +- this (0.05 = 5 %).
+    #[arg(
+        long,
+        value_name = "FRACTION",
+        help_heading = "Field effects (the data differ from the model written to experiment.toml)"
+    )]
+    pub gain_spread: Option<f64>,
+    /// Sensor offsets uniform in +- this fraction of each signal's peak.
+    #[arg(
+        long,
+        value_name = "FRACTION",
+        help_heading = "Field effects (the data differ from the model written to experiment.toml)"
+    )]
+    pub offset_fraction: Option<f64>,
+    /// True car body mass / stated (1.25 = 25 % passenger load).
+    #[arg(
+        long,
+        value_name = "FACTOR",
+        help_heading = "Field effects (the data differ from the model written to experiment.toml)"
+    )]
+    pub carbody_mass_factor: Option<f64>,
+    /// Fraction of samples lost in gaps of 25 samples (written as NaN).
+    #[arg(
+        long,
+        value_name = "FRACTION",
+        help_heading = "Field effects (the data differ from the model written to experiment.toml)"
+    )]
+    pub dropouts: Option<f64>,
+    /// Fraction of samples hit by a spike of 30 noise sigmas.
+    #[arg(
+        long,
+        value_name = "FRACTION",
+        help_heading = "Field effects (the data differ from the model written to experiment.toml)"
+    )]
+    pub spikes: Option<f64>,
+    /// A sensor column that records only noise (repeatable).
+    #[arg(
+        long,
+        value_name = "COLUMN",
+        help_heading = "Field effects (the data differ from the model written to experiment.toml)"
+    )]
+    pub dead: Vec<String>,
+    /// A sensor column wired with the wrong sign (repeatable).
+    #[arg(
+        long,
+        value_name = "COLUMN",
+        help_heading = "Field effects (the data differ from the model written to experiment.toml)"
+    )]
+    pub reversed: Vec<String>,
+}
+
+/// The field effects the flags ask for, checked.
+fn field_effects(args: &SynthArgs, sensors: &[Sensor]) -> Result<synth::FieldEffects, CliError> {
+    let bad = |key: &str, v: f64, allowed: &str| CliError::BadFile {
+        path: PathBuf::from("command line"),
+        message: format!("{key}: {v}: allowed {allowed}"),
+    };
+    let mut f = if args.field_like {
+        synth::FieldEffects::field_like()
+    } else {
+        synth::FieldEffects::default()
+    };
+    let check = |key: &str, v: Option<f64>, ok: fn(f64) -> bool, allowed: &str| match v {
+        Some(x) if !(x.is_finite() && ok(x)) => Err(bad(key, x, allowed)),
+        other => Ok(other),
+    };
+    if let Some(n) = args.data_elements_per_spacing {
+        if n == 0 || n > 64 {
+            return Err(bad("--data-elements-per-spacing", n as f64, "1 ..= 64"));
+        }
+        f.elements_per_spacing = Some(n);
+    }
+    if let Some(v) = check(
+        "--scatter-cov",
+        args.scatter_cov,
+        |x| (0.0..=0.5).contains(&x),
+        "0 ..= 0.5",
+    )? {
+        f.scatter_cov = v;
+    }
+    if let Some(v) = check(
+        "--speed-factor",
+        args.speed_factor,
+        |x| (0.5..=1.5).contains(&x),
+        "0.5 ..= 1.5",
+    )? {
+        f.speed_factor = v;
+    }
+    if let Some(v) = check(
+        "--clock-offset-s",
+        args.clock_offset_s,
+        |x| x.abs() <= 1.0,
+        "-1 ..= 1 s",
+    )? {
+        f.clock_offset_s = v;
+    }
+    if let Some(v) = check(
+        "--gain-spread",
+        args.gain_spread,
+        |x| (0.0..0.9).contains(&x),
+        "0 <= x < 0.9",
+    )? {
+        f.gain_spread = v;
+    }
+    if let Some(v) = check(
+        "--offset-fraction",
+        args.offset_fraction,
+        |x| (0.0..=1.0).contains(&x),
+        "0 ..= 1",
+    )? {
+        f.offset_fraction = v;
+    }
+    if let Some(v) = check(
+        "--carbody-mass-factor",
+        args.carbody_mass_factor,
+        |x| (0.5..=2.0).contains(&x),
+        "0.5 ..= 2",
+    )? {
+        f.carbody_mass_factor = v;
+    }
+    if let Some(v) = check(
+        "--dropouts",
+        args.dropouts,
+        |x| (0.0..0.5).contains(&x),
+        "0 <= x < 0.5",
+    )? {
+        f.dropout_fraction = v;
+    }
+    if let Some(v) = check(
+        "--spikes",
+        args.spikes,
+        |x| (0.0..0.1).contains(&x),
+        "0 <= x < 0.1",
+    )? {
+        f.spike_fraction = v;
+    }
+    for (key, list) in [("--dead", &args.dead), ("--reversed", &args.reversed)] {
+        for c in list {
+            if !sensors.iter().any(|s| &s.column == c) {
+                return Err(CliError::BadFile {
+                    path: PathBuf::from("command line"),
+                    message: format!(
+                        "{key}: no sensor column '{c}' (the columns are: {})",
+                        sensors
+                            .iter()
+                            .map(|s| s.column.as_str())
+                            .collect::<Vec<_>>()
+                            .join(", ")
+                    ),
+                });
+            }
+        }
+    }
+    f.dead = args.dead.clone();
+    f.reversed = args.reversed.clone();
+    Ok(f)
 }
 
 fn parse_failed(s: &str) -> Result<FailedFastener, String> {
@@ -187,6 +380,7 @@ pub fn run(args: SynthArgs) -> Result<(), CliError> {
             }
         }
     }
+    let field = field_effects(&args, &sensors)?;
     let spec = SynthSpec {
         scenario: sc,
         sensors,
@@ -195,6 +389,7 @@ pub fn run(args: SynthArgs) -> Result<(), CliError> {
         seed: args.seed,
         search_x_m: (args.from, args.to),
         declare_noise: args.declare_noise,
+        field,
     };
     eprintln!(
         "simulating {} steps with {} failed fastener(s), {} sensors...",

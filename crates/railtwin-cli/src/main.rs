@@ -67,7 +67,7 @@ enum Command {
     /// Identify failed fasteners (gamma per fastener, with its std) from measured responses.
     Identify(cmd_identify::IdentifyArgs),
     /// Make synthetic measurements (and a matching experiment file) from a scenario.
-    Synth(cmd_synth::SynthArgs),
+    Synth(Box<cmd_synth::SynthArgs>),
     /// Run the analytic and convergence checks of the model (pass/fail table).
     Verify(cmd_verify::VerifyArgs),
 }
@@ -90,7 +90,7 @@ fn run(cli: Cli) -> Result<(), CliError> {
         Command::Paper(args) => cmd_paper::run(args),
         Command::Bench(args) => cmd_bench::run(args),
         Command::Identify(args) => cmd_identify::run(args),
-        Command::Synth(args) => cmd_synth::run(args),
+        Command::Synth(args) => cmd_synth::run(*args),
         Command::Verify(args) => cmd_verify::run(args),
     }
 }

@@ -4,13 +4,18 @@
 //!
 //! `cargo bench -p railtwin-identify --bench identify_stretch` runs the benchmark once;
 //! `... -- table` also runs the README table: detection vs noise (1, 2, 5, 10 %), vs sensor
-//! spacing, with on-board signals only, and the full (non-sparse) method for comparison.
+//! spacing, with on-board signals only, and the full (non-sparse) method for comparison;
+//! `... -- field` runs the field-like case (data from a 4-element rail with healthy scatter
+//! CoV 10 %, speed +2 %, clock 0.05 s, gains +-5 %, offsets, car body +25 %) with the field
+//! method, with every nuisance estimated and with none, and on board only, and prints the
+//! table of the README's field section.
 
 use std::time::Instant;
 
 use railtwin_identify::experiment::{Method, Place, Quantity, Sensor};
+use railtwin_identify::synth::FieldEffects;
 use railtwin_identify::synth::{self, SynthSpec, STRETCH_FROM_M, STRETCH_TO_M};
-use railtwin_identify::{identify, ExperimentSet, InProcessModel, Options};
+use railtwin_identify::{identify, ExperimentSet, InProcessModel, NuisanceSwitches, Options};
 use railtwin_model::FailedFastener;
 
 /// The failures of the benchmark: fastener 10 of the stretch (at a sensor) and 47 (between).
@@ -43,6 +48,7 @@ fn run(label: &str, sensors: Vec<Sensor>, noise: f64, seed: u64, method: Method)
         seed,
         search_x_m: (STRETCH_FROM_M, STRETCH_TO_M),
         declare_noise: false,
+        field: Default::default(),
     };
     let data = synth::synthesize(&spec).unwrap();
     synth::write(dir.path(), &spec, &data).unwrap();
@@ -135,7 +141,108 @@ fn on_board() -> Vec<Sensor> {
     v
 }
 
+/// One field-method run on field-like data: prints a table row.
+fn field_row(label: &str, sensors: Vec<Sensor>, switches: NuisanceSwitches, seed: u64) {
+    let mut sc = synth::stretch_scenario();
+    sc.track.failed_fasteners = FAILED_FIELD
+        .iter()
+        .map(|&(x_m, gamma)| FailedFastener { x_m, gamma })
+        .collect();
+    let dir = tempfile::tempdir().unwrap();
+    let spec = SynthSpec {
+        scenario: sc,
+        sensors,
+        rate_hz: 1000.0,
+        noise_fraction: 0.02,
+        seed,
+        search_x_m: (STRETCH_FROM_M, STRETCH_TO_M),
+        declare_noise: false,
+        field: FieldEffects::field_like(),
+    };
+    let data = synth::synthesize(&spec).unwrap();
+    synth::write(dir.path(), &spec, &data).unwrap();
+    let mut set = ExperimentSet::load(&dir.path().join("experiment.toml")).unwrap();
+    set.search.method = Method::Field;
+    set.search.field.switches = switches;
+    let opts = Options::from_set(&set);
+    let t0 = Instant::now();
+    let model = InProcessModel::new(&set);
+    let r = identify(&set, &model, &opts).unwrap().result;
+    let wall_s = t0.elapsed().as_secs_f64();
+    let f = r.field.as_ref().unwrap();
+    let t = &data.truth;
+    let found = FAILED_FIELD
+        .iter()
+        .filter(|&&(x, _)| r.detections.iter().any(|d| (d.x_m - x).abs() < 1e-6))
+        .count();
+    let false_det = r.detections.len() - found;
+    let gerr = FAILED_FIELD
+        .iter()
+        .map(|&(x, g)| {
+            let e = r
+                .fasteners
+                .iter()
+                .find(|e| (e.x_m - x).abs() < 1e-6)
+                .unwrap();
+            (e.gamma - g).abs()
+        })
+        .fold(0.0, f64::max);
+    let nuis = |name: &str| f.nuisances.iter().find(|n| n.name == name).map(|n| n.value);
+    let speed = nuis("speed_kmh").map_or("-".into(), |v| {
+        format!("{:+.3} %", 100.0 * (v / t.speed_kmh - 1.0))
+    });
+    let clock = nuis("clock_offset_s").map_or("-".into(), |v| {
+        format!("{:+.2} ms", 1e3 * (v - t.clock_offset_s))
+    });
+    let mass = nuis("carbody_mass_kg").map_or("-".into(), |v| {
+        format!("{:+.1} %", 100.0 * (v / t.carbody_mass_kg - 1.0))
+    });
+    let covered = r
+        .fasteners
+        .iter()
+        .zip(&t.support)
+        .filter(|(e, &(_, s))| (e.support.unwrap() - s).abs() <= 2.0 * e.support_std.unwrap())
+        .count();
+    println!(
+        "| {label} | {found}/2 | {false_det} | {gerr:.3} | {speed} | {clock} | {mass} | {covered}/{} | {:.3} | {} | {} | {wall_s:.1} |",
+        r.fasteners.len(),
+        f.healthy_scatter,
+        r.forward_runs,
+        r.sensitivity_columns
+    );
+}
+
+/// The failures of the field-like case: at a sensor (gamma 1) and between sensors (0.5).
+const FAILED_FIELD: [(f64, f64); 2] = [(46.45, 1.0), (69.575, 0.5)];
+
+fn field_table() {
+    println!("| case | failures found | false detections | max abs gamma error | speed error | clock error | car body mass error | true support within 2 std | healthy spread | forward runs | sensitivity columns | wall s |");
+    println!("|---|---|---|---|---|---|---|---|---|---|---|---|");
+    field_row(
+        "field-like, every nuisance estimated (benchmark)",
+        wayside(5),
+        NuisanceSwitches::default(),
+        1,
+    );
+    field_row(
+        "field-like, no nuisance estimated",
+        wayside(5),
+        NuisanceSwitches::all(false),
+        1,
+    );
+    field_row(
+        "field-like, on board only (wheelsets 1 and 4), every nuisance",
+        on_board(),
+        NuisanceSwitches::default(),
+        1,
+    );
+}
+
 fn main() {
+    if std::env::args().any(|a| a == "field") {
+        field_table();
+        return;
+    }
     let table = std::env::args().any(|a| a == "table");
     println!(
         "identify: 81 fasteners on 40.2 .. 90.2 m, 17 wayside sensors at 1 kHz, one pass at 80 km/h, 2 % noise, {} threads",

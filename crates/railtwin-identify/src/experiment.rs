@@ -38,6 +38,8 @@ use serde::{Deserialize, Serialize};
 use toml::Spanned;
 
 use crate::error::{line_column, IdentifyError};
+use crate::field::FieldSettings;
+use crate::nuisance::NuisanceSwitches;
 
 /// A measured quantity.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -117,6 +119,10 @@ pub struct Experiment {
     pub values: Vec<Vec<f64>>,
     /// The CSV file.
     pub file: PathBuf,
+    /// The file's line of each sample (for messages; empty when made in memory).
+    pub lines: Vec<u64>,
+    /// The CSV's time column.
+    pub time_column: String,
 }
 
 /// The identification method.
@@ -129,6 +135,10 @@ pub enum Method {
     Sparse,
     /// All fasteners of the search range at once (projected Levenberg-Marquardt from 0).
     Full,
+    /// Field data: every fastener softer or stiffer than nominal against a healthy
+    /// population whose spread is estimated, jointly with the nuisances of `[nuisance]`,
+    /// detections by a test at a stated false-alarm rate ([`crate::field`]).
+    Field,
 }
 
 /// What to identify.
@@ -139,6 +149,8 @@ pub struct Search {
     /// Detection threshold on gamma (default 0.2).
     pub threshold: f64,
     pub method: Method,
+    /// Settings of the field method (`[nuisance]`, `search.false_alarm_rate`).
+    pub field: FieldSettings,
 }
 
 /// A fastener to identify.
@@ -170,6 +182,7 @@ struct RawFile<S> {
     search: Spanned<RawSearch>,
     #[serde(default)]
     experiments: Vec<Spanned<RawExperiment>>,
+    nuisance: Option<NuisanceSwitches>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -196,6 +209,8 @@ struct RawSearch {
     x_max_m: Spanned<f64>,
     threshold: Option<Spanned<f64>>,
     method: Option<Method>,
+    false_alarm_rate: Option<Spanned<f64>>,
+    robust: Option<bool>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -421,6 +436,31 @@ impl ExperimentSet {
             Some(t) => *t.get_ref(),
             None => 0.2,
         };
+        let method = s.method.unwrap_or_default();
+        let mut field = FieldSettings {
+            switches: raw.nuisance.unwrap_or_default(),
+            ..FieldSettings::default()
+        };
+        if let Some(a) = &s.false_alarm_rate {
+            let v = *a.get_ref();
+            if !(v > 0.0 && v < 1.0) {
+                return Err(src.at(
+                    a.span(),
+                    "search.false_alarm_rate",
+                    format!("{v} is not allowed: 0 < false_alarm_rate < 1"),
+                ));
+            }
+            field.false_alarm_rate = v;
+        }
+        if s.robust == Some(false) {
+            field.huber = 0.0;
+        }
+        if method != Method::Field {
+            // the clean methods fit the run as it is: every sample inside it, none missing
+            for e in &experiments {
+                check_clean(e)?;
+            }
+        }
         Ok(Self {
             path: path.to_path_buf(),
             experiments,
@@ -428,7 +468,8 @@ impl ExperimentSet {
                 x_min_m: x0,
                 x_max_m: x1,
                 threshold,
-                method: s.method.unwrap_or_default(),
+                method,
+                field,
             },
             candidates,
         })
@@ -451,6 +492,7 @@ impl<S> RawFile<S> {
             sensors: self.sensors,
             search: self.search,
             experiments: self.experiments,
+            nuisance: self.nuisance,
         }
     }
 }
@@ -532,24 +574,27 @@ fn load_pass(
         });
     }
     let file = dir.join(meas.file.get_ref());
-    let duration_s = sc.run.n_steps() as f64 * sc.run.dt_s;
-    let (times_s, values) = read_csv(&file, meas.time_column.get_ref(), &sensors, duration_s)?;
+    let (times_s, values, lines) = read_csv(&file, meas.time_column.get_ref(), &sensors)?;
     Ok(Experiment {
         scenario: sc.clone(),
         sensors,
         times_s,
         values,
         file,
+        lines,
+        time_column: meas.time_column.get_ref().clone(),
     })
 }
+
+/// Times, values per sensor, and the file's line of each sample.
+type CsvColumns = (Vec<f64>, Vec<Vec<f64>>, Vec<u64>);
 
 /// Reads the time column and the sensor columns of a measurement CSV.
 fn read_csv(
     path: &Path,
     time_column: &str,
     sensors: &[Sensor],
-    duration_s: f64,
-) -> Result<(Vec<f64>, Vec<Vec<f64>>), IdentifyError> {
+) -> Result<CsvColumns, IdentifyError> {
     let file = std::fs::File::open(path).map_err(|source| IdentifyError::Io {
         path: path.to_path_buf(),
         source,
@@ -582,13 +627,17 @@ fn read_csv(
         .map(|s| find(&s.column))
         .collect::<Result<_, _>>()?;
     let mut times: Vec<f64> = Vec::new();
+    let mut lines: Vec<u64> = Vec::new();
     let mut values = vec![Vec::new(); sensors.len()];
     let mut prev_line = 0;
     for rec in rd.records() {
         let rec = rec.map_err(csv_err)?;
         let line = rec.position().map_or(0, |p| p.line());
-        let cell = |c: usize, name: &str| -> Result<f64, IdentifyError> {
+        let cell = |c: usize, name: &str, missing_ok: bool| -> Result<f64, IdentifyError> {
             let txt = rec.get(c).unwrap_or("");
+            if missing_ok && (txt.is_empty() || txt.eq_ignore_ascii_case("nan")) {
+                return Ok(f64::NAN);
+            }
             let v: f64 = txt.parse().map_err(|_| {
                 IdentifyError::bad(
                     path,
@@ -605,7 +654,7 @@ fn read_csv(
             }
             Ok(v)
         };
-        let t = cell(t_col, time_column)?;
+        let t = cell(t_col, time_column, false)?;
         if let Some(&tp) = times.last() {
             if t <= tp {
                 return Err(IdentifyError::bad(
@@ -615,21 +664,41 @@ fn read_csv(
                 ));
             }
         }
-        if t < 0.0 || t > duration_s * (1.0 + 1e-12) {
-            return Err(IdentifyError::bad(
-                path,
-                format!("line {line}, column '{time_column}'"),
-                format!("time {t} s is outside the run, 0 <= t <= {duration_s} s (run.distance_m / speed)"),
-            ));
-        }
+        lines.push(line);
         times.push(t);
         for ((v, &c), s) in values.iter_mut().zip(&cols).zip(sensors) {
-            v.push(cell(c, &s.column)?);
+            v.push(cell(c, &s.column, true)?);
         }
         prev_line = line;
     }
     if times.is_empty() {
         return Err(IdentifyError::bad(path, "line 2", "no measurement rows"));
     }
-    Ok((times, values))
+    Ok((times, values, lines))
+}
+
+/// What the clean methods (sparse, full) need: every sample inside the run, no value
+/// missing. The field method fits the overlap and masks missing values instead.
+fn check_clean(e: &Experiment) -> Result<(), IdentifyError> {
+    let duration_s = e.scenario.run.n_steps() as f64 * e.scenario.run.dt_s;
+    let line = |i: usize| e.lines.get(i).copied().unwrap_or(0);
+    for (i, &t) in e.times_s.iter().enumerate() {
+        if t < 0.0 || t > duration_s * (1.0 + 1e-12) {
+            return Err(IdentifyError::bad(
+                &e.file,
+                format!("line {}, column '{}'", line(i), e.time_column),
+                format!("time {t} s is outside the run, 0 <= t <= {duration_s} s (run.distance_m / speed); method = \"field\" fits the overlap"),
+            ));
+        }
+    }
+    for (s, v) in e.sensors.iter().zip(&e.values) {
+        if let Some(i) = v.iter().position(|x| !x.is_finite()) {
+            return Err(IdentifyError::bad(
+                &e.file,
+                format!("line {}, column '{}'", line(i), s.column),
+                "a missing value (NaN or empty) is not a measurement: allowed a finite number; method = \"field\" masks missing values",
+            ));
+        }
+    }
+    Ok(())
 }

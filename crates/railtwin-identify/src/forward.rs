@@ -17,7 +17,9 @@ use std::sync::atomic::{AtomicU64, Ordering};
 
 use nalgebra::{DMatrix, DVector};
 use railtwin_model::rail::RailPoint;
-use railtwin_model::{FailedFastener, Scenario, Sensitivities, Simulation};
+use railtwin_model::{
+    FailedFastener, ModelError, Scenario, Sensitivities, Simulation, SupportParam,
+};
 use rayon::prelude::*;
 
 use crate::error::IdentifyError;
@@ -81,12 +83,17 @@ pub trait ForwardModel: Sync {
     fn sensitivity_columns(&self) -> u64 {
         0
     }
+
+    /// Whether this is the in-process model (which the field method runs itself).
+    fn is_in_process(&self) -> bool {
+        false
+    }
 }
 
 /// One sample's share of the read-out at one step: `y(t_k) = sum w y(step)` (linear
 /// interpolation between the steps around `t_k`).
 #[derive(Debug, Clone, Copy)]
-struct Contribution {
+pub(crate) struct Contribution {
     step: u64,
     sample: usize,
     weight: f64,
@@ -98,9 +105,119 @@ struct Pass {
     sensors: Vec<Sensor>,
     n_samples: usize,
     contributions: Vec<Contribution>,
-    last_step: u64,
     /// Offset of this pass in the prediction vector.
     offset: usize,
+}
+
+/// The read-out of samples at `times_s` (s from the static start) by linear interpolation
+/// between the steps of length `dt_s` around each, sorted by step.
+pub(crate) fn contributions(times_s: &[f64], dt_s: f64) -> Vec<Contribution> {
+    let mut out = Vec::with_capacity(2 * times_s.len());
+    for (k, &t) in times_s.iter().enumerate() {
+        let s = t.max(0.0) / dt_s;
+        let n = s.floor();
+        let w = s - n;
+        let n = n as u64;
+        if w <= 1e-9 {
+            out.push(Contribution {
+                step: n,
+                sample: k,
+                weight: 1.0,
+            });
+        } else if w >= 1.0 - 1e-9 {
+            out.push(Contribution {
+                step: n + 1,
+                sample: k,
+                weight: 1.0,
+            });
+        } else {
+            out.push(Contribution {
+                step: n,
+                sample: k,
+                weight: 1.0 - w,
+            });
+            out.push(Contribution {
+                step: n + 1,
+                sample: k,
+                weight: w,
+            });
+        }
+    }
+    out.sort_by_key(|c| c.step);
+    out
+}
+
+/// The parameters of the Jacobian columns of a run.
+#[derive(Debug, Clone, Copy)]
+pub(crate) enum Columns<'a> {
+    /// The invalidation factors of these fasteners (indices into the rail's fasteners).
+    Gamma(&'a [usize]),
+    /// General support parameters.
+    Support(&'a [SupportParam]),
+}
+
+impl Columns<'_> {
+    fn len(&self) -> usize {
+        match self {
+            Columns::Gamma(c) => c.len(),
+            Columns::Support(c) => c.len(),
+        }
+    }
+}
+
+/// Runs `sc` from its static start and samples `sensors` as `contributions` say (`n_samples`
+/// per sensor); with Jacobian `columns`, also the Jacobian rows (row-major, one value per
+/// column per prediction). Returns (predictions, Jacobian).
+pub(crate) fn sample_run(
+    sc: &Scenario,
+    sensors: &[Sensor],
+    n_samples: usize,
+    contributions: &[Contribution],
+    columns: Columns,
+) -> Result<(Vec<f64>, Vec<f64>), ModelError> {
+    let mut sim = Simulation::new(sc)?;
+    let m = columns.len();
+    let mut sens = match columns {
+        _ if m == 0 => None,
+        Columns::Gamma(idx) => Some(Sensitivities::new(&sim, idx)?),
+        Columns::Support(sp) => Some(Sensitivities::of_support(&sim, sp)?),
+    };
+    let points: Vec<Option<RailPoint>> = sensors
+        .iter()
+        .map(|s| match s.place {
+            Place::Rail { x_m } => Some(sim.rail().locate(x_m)),
+            Place::Wheelset(_) => None,
+        })
+        .collect();
+    let ns = n_samples;
+    let last_step = contributions.last().map_or(0, |c| c.step);
+    let mut pred = vec![0.0; sensors.len() * ns];
+    let mut jac = vec![0.0; sensors.len() * ns * m];
+    let mut buf = vec![0.0; m];
+    let mut ci = 0;
+    for step in 0..=last_step {
+        if step > 0 {
+            sim.step()?;
+            if let Some(s) = sens.as_mut() {
+                s.step(&sim)?;
+            }
+        }
+        while ci < contributions.len() && contributions[ci].step == step {
+            let c = contributions[ci];
+            for (si, sensor) in sensors.iter().enumerate() {
+                let row = si * ns + c.sample;
+                pred[row] += c.weight * read(&sim, sensor, points[si].as_ref());
+                if let Some(s) = sens.as_ref() {
+                    read_sens(s, sensor, points[si].as_ref(), &mut buf);
+                    for (j, b) in jac[row * m..(row + 1) * m].iter_mut().zip(&buf) {
+                        *j += c.weight * b;
+                    }
+                }
+            }
+            ci += 1;
+        }
+    }
+    Ok((pred, jac))
 }
 
 /// `railtwin-model` in this process: exact Jacobians from forward sensitivities, parameter
@@ -122,46 +239,12 @@ impl InProcessModel {
             .experiments
             .iter()
             .map(|e| {
-                let dt = e.scenario.run.dt_s;
-                let mut contributions = Vec::with_capacity(2 * e.times_s.len());
-                for (k, &t) in e.times_s.iter().enumerate() {
-                    let s = t / dt;
-                    let n = s.floor();
-                    let w = s - n;
-                    let n = n as u64;
-                    if w <= 1e-9 {
-                        contributions.push(Contribution {
-                            step: n,
-                            sample: k,
-                            weight: 1.0,
-                        });
-                    } else if w >= 1.0 - 1e-9 {
-                        contributions.push(Contribution {
-                            step: n + 1,
-                            sample: k,
-                            weight: 1.0,
-                        });
-                    } else {
-                        contributions.push(Contribution {
-                            step: n,
-                            sample: k,
-                            weight: 1.0 - w,
-                        });
-                        contributions.push(Contribution {
-                            step: n + 1,
-                            sample: k,
-                            weight: w,
-                        });
-                    }
-                }
-                contributions.sort_by_key(|c| c.step);
-                let last_step = contributions.last().map_or(0, |c| c.step);
+                let contributions = contributions(&e.times_s, e.scenario.run.dt_s);
                 let p = Pass {
                     scenario: e.scenario.clone(),
                     sensors: e.sensors.clone(),
                     n_samples: e.times_s.len(),
                     contributions,
-                    last_step,
                     offset,
                 };
                 offset += e.sensors.len() * e.times_s.len();
@@ -209,53 +292,18 @@ impl InProcessModel {
             source,
         };
         let sc = self.scenario_for(pass, gamma);
-        let mut sim = Simulation::new(&sc).map_err(err)?;
         self.runs.fetch_add(1, Ordering::Relaxed);
         self.columns
             .fetch_add(columns.len() as u64, Ordering::Relaxed);
-        let m = columns.len();
-        let mut sens = if m > 0 {
-            let idx: Vec<usize> = columns.iter().map(|&c| self.candidates[c].index).collect();
-            Some(Sensitivities::new(&sim, &idx).map_err(err)?)
-        } else {
-            None
-        };
-        let points: Vec<Option<RailPoint>> = pass
-            .sensors
-            .iter()
-            .map(|s| match s.place {
-                Place::Rail { x_m } => Some(sim.rail().locate(x_m)),
-                Place::Wheelset(_) => None,
-            })
-            .collect();
-        let ns = pass.n_samples;
-        let mut pred = vec![0.0; pass.sensors.len() * ns];
-        let mut jac = vec![0.0; pass.sensors.len() * ns * m];
-        let mut buf = vec![0.0; m];
-        let mut ci = 0;
-        for step in 0..=pass.last_step {
-            if step > 0 {
-                sim.step().map_err(err)?;
-                if let Some(s) = sens.as_mut() {
-                    s.step(&sim).map_err(err)?;
-                }
-            }
-            while ci < pass.contributions.len() && pass.contributions[ci].step == step {
-                let c = pass.contributions[ci];
-                for (si, sensor) in pass.sensors.iter().enumerate() {
-                    let row = si * ns + c.sample;
-                    pred[row] += c.weight * read(&sim, sensor, points[si].as_ref());
-                    if let Some(s) = sens.as_ref() {
-                        read_sens(s, sensor, points[si].as_ref(), &mut buf);
-                        for (j, b) in jac[row * m..(row + 1) * m].iter_mut().zip(&buf) {
-                            *j += c.weight * b;
-                        }
-                    }
-                }
-                ci += 1;
-            }
-        }
-        Ok((pred, jac))
+        let idx: Vec<usize> = columns.iter().map(|&c| self.candidates[c].index).collect();
+        sample_run(
+            &sc,
+            &pass.sensors,
+            pass.n_samples,
+            &pass.contributions,
+            Columns::Gamma(&idx),
+        )
+        .map_err(err)
     }
 }
 
@@ -356,6 +404,10 @@ impl ForwardModel for InProcessModel {
 
     fn sensitivity_columns(&self) -> u64 {
         self.columns.load(Ordering::Relaxed)
+    }
+
+    fn is_in_process(&self) -> bool {
+        true
     }
 }
 

@@ -39,6 +39,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::IdentifyError;
 use crate::experiment::{ExperimentSet, Method};
+use crate::field::{FieldReport, FieldSettings};
 use crate::forward::ForwardModel;
 use crate::solver::{best_param, FitState, LeastSquares, ProjectedLevenbergMarquardt};
 
@@ -60,6 +61,8 @@ pub struct Options {
     pub max_active: usize,
     /// Iterations of one Levenberg-Marquardt fit.
     pub max_iterations: u64,
+    /// Settings of [`Method::Field`].
+    pub field: FieldSettings,
     pub progress: Option<Progress>,
 }
 
@@ -72,6 +75,7 @@ impl Options {
             score_threshold: 25.0,
             max_active: 12,
             max_iterations: 30,
+            field: set.search.field.clone(),
             progress: None,
         }
     }
@@ -89,6 +93,19 @@ pub struct FastenerEstimate {
     pub gamma: f64,
     /// Standard deviation of gamma.
     pub gamma_std: f64,
+    /// Field method: the support (stiffness and damping relative to the file's nominal,
+    /// `stiffness factor x (1 - gamma)`), and its standard deviation.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub support: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub support_std: Option<f64>,
+    /// Field method: the test statistic against the healthy population (detected above
+    /// the result's `threshold`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub z: Option<f64>,
+    /// Field method: the probability that the fastener has failed.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub p_fail: Option<f64>,
 }
 
 /// A fastener whose gamma exceeds the threshold.
@@ -112,6 +129,27 @@ pub struct SensorFit {
     pub noise_sigma_source: String,
     /// RMS of the residual (fitted - measured), in the quantity's unit.
     pub residual_rms: f64,
+    /// Field method: the noise standard deviation estimated from the data alone (second
+    /// differences), independent of the fit.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub noise_sigma_data: Option<f64>,
+    /// Field method: robust residual scale / noise from the data (about 1 when the model
+    /// explains the data; larger reveals a model error at this sensor).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub misfit_ratio: Option<f64>,
+    /// Field method: integrated autocorrelation time of the residual, in samples (1 for
+    /// white noise); the covariance counts the samples as this many times fewer.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub correlation_time: Option<f64>,
+    /// Field method: samples not fitted (missing values and samples outside the run).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub masked: Option<usize>,
+    /// Field method: samples down-weighted as outliers.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub downweighted: Option<usize>,
+    /// Field method: false if the sensor was flagged (dead, reversed) and left out.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub used: Option<bool>,
 }
 
 /// The result (written as result.json).
@@ -136,6 +174,9 @@ pub struct IdentifyResult {
     /// Number of measured values.
     pub n_values: usize,
     pub sensors: Vec<SensorFit>,
+    /// Field method: the nuisance estimates, the healthy spread, the test, the flags.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub field: Option<FieldReport>,
 }
 
 /// The result and the signals behind it.
@@ -299,6 +340,14 @@ pub fn identify<M: ForwardModel + ?Sized>(
     let mut eliminated: Vec<usize> = Vec::new();
 
     let (pred, sigmas, w, g, b) = match opts.method {
+        Method::Field if model.is_in_process() => {
+            return crate::field::identify_field(set, opts, &opts.field).map(|(id, _)| id)
+        }
+        Method::Field => {
+            return Err(IdentifyError::Solver(
+                "method = \"field\" runs the in-process model (its nuisances need the model's sensitivities and physical parameters): with an FMU use method = \"sparse\"".into(),
+            ))
+        }
         Method::Sparse => loop {
             rounds += 1;
             say(
@@ -476,6 +525,10 @@ pub fn identify<M: ForwardModel + ?Sized>(
             x_m: c.x_m,
             gamma: gamma[k],
             gamma_std: var.max(0.0).sqrt(),
+            support: None,
+            support_std: None,
+            z: None,
+            p_fail: None,
         });
     }
     let detections = fasteners
@@ -506,6 +559,12 @@ pub fn identify<M: ForwardModel + ?Sized>(
                     "residual".into()
                 },
                 residual_rms: (resid.rows(bl.offset, bl.len).norm_squared() / bl.len as f64).sqrt(),
+                noise_sigma_data: None,
+                misfit_ratio: None,
+                correlation_time: None,
+                masked: None,
+                downweighted: None,
+                used: None,
             });
             bi += 1;
         }
@@ -524,6 +583,7 @@ pub fn identify<M: ForwardModel + ?Sized>(
             rounds,
             n_values: measured.len(),
             sensors,
+            field: None,
         },
         measured,
         fitted: pred,

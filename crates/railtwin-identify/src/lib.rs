@@ -13,18 +13,25 @@
 //! - [`solver`]: the least-squares problem and a projected Levenberg-Marquardt solver for
 //!   argmin (gamma stays in [0, 1]);
 //! - [`identify`]: locate-then-fit using the sparsity of failures, covariance, the result;
+//! - [`field`]: field data: supports both ways against an estimated healthy population, a
+//!   test at a stated false-alarm rate, nuisances ([`nuisance`]) fitted jointly, the mesh's
+//!   error corrected, masks, robust weights and sensor flags;
 //! - [`synth`]: synthetic measurements from a scenario with known gammas.
 
 pub mod error;
 pub mod experiment;
+pub mod field;
 pub mod fmu_model;
 pub mod forward;
 pub mod identify;
+pub mod nuisance;
 pub mod solver;
 pub mod synth;
 
 pub use error::IdentifyError;
 pub use experiment::{ExperimentSet, Method, Quantity};
+pub use field::{identify_field, FieldReport, FieldSettings};
 pub use fmu_model::FmuModel;
 pub use forward::{ForwardModel, InProcessModel};
 pub use identify::{identify, Identification, IdentifyResult, Options};
+pub use nuisance::NuisanceSwitches;

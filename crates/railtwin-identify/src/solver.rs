@@ -1,4 +1,4 @@
-//! Box-constrained nonlinear least squares for gamma in [0, 1]: the problem (argmin
+//! Box-constrained nonlinear least squares (gamma in [0, 1], or any box): the problem (argmin
 //! `Operator` + `Jacobian` on weighted residuals) and a projected Levenberg-Marquardt solver
 //! written as an argmin `Solver` (argmin has neither bounds nor Levenberg-Marquardt).
 //!
@@ -120,7 +120,30 @@ pub struct ProjectedLevenbergMarquardt {
     pub cost_tolerance: f64,
     /// Trials (damping increases) per iteration before giving up.
     pub max_trials: u32,
+    /// Lower and upper bound of every parameter (empty: the box [0, 1]).
+    pub bounds: Vec<(f64, f64)>,
     converged: Option<&'static str>,
+}
+
+impl ProjectedLevenbergMarquardt {
+    /// The solver on the box given by `bounds` (one `(lower, upper)` per parameter).
+    pub fn with_bounds(bounds: Vec<(f64, f64)>) -> Self {
+        Self {
+            bounds,
+            ..Self::default()
+        }
+    }
+
+    fn bound(&self, i: usize) -> (f64, f64) {
+        self.bounds.get(i).copied().unwrap_or((0.0, 1.0))
+    }
+
+    fn project(&self, x: &DVector<f64>) -> DVector<f64> {
+        DVector::from_fn(x.len(), |i, _| {
+            let (lo, hi) = self.bound(i);
+            x[i].clamp(lo, hi)
+        })
+    }
 }
 
 impl Default for ProjectedLevenbergMarquardt {
@@ -130,13 +153,10 @@ impl Default for ProjectedLevenbergMarquardt {
             step_tolerance: 1e-4,
             cost_tolerance: 1e-7,
             max_trials: 12,
+            bounds: Vec::new(),
             converged: None,
         }
     }
-}
-
-fn clamp01(x: &DVector<f64>) -> DVector<f64> {
-    x.map(|v| v.clamp(0.0, 1.0))
 }
 
 impl<O> Solver<O, FitState> for ProjectedLevenbergMarquardt
@@ -158,7 +178,7 @@ where
             .ok_or_else(|| ArgminError::NotInitialized {
                 text: "projected Levenberg-Marquardt needs an initial parameter vector".into(),
             })?;
-        let x = clamp01(&x0);
+        let x = self.project(&x0);
         let jac = problem.jacobian(&x)?;
         let r = problem.apply(&x)?;
         let cost = 0.5 * r.norm_squared();
@@ -179,7 +199,10 @@ where
         let n = x.len();
         // held: on a bound with the gradient pushing outward
         let free: Vec<usize> = (0..n)
-            .filter(|&i| !((x[i] <= 0.0 && g[i] > 0.0) || (x[i] >= 1.0 && g[i] < 0.0)))
+            .filter(|&i| {
+                let (lo, hi) = self.bound(i);
+                !((x[i] <= lo && g[i] > 0.0) || (x[i] >= hi && g[i] < 0.0))
+            })
             .collect();
         if free.is_empty() {
             self.converged = Some("every parameter is held on a bound");
@@ -209,7 +232,7 @@ where
             for (k, &i) in free.iter().enumerate() {
                 x1[i] += step[k];
             }
-            let x1 = clamp01(&x1);
+            let x1 = self.project(&x1);
             let dx = &x1 - &x;
             // predicted decrease of the linear model: -(g.dx + 0.5 dx^T H dx)
             let predicted = -(g.dot(&dx) + 0.5 * dx.dot(&(&h * &dx)));

@@ -13,10 +13,8 @@ use rand_distr::{Distribution, Normal};
 use serde::Serialize;
 
 use crate::error::IdentifyError;
-use crate::experiment::{
-    Candidate, Experiment, ExperimentSet, Method, Place, Quantity, Search, Sensor,
-};
-use crate::forward::{ForwardModel, InProcessModel};
+use crate::experiment::{Method, Place, Quantity, Sensor};
+use crate::forward::{contributions, sample_run, Columns};
 
 /// First fastener of the default instrumented stretch (on the paper's grid -39.8 + k 0.625), m.
 pub const STRETCH_FROM_M: f64 = 40.2;
@@ -52,6 +50,79 @@ pub struct SynthSpec {
     pub search_x_m: (f64, f64),
     /// Whether the experiment file declares each sensor's noise_sigma.
     pub declare_noise: bool,
+    /// What makes the data differ from the fitting model (none by default).
+    pub field: FieldEffects,
+}
+
+/// What makes synthetic data look like a field recording: the data come from a model that
+/// differs from the nominal one written to the experiment file, and the recorder adds its
+/// own errors. The defaults change nothing.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FieldEffects {
+    /// Beam elements per fastener spacing of the data's rail (None: the scenario's).
+    pub elements_per_spacing: Option<u32>,
+    /// Coefficient of variation of healthy fastener stiffness (every fastener of the rail:
+    /// factor `1 + cov N(0, 1)`, at least 0.05).
+    pub scatter_cov: f64,
+    /// True speed / stated speed.
+    pub speed_factor: f64,
+    /// Clock offset, s: model time = recorder time + offset (the record starts when the
+    /// model's clock reads the offset).
+    pub clock_offset_s: f64,
+    /// Sensor gains uniform in `1 +- gain_spread`.
+    pub gain_spread: f64,
+    /// Sensor offsets uniform in `+- offset_fraction` of each signal's peak.
+    pub offset_fraction: f64,
+    /// True car body mass / stated (mass and pitch inertia).
+    pub carbody_mass_factor: f64,
+    /// Fraction of samples lost, in gaps of 25 samples (written as NaN).
+    pub dropout_fraction: f64,
+    /// Fraction of samples hit by a spike of 30 noise standard deviations.
+    pub spike_fraction: f64,
+    /// Columns of sensors that record nothing but their noise (a dead sensor).
+    pub dead: Vec<String>,
+    /// Columns of sensors wired with the wrong sign.
+    pub reversed: Vec<String>,
+}
+
+impl Default for FieldEffects {
+    fn default() -> Self {
+        Self {
+            elements_per_spacing: None,
+            scatter_cov: 0.0,
+            speed_factor: 1.0,
+            clock_offset_s: 0.0,
+            gain_spread: 0.0,
+            offset_fraction: 0.0,
+            carbody_mass_factor: 1.0,
+            dropout_fraction: 0.0,
+            spike_fraction: 0.0,
+            dead: Vec::new(),
+            reversed: Vec::new(),
+        }
+    }
+}
+
+impl FieldEffects {
+    /// The field-like case of the acceptance tests: data mesh 4 elements per spacing,
+    /// healthy scatter CoV 10 %, speed 2 % off, clock offset 0.05 s, gains +-5 %, offsets
+    /// +-0.7 % of the peak (10 um on a 1.4 mm deflection), car body mass +25 %.
+    pub fn field_like() -> Self {
+        Self {
+            elements_per_spacing: Some(4),
+            scatter_cov: 0.10,
+            speed_factor: 1.02,
+            clock_offset_s: 0.05,
+            gain_spread: 0.05,
+            offset_fraction: 0.007,
+            carbody_mass_factor: 1.25,
+            ..Self::default()
+        }
+    }
+
+    fn is_clean(&self) -> bool {
+        *self == Self::default()
+    }
 }
 
 /// The synthetic data.
@@ -64,6 +135,25 @@ pub struct SynthData {
     pub noisy: Vec<Vec<f64>>,
     /// Noise standard deviation per sensor, in the quantity's unit.
     pub sigma: Vec<f64>,
+    /// What the data's model and recorder really were (written to truth.json).
+    pub truth: FieldTruth,
+}
+
+/// The true values behind field-like data.
+#[derive(Debug, Clone, Default, Serialize)]
+pub struct FieldTruth {
+    /// Support of every fastener of the search range: stiffness / nominal `k_f`
+    /// (`scatter factor x (1 - gamma)`).
+    pub support: Vec<(f64, f64)>,
+    pub speed_kmh: f64,
+    pub clock_offset_s: f64,
+    pub carbody_mass_kg: f64,
+    pub elements_per_spacing: u32,
+    /// Per sensor: (column, gain, offset in the quantity's unit).
+    pub sensors: Vec<(String, f64, f64)>,
+    /// Samples written as NaN, and samples with a spike.
+    pub dropouts: usize,
+    pub spikes: usize,
 }
 
 /// A column name for a sensor: `rail_displacement_40.000m`, `contact_force_w1`.
@@ -81,77 +171,172 @@ fn sample_times(sc: &Scenario, rate_hz: f64) -> Vec<f64> {
     (0..=n).map(|k| k as f64 / rate_hz).collect()
 }
 
-/// Simulates the spec and adds the noise.
+/// The scenario the data really come from: the spec's with the field effects' mesh,
+/// scatter, speed and mass.
+pub fn true_scenario(spec: &SynthSpec, rng: &mut StdRng) -> Scenario {
+    let fe = &spec.field;
+    let mut sc = spec.scenario.clone();
+    if let Some(n) = fe.elements_per_spacing {
+        sc.track.elements_per_spacing = n;
+    }
+    sc.run.speed_kmh *= fe.speed_factor;
+    crate::nuisance::scale_carbody(&mut sc, fe.carbody_mass_factor);
+    if fe.scatter_cov > 0.0 {
+        let rail = RailBeam::new(&sc);
+        let unit = Normal::new(0.0, 1.0).expect("unit normal");
+        let tol = 1e-6 * sc.track.fastener_spacing_m;
+        for f in &rail.fasteners {
+            if sc
+                .track
+                .fastener_stiffness
+                .iter()
+                .any(|fs| (fs.x_m - f.x_m).abs() <= tol)
+            {
+                continue;
+            }
+            let factor = (1.0 + fe.scatter_cov * unit.sample(rng)).max(0.05);
+            sc.track
+                .fastener_stiffness
+                .push(railtwin_model::FastenerStiffness {
+                    x_m: f.x_m,
+                    factor,
+                    damping_factor: 1.0,
+                });
+        }
+    }
+    sc
+}
+
+/// Simulates the spec and adds the noise (and the field effects).
 pub fn synthesize(spec: &SynthSpec) -> Result<SynthData, IdentifyError> {
-    let sc = &spec.scenario;
-    sc.validate().map_err(|source| IdentifyError::BadScenario {
+    let bad_scenario = |source| IdentifyError::BadScenario {
         path: PathBuf::from("<synth>"),
         context: "scenario".into(),
         source,
-    })?;
-    let rail = RailBeam::new(sc);
-    let tol = 1e-6 * sc.track.fastener_spacing_m;
-    let candidates: Vec<Candidate> = sc
-        .track
-        .failed_fasteners
-        .iter()
-        .map(|ff| {
-            rail.fasteners
-                .iter()
-                .position(|f| (f.x_m - ff.x_m).abs() <= tol)
-                .map(|index| Candidate { index, x_m: ff.x_m })
-                .ok_or_else(|| {
-                    IdentifyError::bad(
-                        "<synth>",
-                        "failed fastener",
-                        format!("no fastener at {} m", ff.x_m),
-                    )
-                })
-        })
-        .collect::<Result<_, _>>()?;
-    let gammas: Vec<f64> = sc.track.failed_fasteners.iter().map(|f| f.gamma).collect();
-    let mut healthy = sc.clone();
-    healthy.track.failed_fasteners.clear();
-    healthy.output.rail_sensors_x_m.clear();
-    let times_s = sample_times(sc, spec.rate_hz);
-    let n = times_s.len();
-    let set = ExperimentSet {
-        path: PathBuf::from("<synth>"),
-        experiments: vec![Experiment {
-            scenario: healthy,
-            sensors: spec.sensors.clone(),
-            times_s: times_s.clone(),
-            values: vec![vec![0.0; n]; spec.sensors.len()],
-            file: PathBuf::from("<synth>"),
-        }],
-        search: Search {
-            x_min_m: spec.search_x_m.0,
-            x_max_m: spec.search_x_m.1,
-            threshold: 0.2,
-            method: Method::Sparse,
-        },
-        candidates,
     };
-    let pred = InProcessModel::new(&set).predict(&gammas)?;
+    spec.scenario.validate().map_err(bad_scenario)?;
+    let fe = &spec.field;
     let mut rng = StdRng::seed_from_u64(spec.seed);
+    let sc = true_scenario(spec, &mut rng);
+    sc.validate().map_err(bad_scenario)?;
+    // recorder times k / rate whose model time (+ clock offset) lies in the true run
+    let duration = sc.run.n_steps() as f64 * sc.run.dt_s;
+    let times_s: Vec<f64> = if fe.is_clean() {
+        sample_times(&sc, spec.rate_hz)
+    } else {
+        (0..)
+            .map(|k| k as f64 / spec.rate_hz)
+            .take_while(|t| t + fe.clock_offset_s <= duration * (1.0 + 1e-12))
+            .filter(|t| t + fe.clock_offset_s >= 0.0)
+            .collect()
+    };
+    let n = times_s.len();
+    let model_times: Vec<f64> = times_s.iter().map(|t| t + fe.clock_offset_s).collect();
+    let mut run_sc = sc.clone();
+    run_sc.output.rail_sensors_x_m.clear();
+    run_sc.run.moving_window = false;
+    let (pred, _) = sample_run(
+        &run_sc,
+        &spec.sensors,
+        n,
+        &contributions(&model_times, sc.run.dt_s),
+        Columns::Gamma(&[]),
+    )
+    .map_err(|source| IdentifyError::Forward {
+        experiment: 0,
+        source,
+    })?;
+    let unif = |rng: &mut StdRng, a: f64| {
+        if a > 0.0 {
+            rand_distr::Uniform::new_inclusive(-a, a)
+                .expect("a valid range")
+                .sample(rng)
+        } else {
+            0.0
+        }
+    };
     let mut clean = Vec::new();
     let mut noisy = Vec::new();
     let mut sigma = Vec::new();
-    for s in 0..spec.sensors.len() {
-        let c: Vec<f64> = pred.rows(s * n, n).iter().copied().collect();
+    let mut truth_sensors = Vec::new();
+    let (mut dropouts, mut spikes) = (0, 0);
+    for (s, sensor) in spec.sensors.iter().enumerate() {
+        let c: Vec<f64> = pred[s * n..(s + 1) * n].to_vec();
         let peak = c.iter().fold(0.0f64, |a, v| a.max(v.abs()));
         let sd = spec.noise_fraction * peak;
         let noise = Normal::new(0.0, sd.max(0.0))
             .map_err(|e| IdentifyError::bad("<synth>", "noise", format!("noise {sd}: {e}")))?;
-        noisy.push(c.iter().map(|v| v + noise.sample(&mut rng)).collect());
+        let mut gain = 1.0 + unif(&mut rng, fe.gain_spread);
+        let offset = unif(&mut rng, fe.offset_fraction) * peak;
+        if fe.dead.contains(&sensor.column) {
+            gain = 0.0;
+        }
+        if fe.reversed.contains(&sensor.column) {
+            gain = -gain;
+        }
+        let mut v: Vec<f64> = c
+            .iter()
+            .map(|y| gain * y + offset + noise.sample(&mut rng))
+            .collect();
+        if fe.spike_fraction > 0.0 {
+            for x in v.iter_mut() {
+                if rand::RngExt::random_bool(&mut rng, fe.spike_fraction.min(1.0)) {
+                    *x += 30.0
+                        * sd
+                        * if rand::RngExt::random_bool(&mut rng, 0.5) {
+                            1.0
+                        } else {
+                            -1.0
+                        };
+                    spikes += 1;
+                }
+            }
+        }
+        if fe.dropout_fraction > 0.0 {
+            let gap = 25;
+            let p_start = (fe.dropout_fraction / gap as f64).min(1.0);
+            let mut i = 0;
+            while i < n {
+                if rand::RngExt::random_bool(&mut rng, p_start) {
+                    for x in v.iter_mut().skip(i).take(gap) {
+                        *x = f64::NAN;
+                        dropouts += 1;
+                    }
+                    i += gap;
+                } else {
+                    i += 1;
+                }
+            }
+        }
+        noisy.push(v);
         clean.push(c);
         sigma.push(sd);
+        truth_sensors.push((sensor.column.clone(), gain, offset));
     }
+    let rail = RailBeam::new(&sc);
+    let (x0, x1) = spec.search_x_m;
+    let tol = 1e-6 * sc.track.fastener_spacing_m;
+    let support = rail
+        .fasteners
+        .iter()
+        .filter(|f| f.x_m >= x0 - tol && f.x_m <= x1 + tol)
+        .map(|f| (f.x_m, f.stiffness_factor * (1.0 - f.gamma)))
+        .collect();
     Ok(SynthData {
         times_s,
         clean,
         noisy,
         sigma,
+        truth: FieldTruth {
+            support,
+            speed_kmh: sc.run.speed_kmh,
+            clock_offset_s: fe.clock_offset_s,
+            carbody_mass_kg: sc.vehicle.carbody_mass_kg,
+            elements_per_spacing: sc.track.elements_per_spacing,
+            sensors: truth_sensors,
+            dropouts,
+            spikes,
+        },
     })
 }
 
@@ -173,6 +358,8 @@ struct MeasOut<'a> {
 struct SearchOut {
     x_min_m: f64,
     x_max_m: f64,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    method: Option<Method>,
 }
 
 #[derive(Serialize)]
@@ -194,6 +381,9 @@ struct Truth<'a> {
     seed: u64,
     rate_hz: f64,
     sensors: Vec<TruthSensor<'a>>,
+    /// The field effects' true values (absent for clean data).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    field: Option<&'a FieldTruth>,
 }
 
 #[derive(Serialize)]
@@ -234,7 +424,11 @@ pub fn write(dir: &Path, spec: &SynthSpec, data: &SynthData) -> Result<(), Ident
     for (k, t) in data.times_s.iter().enumerate() {
         csv.push_str(&format!("{t}"));
         for v in &data.noisy {
-            csv.push_str(&format!(",{:e}", v[k]));
+            if v[k].is_finite() {
+                csv.push_str(&format!(",{:e}", v[k]));
+            } else {
+                csv.push_str(",NaN");
+            }
         }
         csv.push('\n');
     }
@@ -248,6 +442,7 @@ pub fn write(dir: &Path, spec: &SynthSpec, data: &SynthData) -> Result<(), Ident
         search: SearchOut {
             x_min_m: spec.search_x_m.0,
             x_max_m: spec.search_x_m.1,
+            method: (!spec.field.is_clean()).then_some(Method::Field),
         },
         sensors: spec
             .sensors
@@ -289,6 +484,7 @@ pub fn write(dir: &Path, spec: &SynthSpec, data: &SynthData) -> Result<(), Ident
                 noise_sigma: sd,
             })
             .collect(),
+        field: (!spec.field.is_clean()).then_some(&data.truth),
     };
     let truth_text = serde_json::to_string_pretty(&truth)
         .map_err(|e| IdentifyError::Solver(format!("cannot write truth.json: {e}")))?;

@@ -65,6 +65,7 @@ fn small_set(dir: &std::path::Path) -> ExperimentSet {
         seed: 7,
         search_x_m: (10.2, 20.2),
         declare_noise: false,
+        field: Default::default(),
     };
     let data = synth::synthesize(&spec).unwrap();
     synth::write(dir, &spec, &data).unwrap();

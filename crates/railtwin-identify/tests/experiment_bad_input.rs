@@ -199,3 +199,64 @@ fn bad_scenario_value_names_the_key() {
     let t = EXPERIMENT.replace("distance_m = 5.0", "distance_m = 50.0");
     bad(&t, CSV, &["e.toml", "run.distance_m"]);
 }
+
+#[test]
+fn unknown_nuisance_key_names_line_and_column() {
+    let toml = format!("{EXPERIMENT}\n[nuisance]\nspeed = false\nwind = true\n");
+    bad(&toml, CSV, &["e.toml", "line", "column", "wind"]);
+}
+
+#[test]
+fn false_alarm_rate_out_of_range() {
+    let toml = EXPERIMENT.replace("x_max_m = 17.7", "x_max_m = 17.7\nfalse_alarm_rate = 1.5");
+    bad(
+        &toml,
+        CSV,
+        &[
+            "e.toml",
+            "search.false_alarm_rate",
+            "1.5",
+            "0 < false_alarm_rate < 1",
+        ],
+    );
+}
+
+/// The field method fits what it can: a missing value is masked and a record longer than
+/// the run is fitted where it overlaps (both reported by the identification), not refused.
+#[test]
+fn field_method_accepts_missing_values_and_a_longer_record() {
+    let dir = tempfile::tempdir().unwrap();
+    let toml = EXPERIMENT.replace("x_max_m = 17.7", "x_max_m = 17.7\nmethod = \"field\"");
+    let csv = "time_s,u1,f1\n0,1e-3,68000\n0.001,NaN,68100\n0.002,,68200\n99,1e-3,68000\n";
+    let set = load(dir.path(), &toml, csv).unwrap();
+    assert_eq!(set.search.method, railtwin_identify::Method::Field);
+    let e = &set.experiments[0];
+    assert_eq!(e.times_s, vec![0.0, 0.001, 0.002, 99.0]);
+    assert!(e.values[0][1].is_nan() && e.values[0][2].is_nan());
+    assert_eq!(e.values[1][3], 68000.0);
+    // the same file with the default method is refused at the first problem
+    let csv_long = "time_s,u1,f1\n0,1e-3,68000\n99,1e-3,68000\n";
+    bad(
+        EXPERIMENT,
+        csv_long,
+        &[
+            "m.csv",
+            "line 3",
+            "column 'time_s'",
+            "outside the run",
+            "method = \"field\"",
+        ],
+    );
+}
+
+#[test]
+fn nuisance_switches_are_read() {
+    let dir = tempfile::tempdir().unwrap();
+    let toml = format!("{EXPERIMENT}\n[nuisance]\nclock = false\ngains = false\n");
+    let set = load(dir.path(), &toml, CSV).unwrap();
+    let sw = set.search.field.switches;
+    assert!(!sw.clock && !sw.gains);
+    assert!(
+        sw.speed && sw.carbody_mass && sw.offsets && sw.fastener_stiffness && sw.fastener_damping
+    );
+}

@@ -35,5 +35,5 @@ pub use scenario::{
     ContactParams, FailedFastener, FastenerStiffness, OutputParams, RunParams, Scenario,
     TrackParams, VehicleParams,
 };
-pub use sensitivity::Sensitivities;
+pub use sensitivity::{FastenerTerm, Sensitivities, SupportParam};
 pub use simulation::{ModelState, Simulation, SolverStats, StepInfo, STATE_VERSION};

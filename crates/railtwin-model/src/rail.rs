@@ -100,7 +100,9 @@ pub struct Fastener {
     pub stiffness_factor: f64,
     /// Stiffness `(1 - gamma) factor k_f`, N/m.
     pub stiffness_n_per_m: f64,
-    /// Damping `(1 - gamma) c_f`, N s/m.
+    /// Damping factor of the healthy fastener (1 = nominal `c_f`).
+    pub damping_factor: f64,
+    /// Damping `(1 - gamma) damping_factor c_f`, N s/m.
     pub damping_n_s_per_m: f64,
 }
 
@@ -150,18 +152,19 @@ impl RailBeam {
                 .iter()
                 .find(|ff| here(ff.x_m))
                 .map_or(0.0, |ff| ff.gamma);
-            let stiffness_factor = t
+            let (stiffness_factor, damping_factor) = t
                 .fastener_stiffness
                 .iter()
                 .find(|fs| here(fs.x_m))
-                .map_or(1.0, |fs| fs.factor);
+                .map_or((1.0, 1.0), |fs| (fs.factor, fs.damping_factor));
             fasteners.push(Fastener {
                 node,
                 x_m: x,
                 gamma,
                 stiffness_factor,
                 stiffness_n_per_m: (1.0 - gamma) * stiffness_factor * t.fastener_stiffness_n_per_m,
-                damping_n_s_per_m: (1.0 - gamma) * t.fastener_damping_n_s_per_m,
+                damping_factor,
+                damping_n_s_per_m: (1.0 - gamma) * damping_factor * t.fastener_damping_n_s_per_m,
             });
         }
         debug_assert!(fasteners.windows(2).all(|w| w[1].node == w[0].node + n_per));

@@ -170,8 +170,9 @@ pub struct TrackParams {
     /// Failed fasteners: position and invalidation factor gamma (Eqs. 18-19).
     pub failed_fasteners: Vec<FailedFastener>,
     /// Fasteners whose stiffness differs from `fastener_stiffness_n_per_m` (a random track
-    /// bed, as in Mehrali et al., ref. 11 of the paper): `k = factor (1 - gamma) k_f`. The
-    /// damping is not changed. Fasteners not listed have factor 1.
+    /// bed, as in Mehrali et al., ref. 11 of the paper): `k = factor (1 - gamma) k_f`,
+    /// `c = damping_factor (1 - gamma) c_f` (damping_factor 1 unless given). Fasteners not
+    /// listed have factors 1.
     pub fastener_stiffness: Vec<FastenerStiffness>,
 }
 
@@ -212,7 +213,8 @@ pub struct FailedFastener {
 /// Largest stiffness factor of a fastener, dimensionless.
 pub const MAX_STIFFNESS_FACTOR: f64 = 100.0;
 
-/// One fastener whose stiffness is `factor` times the nominal `k_f`.
+/// One fastener whose stiffness is `factor` times the nominal `k_f` (and whose damping is
+/// `damping_factor` times the nominal `c_f`).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct FastenerStiffness {
@@ -220,6 +222,18 @@ pub struct FastenerStiffness {
     pub x_m: f64,
     /// Stiffness factor, dimensionless, in [0, 100] (1 = nominal).
     pub factor: f64,
+    /// Damping factor, dimensionless, in [0, 100] (1 = nominal, the default: a pad's
+    /// stiffness scatters more than its damping is known).
+    #[serde(default = "one", skip_serializing_if = "is_one")]
+    pub damping_factor: f64,
+}
+
+fn one() -> f64 {
+    1.0
+}
+
+fn is_one(v: &f64) -> bool {
+    *v == 1.0
 }
 
 /// Wheel/rail contact (Eq. 11).
@@ -468,6 +482,12 @@ impl Scenario {
                 fs.factor,
                 (0.0..=MAX_STIFFNESS_FACTOR).contains(&fs.factor),
                 &format!("0 <= factor <= {MAX_STIFFNESS_FACTOR}"),
+            )?;
+            check(
+                &format!("track.fastener_stiffness[{i}].damping_factor"),
+                fs.damping_factor,
+                (0.0..=MAX_STIFFNESS_FACTOR).contains(&fs.damping_factor),
+                &format!("0 <= damping_factor <= {MAX_STIFFNESS_FACTOR}"),
             )?;
             fastener("fastener_stiffness", i, fs.x_m, &mut seen)?;
         }

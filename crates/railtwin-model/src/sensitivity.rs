@@ -44,15 +44,32 @@ use crate::vehicle::{wheel_dof, Mat10, VEHICLE_DOFS};
 /// A 10 x m matrix: one column of vehicle sensitivities per parameter.
 type VehicleMat = OMatrix<f64, U10, Dyn>;
 
-/// One parameter: the invalidation factor of one fastener.
+/// How one parameter changes one fastener: the derivatives of its stiffness and damping.
 #[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FastenerTerm {
+    /// Index of the fastener in `RailBeam::fasteners`.
+    pub fastener: usize,
+    /// `dk / dp`, N/m per unit of the parameter.
+    pub dk_n_per_m: f64,
+    /// `dc / dp`, N s/m per unit of the parameter.
+    pub dc_n_s_per_m: f64,
+}
+
+/// A parameter of the track's support: it changes the stiffness and damping of one or more
+/// fasteners linearly (`K = K_0 + p sum dk_i e_i e_i^T`, the same for `C`). The invalidation
+/// factor of one fastener is one term with `dk = -factor k_f`, `dc = -damping_factor c_f`; a
+/// global stiffness scale is a term on every fastener.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct SupportParam {
+    pub terms: Vec<FastenerTerm>,
+}
+
+/// One parameter as the recursion uses it: free displacement DOF and `-dk`, `-dc` (a term at
+/// a clamped end has no effect and is dropped).
+#[derive(Debug, Clone, PartialEq)]
 struct Param {
-    /// Free displacement DOF of the fastener's node (None at a clamped end: no effect).
-    dof: Option<usize>,
-    /// Healthy fastener stiffness k_f, N/m.
-    kf_n_per_m: f64,
-    /// Healthy fastener damping c_f, N s/m.
-    cf_n_s_per_m: f64,
+    /// (DOF, `-dk/dp` N/m, `-dc/dp` N s/m).
+    terms: Vec<(usize, f64, f64)>,
 }
 
 /// Forward sensitivities `d(state)/d(gamma_k)` for a list of fasteners, in step with a
@@ -159,6 +176,29 @@ impl Sensitivities {
     /// respect to the gamma of the fasteners `fasteners` (indices into
     /// `sim.rail().fasteners`).
     pub fn new(sim: &Simulation, fasteners: &[usize]) -> Result<Self, ModelError> {
+        let rail = sim.rail();
+        let t = &sim.scenario().track;
+        let params = fasteners
+            .iter()
+            .map(|&k| {
+                let f = rail.fasteners.get(k);
+                SupportParam {
+                    terms: vec![FastenerTerm {
+                        fastener: k,
+                        dk_n_per_m: -f.map_or(1.0, |f| f.stiffness_factor)
+                            * t.fastener_stiffness_n_per_m,
+                        dc_n_s_per_m: -f.map_or(1.0, |f| f.damping_factor)
+                            * t.fastener_damping_n_s_per_m,
+                    }],
+                }
+            })
+            .collect::<Vec<_>>();
+        Self::of_support(sim, &params)
+    }
+
+    /// Starts the sensitivities of `sim` (at its static start) with respect to general
+    /// support parameters ([`SupportParam`]).
+    pub fn of_support(sim: &Simulation, support: &[SupportParam]) -> Result<Self, ModelError> {
         let st = sim.state();
         if st.steps_total != 0 {
             return Err(mismatch(
@@ -175,22 +215,23 @@ impl Sensitivities {
             });
         }
         let n = rail.n_dofs();
-        let m = fasteners.len();
+        let m = support.len();
         let mut params = Vec::with_capacity(m);
-        for &k in fasteners {
-            let f = rail
-                .fasteners
-                .get(k)
-                .ok_or_else(|| ModelError::InvalidParameter {
-                    key: "fastener index".into(),
-                    value: k.to_string(),
-                    allowed: format!("0 ..= {}", rail.fasteners.len().saturating_sub(1)),
+        for sp in support {
+            let mut terms = Vec::with_capacity(sp.terms.len());
+            for term in &sp.terms {
+                let f = rail.fasteners.get(term.fastener).ok_or_else(|| {
+                    ModelError::InvalidParameter {
+                        key: "fastener index".into(),
+                        value: term.fastener.to_string(),
+                        allowed: format!("0 ..= {}", rail.fasteners.len().saturating_sub(1)),
+                    }
                 })?;
-            params.push(Param {
-                dof: rail.u_dof(f.node),
-                kf_n_per_m: f.stiffness_factor * sc.track.fastener_stiffness_n_per_m,
-                cf_n_s_per_m: sc.track.fastener_damping_n_s_per_m,
-            });
+                if let Some(i) = rail.u_dof(f.node) {
+                    terms.push((i, -term.dk_n_per_m, -term.dc_n_s_per_m));
+                }
+            }
+            params.push(Param { terms });
         }
         let not_pd = |what: &str| ModelError::InvalidParameter {
             key: "track".into(),
@@ -263,8 +304,8 @@ impl Sensitivities {
         // K s0 = k_f u0_i e_i
         let mut forcing = vec![0.0; n * m];
         for (p, par) in self.params.iter().enumerate() {
-            if let Some(i) = par.dof {
-                forcing[i * m + p] = par.kf_n_per_m * u0[i];
+            for &(i, kf, _) in &par.terms {
+                forcing[i * m + p] += kf * u0[i];
             }
         }
         self.sq.copy_from_slice(&forcing);
@@ -366,8 +407,8 @@ impl Sensitivities {
             }
         }
         for (p, par) in self.params.iter().enumerate() {
-            if let Some(i) = par.dof {
-                r[i * m + p] += par.kf_n_per_m * st.rail_q[i] + par.cf_n_s_per_m * st.rail_v[i];
+            for &(i, kf, cf) in &par.terms {
+                r[i * m + p] += kf * st.rail_q[i] + cf * st.rail_v[i];
             }
         }
         // s_free = K_hat^{-1} R

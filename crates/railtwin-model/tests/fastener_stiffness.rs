@@ -17,6 +17,7 @@ fn rail(factor: Option<f64>, gamma: Option<f64>) -> RailBeam {
         sc.track.fastener_stiffness.push(FastenerStiffness {
             x_m: 0.0,
             factor: f,
+            damping_factor: 1.0,
         });
     }
     if let Some(g) = gamma {
@@ -75,6 +76,7 @@ fn stiffness_factor_out_of_range_is_rejected() {
     sc.track.fastener_stiffness.push(FastenerStiffness {
         x_m: 65.2,
         factor: -0.1,
+        damping_factor: 1.0,
     });
     let e = sc.validate().unwrap_err().to_string();
     assert!(
@@ -85,6 +87,7 @@ fn stiffness_factor_out_of_range_is_rejected() {
     sc.track.fastener_stiffness.push(FastenerStiffness {
         x_m: 65.3,
         factor: 1.2,
+        damping_factor: 1.0,
     });
     let e = sc.validate().unwrap_err().to_string();
     assert!(

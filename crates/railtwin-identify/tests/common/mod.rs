@@ -44,6 +44,7 @@ pub fn make(
         seed,
         search_x_m: (X_FROM_M, X_TO_M),
         declare_noise: false,
+        field: Default::default(),
     };
     let data = synth::synthesize(&spec).unwrap();
     synth::write(dir, &spec, &data).unwrap();
@@ -53,4 +54,33 @@ pub fn make(
 /// Position of the fastener `k` of the stretch.
 pub fn fastener_x(k: usize) -> f64 {
     X_FROM_M + k as f64 * 0.625
+}
+
+/// Synthesises a field-like case (data made differently from the fitting model) into `dir`
+/// and loads it with `method = "field"` (the nominal paper model).
+pub fn make_field(
+    dir: &Path,
+    sc: Scenario,
+    sensors: Vec<Sensor>,
+    noise: f64,
+    seed: u64,
+    field: synth::FieldEffects,
+    search_x_m: (f64, f64),
+) -> (ExperimentSet, synth::SynthData) {
+    let spec = SynthSpec {
+        scenario: sc,
+        sensors,
+        rate_hz: 1000.0,
+        noise_fraction: noise,
+        seed,
+        search_x_m,
+        declare_noise: false,
+        field,
+    };
+    let data = synth::synthesize(&spec).unwrap();
+    synth::write(dir, &spec, &data).unwrap();
+    let path = dir.join("experiment.toml");
+    let mut set = ExperimentSet::load(&path).unwrap();
+    set.search.method = railtwin_identify::Method::Field;
+    (set, data)
 }

@@ -1,0 +1,117 @@
+//! The nuisance parameters of field data: what a recording brings that the nominal model
+//! does not know, each estimated jointly with the fasteners unless switched off.
+//!
+//! | parameter | where | range | how it enters |
+//! |---|---|---|---|
+//! | train speed | per pass | stated +-5 % | factor on `run.speed_kmh` |
+//! | clock offset | per pass | +-0.3 s | model time = recorder time + offset |
+//! | car body mass | per pass | 0.8 .. 1.6 x | factor on the car body mass and pitch inertia |
+//! | sensor gain | per sensor | +-30 % | measured = gain x model + offset; relative gains average 1 |
+//! | sensor offset | per sensor | free | in the quantity's unit |
+//! | fastener stiffness | global | 0.6 .. 1.4 x | factor on `track.fastener_stiffness_n_per_m` |
+//! | fastener damping | global | 0.4 .. 2.5 x | factor on `track.fastener_damping_n_s_per_m` |
+//!
+//! A common gain of all sensors moves every signal like the axle load (and, weakly, like the
+//! fastener stiffness): the relative gains are constrained to average 1, so that the load is
+//! determined by the data and the gains only by their differences.
+
+use railtwin_model::Scenario;
+use serde::{Deserialize, Serialize};
+
+/// Which nuisance parameters are estimated (the experiment file's `[nuisance]` table; every
+/// key defaults to `true`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct NuisanceSwitches {
+    /// Per pass: the train speed.
+    pub speed: bool,
+    /// Per pass: the clock offset between the recorder and the model.
+    pub clock: bool,
+    /// Per pass: the car body mass (passenger load).
+    pub carbody_mass: bool,
+    /// Per sensor: a gain (relative gains average 1).
+    pub gains: bool,
+    /// Per sensor: an offset.
+    pub offsets: bool,
+    /// Global: the nominal fastener stiffness.
+    pub fastener_stiffness: bool,
+    /// Global: the nominal fastener damping.
+    pub fastener_damping: bool,
+}
+
+impl Default for NuisanceSwitches {
+    fn default() -> Self {
+        Self::all(true)
+    }
+}
+
+impl NuisanceSwitches {
+    /// Every switch set to `on`.
+    pub fn all(on: bool) -> Self {
+        Self {
+            speed: on,
+            clock: on,
+            carbody_mass: on,
+            gains: on,
+            offsets: on,
+            fastener_stiffness: on,
+            fastener_damping: on,
+        }
+    }
+}
+
+/// Bounds of the speed factor.
+pub const SPEED_FACTOR_RANGE: (f64, f64) = (0.95, 1.05);
+/// Bounds of the clock offset, s.
+pub const CLOCK_OFFSET_RANGE_S: (f64, f64) = (-0.3, 0.3);
+/// Bounds of the car body mass factor.
+pub const MASS_FACTOR_RANGE: (f64, f64) = (0.8, 1.6);
+/// Bounds of the global fastener stiffness factor.
+pub const STIFFNESS_FACTOR_RANGE: (f64, f64) = (0.6, 1.4);
+/// Bounds of the global fastener damping factor.
+pub const DAMPING_FACTOR_RANGE: (f64, f64) = (0.4, 2.5);
+/// Prior standard deviation of the global stiffness and damping factors (the issue's +-30 %
+/// as two standard deviations).
+pub const GLOBAL_FACTOR_PRIOR_SD: f64 = 0.15;
+/// Prior standard deviation of a relative sensor gain (+-10 % as two standard deviations).
+pub const GAIN_PRIOR_SD: f64 = 0.05;
+
+/// The physical nuisances of one pass as the forward model takes them.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PassPhysics {
+    /// Factor on the stated speed.
+    pub speed_factor: f64,
+    /// Factor on the car body mass and pitch inertia.
+    pub mass_factor: f64,
+    /// Factor on the nominal fastener stiffness.
+    pub stiffness_factor: f64,
+    /// Factor on the nominal fastener damping.
+    pub damping_factor: f64,
+}
+
+impl Default for PassPhysics {
+    fn default() -> Self {
+        Self {
+            speed_factor: 1.0,
+            mass_factor: 1.0,
+            stiffness_factor: 1.0,
+            damping_factor: 1.0,
+        }
+    }
+}
+
+/// Scales the car body's mass and pitch inertia by `factor` (a uniform passenger load).
+pub fn scale_carbody(sc: &mut Scenario, factor: f64) {
+    sc.vehicle.carbody_mass_kg *= factor;
+    sc.vehicle.carbody_pitch_inertia_kg_m2 *= factor;
+}
+
+/// `sc` with the physical nuisances of `p` applied.
+pub fn apply(sc: &Scenario, p: &PassPhysics) -> Scenario {
+    let mut s = sc.clone();
+    s.run.speed_kmh *= p.speed_factor;
+    scale_carbody(&mut s, p.mass_factor);
+    s.track.fastener_stiffness_n_per_m *= p.stiffness_factor;
+    s.track.fastener_damping_n_s_per_m *= p.damping_factor;
+    s
+}
