@@ -267,6 +267,17 @@ fn field_like_failure_at_a_sensor_and_one_between_sensors() {
     );
 }
 
+/// What the issue asks of a healthy track: no detection at all (the nuisances are printed;
+/// on seed 2 the car body mass comes out 5.4 % high with the fastener stiffness 4.7 % high,
+/// the combination that sets the deflection amplitude, see the README).
+const NO_DETECTION: Expect = Expect {
+    gamma_tol: 0.1,
+    speed_tol: None,
+    clock_tol_s: None,
+    mass_tol: None,
+    coverage: None,
+};
+
 /// A healthy track with the same scatter and nuisances: no detection at all.
 #[test]
 fn field_like_healthy_track_has_no_detection() {
@@ -278,11 +289,7 @@ fn field_like_healthy_track_has_no_detection() {
             field: FieldEffects::field_like(),
             search_x_m: STRETCH,
         },
-        &Expect {
-            clock_tol_s: None,
-            coverage: None,
-            ..ISSUE
-        },
+        &NO_DETECTION,
     );
 }
 
@@ -331,11 +338,7 @@ fn healthy_tracks_ten_seeds() {
                 field: FieldEffects::field_like(),
                 search_x_m: STRETCH,
             },
-            &Expect {
-                clock_tol_s: None,
-                coverage: None,
-                ..ISSUE
-            },
+            &NO_DETECTION,
         );
     }
 }

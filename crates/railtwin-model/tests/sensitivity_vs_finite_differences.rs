@@ -198,3 +198,123 @@ fn sensitivities_match_central_finite_differences() {
     }
     eprintln!("worst relative difference exact vs finite differences: {worst:e}");
 }
+
+/// General support parameters (`Sensitivities::of_support`): a factor on the stiffness of
+/// every fastener (one parameter with a term on each, `dk = k_i`), a factor on the damping
+/// of every fastener (`dc = c_i`), and one fastener's stiffness and damping together
+/// through `fastener_stiffness` factors. Checked against Richardson-extrapolated central
+/// differences of the scenario's own keys, as above, to 1e-6 relative.
+#[test]
+fn support_parameter_sensitivities_match_finite_differences() {
+    use railtwin_model::{FastenerStiffness, FastenerTerm, SupportParam};
+    let sc = small_case();
+    let mut sim = Simulation::new(&sc).unwrap();
+    let rail = sim.rail().clone();
+    let x_one = 11.45;
+    let one = rail
+        .fasteners
+        .iter()
+        .position(|f| (f.x_m - x_one).abs() < 1e-9)
+        .unwrap();
+    let all = |stiff: bool| SupportParam {
+        terms: rail
+            .fasteners
+            .iter()
+            .enumerate()
+            .map(|(i, f)| FastenerTerm {
+                fastener: i,
+                dk_n_per_m: if stiff { f.stiffness_n_per_m } else { 0.0 },
+                dc_n_s_per_m: if stiff { 0.0 } else { f.damping_n_s_per_m },
+            })
+            .collect(),
+    };
+    let f1 = &rail.fasteners[one];
+    let params = vec![
+        all(true),
+        all(false),
+        SupportParam {
+            terms: vec![FastenerTerm {
+                fastener: one,
+                dk_n_per_m: f1.stiffness_n_per_m,
+                dc_n_s_per_m: f1.damping_n_s_per_m,
+            }],
+        },
+    ];
+    let m = params.len();
+    let mut sens = Sensitivities::of_support(&sim, &params).unwrap();
+    let pts: Vec<_> = SENSORS_X_M.iter().map(|&x| rail.locate(x)).collect();
+    let read = |sens: &Sensitivities| {
+        let mut rows = Vec::new();
+        let mut buf = vec![0.0; m];
+        for pt in &pts {
+            sens.rail_displacement(pt, &mut buf);
+            rows.push(buf.clone());
+        }
+        for w in 0..4 {
+            sens.contact_force(w, &mut buf);
+            rows.push(buf.clone());
+        }
+        rows
+    };
+    let mut exact = vec![read(&sens)];
+    for _ in 0..STEPS {
+        sim.step().unwrap();
+        sens.step(&sim).unwrap();
+        exact.push(read(&sens));
+    }
+    // the same read-outs of a run: rail displacement at the sensors, the contact forces
+    let pick = |y: &[f64]| {
+        let mut v = vec![y[0], y[2]];
+        v.extend((0..4).map(|w| y[4 + 3 * w]));
+        v
+    };
+    let scaled = |p: usize, s: f64| {
+        let mut c = sc.clone();
+        match p {
+            0 => c.track.fastener_stiffness_n_per_m *= s,
+            1 => c.track.fastener_damping_n_s_per_m *= s,
+            _ => {
+                // stiffness and damping of the one fastener times (1 + s - 1): factors on top
+                // of its gamma
+                c.track.fastener_stiffness.push(FastenerStiffness {
+                    x_m: x_one,
+                    factor: s,
+                    damping_factor: s,
+                });
+            }
+        }
+        run(&c).iter().map(|y| pick(y)).collect::<Vec<_>>()
+    };
+    let n_series = exact[0].len();
+    let scale: Vec<f64> = (0..n_series)
+        .map(|s| {
+            exact
+                .iter()
+                .flat_map(|row| row[s].iter())
+                .fold(0.0f64, |a, v| a.max(v.abs()))
+        })
+        .collect();
+    let h = 0.04;
+    let mut worst = 0.0f64;
+    for p in 0..m {
+        let runs: Vec<_> = [h, h / 2.0, h / 4.0]
+            .iter()
+            .map(|&hh| (hh, scaled(p, 1.0 + hh), scaled(p, 1.0 - hh)))
+            .collect();
+        for s in 0..n_series {
+            let err = (0..=STEPS).fold(0.0f64, |a, t| {
+                let d: Vec<f64> = runs
+                    .iter()
+                    .map(|(hh, yp, ym)| (yp[t][s] - ym[t][s]) / (2.0 * hh))
+                    .collect();
+                let r1 = (4.0 * d[1] - d[0]) / 3.0;
+                let r2 = (4.0 * d[2] - d[1]) / 3.0;
+                a.max((exact[t][s][p] - (16.0 * r2 - r1) / 15.0).abs())
+            });
+            let rel = err / scale[s];
+            worst = worst.max(rel);
+            assert!(rel <= 1e-6, "parameter {p}, read-out {s}: relative {rel:e}");
+        }
+    }
+    eprintln!("support parameters: worst relative difference {worst:e}");
+}
