@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="railtwin" guid="{01a1eba7-961f-66c0-513b-38205af9d048}" description="Metro vehicle (10 DOF) on a direct-fixation track with failed rail fasteners: Euler-Bernoulli rail of Hermite elements on discrete fasteners, Hertz contact, Newmark-beta (Wang, Mao &amp; Hu 2015, corrected as in MODEL_NOTES.md)" version="0.1.0" generationTool="railtwin-fmu (generated from fmu/src/variables.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="railtwin" guid="{e4b71997-a09f-aecb-12a0-8cd3f1f98ed7}" description="Metro vehicle (10 DOF) on a direct-fixation track with failed rail fasteners: Euler-Bernoulli rail of Hermite elements on discrete fasteners, Hertz contact, Newmark-beta (Wang, Mao &amp; Hu 2015, corrected as in docs/model.md)" version="0.1.0" generationTool="railtwin-fmu (generated from fmu/src/variables.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="railtwin" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -67,7 +67,7 @@
     <ScalarVariable name="run.max_iterations" valueReference="4" description="Largest number of coupling iterations in one time step; more ends the run (fmi2Discard)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="10000" start="50"/>
     </ScalarVariable>
-    <ScalarVariable name="run.gravity_m_s2" valueReference="5" description="Gravitational acceleration (MODEL_NOTES.md: 9.8)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="run.gravity_m_s2" valueReference="5" description="Gravitational acceleration (docs/model.md: 9.8)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" min="0" start="9.8"/>
     </ScalarVariable>
     <ScalarVariable name="vehicle.carbody_mass_kg" valueReference="6" description="Car body mass m_v (Table 1)" causality="parameter" variability="fixed" initial="exact">

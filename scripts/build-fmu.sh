@@ -6,7 +6,7 @@
 # Installs what it needs, idempotently: the zig toolchain from PyPI (`ziglang`, into the repo's
 # venv .venv) and cargo-zigbuild (crates.io). Then
 #   cargo zigbuild --release --target x86_64-unknown-linux-gnu.2.17 -p railtwin-fmu
-# links the cdylib against glibc 2.17 symbol versions (FMU_NOTES.md), and `railtwin fmu`
+# links the cdylib against glibc 2.17 symbol versions (docs/fmu.md, Packaging), and `railtwin fmu`
 # zips modelDescription.xml, binaries/linux64/railtwin.so and documentation/index.html.
 set -euo pipefail
 cd "$(dirname "$0")/.."

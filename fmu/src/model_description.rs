@@ -116,7 +116,7 @@ fn build() -> std::io::Result<String> {
             ("fmiVersion", "2.0"),
             ("modelName", MODEL_NAME),
             ("guid", t.guid()),
-            ("description", "Metro vehicle (10 DOF) on a direct-fixation track with failed rail fasteners: Euler-Bernoulli rail of Hermite elements on discrete fasteners, Hertz contact, Newmark-beta (Wang, Mao & Hu 2015, corrected as in MODEL_NOTES.md)"),
+            ("description", "Metro vehicle (10 DOF) on a direct-fixation track with failed rail fasteners: Euler-Bernoulli rail of Hermite elements on discrete fasteners, Hertz contact, Newmark-beta (Wang, Mao & Hu 2015, corrected as in docs/model.md)"),
             ("version", version),
             ("generationTool", "railtwin-fmu (generated from fmu/src/variables.rs)"),
             ("variableNamingConvention", "structured"),

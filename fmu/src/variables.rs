@@ -407,7 +407,7 @@ fn build() -> Table {
             )
         };
     }
-    // --- run (MODEL_NOTES.md, paper Section 5) ---
+    // --- run (docs/model.md, paper Section 5) ---
     real!(
         "run.speed_kmh",
         Some("km/h"),
@@ -440,7 +440,7 @@ fn build() -> Table {
     real!(
         "run.gravity_m_s2",
         Some("m/s2"),
-        "Gravitational acceleration (MODEL_NOTES.md: 9.8)",
+        "Gravitational acceleration (docs/model.md: 9.8)",
         run.gravity_m_s2,
         pos
     );

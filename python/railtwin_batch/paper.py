@@ -2,7 +2,7 @@
 
 Four cases: gamma = 0, 0.5, 1 for the failed fastener (FSF) at x = 65.2 m at 80 km/h, and the
 62 km/h validation case (no failed fastener, rail displacement read at 65.2 m). The vehicle
-runs 100 m from x_front = 0, from static equilibrium (MODEL_NOTES.md, "The paper scenario").
+runs 100 m from x_front = 0, from static equilibrium (docs/model.md, "The paper scenario").
 """
 
 from __future__ import annotations
@@ -45,7 +45,7 @@ CASES = [
 
 @dataclass(frozen=True)
 class Check:
-    """One number of the paper's Section 5 (MODEL_NOTES.md's table)."""
+    """One number of the paper's Section 5 (the table of docs/model.md)."""
 
     quantity: str
     case: str
@@ -71,7 +71,7 @@ CHECKS: List[Check] = [
 ]
 
 # Acceleration ratios of Fig. 7 (max carbody acceleration over that at gamma = 0): reported
-# with the absolute values, not a pass criterion (MODEL_NOTES.md: the gamma = 0 baseline is a
+# with the absolute values, not a pass criterion (docs/model.md: the gamma = 0 baseline is a
 # small ripple that depends on mesh and start-up).
 ACC_RATIOS = {"gamma0.5_80kmh": 14.69, "gamma1_80kmh": 36.56}
 

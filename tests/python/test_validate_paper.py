@@ -49,7 +49,7 @@ def test_figures_5_to_8_and_series_are_written(validated):
     # 100 m at 80 km/h = 4.5 s, sampled every 1e-4 s, plus t = 0.
     assert len(df) == 45001
     assert df["x_front_m"].iloc[-1] == pytest.approx(100.0, abs=1e-9)
-    # Static start: wheelset 1 carries the axle load, 68.60 kN (MODEL_NOTES.md).
+    # Static start: wheelset 1 carries the axle load, 68.60 kN (docs/model.md).
     assert df["contact_force_n[1]"].iloc[0] == pytest.approx(68.60e3, rel=2e-3)
 
 

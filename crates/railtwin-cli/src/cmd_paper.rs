@@ -1,6 +1,6 @@
 //! `railtwin paper`: reproduce Section 5 of Wang, Mao & Hu (2015) — the three failure cases
 //! at 80 km/h (gamma = 0, 0.5, 1) and the 62 km/h validation case — and compare with the
-//! paper's numbers (MODEL_NOTES.md).
+//! paper's numbers (docs/model.md).
 
 use std::io::{IsTerminal, Write};
 use std::path::{Path, PathBuf};
@@ -20,7 +20,7 @@ use crate::CliError;
 /// Position of the failed fastener (FSF) of the paper, m (Section 5).
 pub const FSF_X_M: f64 = 65.2;
 
-/// The paper's numbers (Section 5; MODEL_NOTES.md's table).
+/// The paper's numbers (Section 5; the table of docs/model.md).
 pub mod reference {
     /// Wheelset-1 contact force range at gamma = 0, N.
     pub const CONTACT_FORCE_W1_GAMMA0_N: (f64, f64) = (67.52e3, 69.76e3);

@@ -1,6 +1,6 @@
 //! `railtwin paper` end to end on the real default cases (45,000-58,000 steps each): the
 //! paper.json it writes holds the four cases, reproduces the paper's Section 5 within 1 %
-//! (MODEL_NOTES.md's table), and the CSVs and figures exist. Release builds only: in a debug
+//! (the table of docs/model.md), and the CSVs and figures exist. Release builds only: in a debug
 //! build the four runs take minutes (`scripts/test.sh` runs the tests with `--release`).
 
 mod common;
@@ -88,7 +88,7 @@ fn paper_reproduces_section_5() {
     within("u_FSF max, gamma 0.5", num(1, "rail_u_fsf_max_m"), 1.63e-3);
     within("u_FSF max, gamma 1", num(2, "rail_u_fsf_max_m"), 2.01e-3);
     // The car body acceleration grows with gamma (the ratios themselves are not robust:
-    // MODEL_NOTES.md).
+    // docs/model.md).
     assert!(num(0, "carbody_acc_max_m_s2") < num(1, "carbody_acc_max_m_s2"));
     assert!(num(1, "carbody_acc_max_m_s2") < num(2, "carbody_acc_max_m_s2"));
 

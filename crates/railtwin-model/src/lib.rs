@@ -2,7 +2,7 @@
 //!
 //! The vertical vehicle/track model of Wang, Mao & Hu (2015), "Numerical simulation of a
 //! metro vehicle running over rail with fastening system failure using finite element
-//! method", corrected and completed as in the project's `MODEL_NOTES.md`:
+//! method", corrected and completed as in the project's `docs/model.md`:
 //!
 //! - [`vehicle`]: the 10-DOF multibody vehicle (Eqs. 1-10, 12);
 //! - [`rail`]: the Euler-Bernoulli rail of Hermite elements on discrete fasteners with

@@ -5,7 +5,7 @@
 //! Section 5) on the paper's mesh: an empty scenario file is that case.
 //!
 //! Sources: Table 1 (vehicle), Table 2 (track), Eq. 11 (Hertz constant), Section 5 (speed,
-//! failed-fastener position), `MODEL_NOTES.md` (track extents, gravity, time step).
+//! failed-fastener position), `docs/model.md` (track extents, gravity, time step).
 
 use serde::{Deserialize, Serialize};
 
@@ -38,14 +38,14 @@ pub struct RunParams {
     pub tolerance_m: f64,
     /// Largest number of coupling iterations in one time step before the run is an error.
     pub max_iterations: u32,
-    /// Gravitational acceleration, m/s^2 (MODEL_NOTES.md: 9.8).
+    /// Gravitational acceleration, m/s^2 (docs/model.md: 9.8).
     pub gravity_m_s2: f64,
     /// Solve only a window of rail that moves with the vehicle instead of the whole rail
     /// (the reference). The rail outside the window is held at its last state.
     pub moving_window: bool,
     /// How far the moving window reaches beyond the front and the rear wheelset, m. The
-    /// default is the paper's distance from the vehicle to the clamped rail ends (MODEL_NOTES:
-    /// "at least 20 m, 25 m is safe"): the window's edges then act like the paper's rail ends.
+    /// default is the paper's distance from the vehicle to the clamped rail ends (docs/model.md:
+    /// at least 20 m, 25 m is safe): the window's edges then act like the paper's rail ends.
     /// The static influence of a wheel load decays as `exp(-beta x)` (`beta ~ 1 /m` with
     /// Table 2), 1.6e-11 at 25 m; what is left is flexural waves reflected at the edges,
     /// as they are at the paper's rail ends.
@@ -130,7 +130,7 @@ impl Default for VehicleParams {
 
 impl VehicleParams {
     /// Offsets of the four wheelsets from the leading one along x, m:
-    /// `[0, -2 lw, -2 lt, -2 lt - 2 lw]` (MODEL_NOTES.md, Conventions).
+    /// `[0, -2 lw, -2 lt, -2 lt - 2 lw]` (docs/model.md, Conventions).
     pub fn wheelset_offsets_m(&self) -> [f64; 4] {
         let (lt, lw) = (self.bogie_half_spacing_m, self.axle_half_spacing_m);
         [0.0, -2.0 * lw, -2.0 * lt, -2.0 * lt - 2.0 * lw]

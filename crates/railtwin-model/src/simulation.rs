@@ -13,7 +13,7 @@
 //!    `G_ji = N_j^T K_hat_T^{-1} N_i`. The four equations `delta = d - A f(delta)`,
 //!    `f = C_H max(delta, 0)^1.5` are solved by Newton until the displacement update is at most
 //!    the tolerance (the criterion of Eq. 21). This converges to the same solution of the same
-//!    discrete equations as the paper's iteration (MODEL_NOTES.md allows it).
+//!    discrete equations as the paper's iteration (docs/model.md, "Contact and solution").
 //! 4. `u = K_hat_T^{-1} (M_T h_m + C_T h_c + sum_j N_j f_j)`, `z = z_free - K_hat_V^{-1} P^T f`,
 //!    then the Newmark updates of accelerations and velocities.
 //!
@@ -379,7 +379,7 @@ impl Simulation {
         Ok(sim)
     }
 
-    /// Static equilibrium of the coupled system with zero velocities (MODEL_NOTES.md), and the
+    /// Static equilibrium of the coupled system with zero velocities (docs/model.md), and the
     /// accelerations that the equations of motion give there (zero up to round-off).
     ///
     /// The vehicle on four wheels is statically determinate, so its wheel loads follow from

@@ -1,4 +1,4 @@
-//! The 10-DOF vehicle of Section 2.1 (Eqs. 1-10, corrected as in MODEL_NOTES.md).
+//! The 10-DOF vehicle of Section 2.1 (Eqs. 1-10, corrected as in docs/model.md).
 //!
 //! DOFs, positive downward and front-down: `[Zv, thv, Zt1, tht1, Zt2, tht2, Zw1, Zw2, Zw3, Zw4]`.
 //! The stiffness and damping are built from the six suspension elongations, so they are

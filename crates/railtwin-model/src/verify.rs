@@ -207,7 +207,7 @@ fn static_deflection(rail: &RailBeam, load_n: f64, at_m: f64) -> f64 {
 }
 
 /// The rail on a dense row of fasteners tends to the Winkler beam: deflection under a point
-/// load `P beta / (2 k)`, `beta = (k / (4 E I))^(1/4)`, `k = k_f / l_s` (MODEL_NOTES.md: 1.3125
+/// load `P beta / (2 k)`, `beta = (k / (4 E I))^(1/4)`, `k = k_f / l_s` (docs/model.md: 1.3125
 /// mm at 68.6 kN). The fastener spacing `s` is refined at constant stiffness per metre.
 ///
 /// Expected order: the discrete springs sample the foundation reaction `k w(x)` as a
@@ -263,7 +263,7 @@ pub fn rail_static_winkler() -> Vec<Check> {
         ),
         Check::relative(
             "rail_static_winkler_reference",
-            "P beta/(2k) at 68.6 kN vs MODEL_NOTES.md's 1.3125 mm [m]".into(),
+            "P beta/(2k) at 68.6 kN vs docs/model.md's 1.3125 mm [m]".into(),
             exact,
             1.3125e-3,
             5e-4,
@@ -429,7 +429,7 @@ pub fn vehicle_static_wheel_loads() -> Vec<Check> {
 }
 
 /// The vehicle's stiffness and damping match the coefficients printed in Eqs. 1-10 (as
-/// corrected in MODEL_NOTES.md) and are symmetric. (The rail's matrices are stored as one
+/// corrected in docs/model.md) and are symmetric. (The rail's matrices are stored as one
 /// symmetric band, so they are symmetric by construction.)
 pub fn vehicle_matrices_match_paper() -> Vec<Check> {
     let d = Scenario::default();

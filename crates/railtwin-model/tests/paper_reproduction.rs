@@ -1,4 +1,4 @@
-//! The paper's Section 5 numbers (Wang, Mao & Hu 2015, as tabulated in MODEL_NOTES.md),
+//! The paper's Section 5 numbers (Wang, Mao & Hu 2015, as tabulated in docs/model.md),
 //! reproduced with the paper's mesh within 1 %, and the carbody acceleration bursts at the
 //! times the bogies cross the failed fastener.
 
