@@ -1,7 +1,9 @@
 """Command line: ``railtwin-batch validate-paper`` and ``railtwin-batch sweep``.
 
-Exit codes: 0 success; 1 a check failed (validate-paper) or, with --fail-on-error, a run
-failed (sweep); 2 bad input (the message names the option, the value and what is allowed).
+Exit codes, the rule of every railtwin command: 0 success; 1 a failure of the run (a check of
+validate-paper failed, with --fail-on-error a run of the sweep failed, or an unexpected error);
+2 bad input or usage (a bad option or value, a missing or invalid FMU; the message names the
+option, the value and what is allowed).
 """
 
 from __future__ import annotations
@@ -25,6 +27,10 @@ then, for example:
   railtwin-batch validate-paper
   railtwin-batch sweep --gamma 0:1:11 --speed 40:120:9
   railtwin-batch sweep --design montecarlo --n-runs 200 --kf-dist normal --kf-mean 0.9 --kf-cov 0.1
+
+Exit codes (as for every railtwin command): 0 success; 1 a failure of the run (a failed check
+of validate-paper; a failed sweep run with --fail-on-error); 2 bad input or usage (a bad option
+or value, a missing or invalid FMU).
 """
 
 
@@ -37,6 +43,17 @@ class _Fmt(argparse.RawDescriptionHelpFormatter):
         if not hidden and "%(default)" not in h:
             h += " (default: %(default)s)"
         return h
+
+
+def _default_distance() -> float:
+    """--distance's default: 100 m, or $RAILTWIN_SWEEP_DISTANCE_M (checked like --distance)."""
+    text = os.environ.get("RAILTWIN_SWEEP_DISTANCE_M")
+    if text is None:
+        return 100.0
+    try:
+        return float(text)
+    except ValueError:
+        return float("nan")  # refused by cmd_sweep's --distance check (exit 2)
 
 
 def _wrap(text: str) -> str:
@@ -114,8 +131,9 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--speed", default="80", metavar="LIST", help="speeds, km/h (montecarlo: one value)")
     s.add_argument("--failure-x", default="65.2", metavar="LIST",
                    help="grid: failed fastener positions, m (on the 0.625 m fastener grid)")
-    s.add_argument("--distance", type=float, default=100.0, metavar="M",
-                   help="travel of the leading wheelset, m")
+    s.add_argument("--distance", type=float, default=_default_distance(), metavar="M",
+                   help="travel of the leading wheelset, m (env RAILTWIN_SWEEP_DISTANCE_M "
+                        "overrides the default, e.g. for a quick look)")
     s.add_argument("--x-front-start", type=float, default=0.0, metavar="M",
                    help="start position of the leading wheelset, m")
     s.add_argument("--settle", type=float, default=0.0, metavar="M",
@@ -188,7 +206,7 @@ def cmd_validate(args) -> int:
 
     for name, r in results.items():
         if r.series is not None:
-            write_csv(pd.DataFrame(r.series), out / f"{name}.csv")
+            print(f"wrote {write_csv(pd.DataFrame(r.series), out / f'{name}.csv')}")
     if all(r.series is not None and len(r.series["time_s"]) > 1 for r in results.values()):
         for p in plots.paper_figures(results, out):
             print(f"wrote {p}")
@@ -205,6 +223,7 @@ def cmd_validate(args) -> int:
     }
     with atomic_path(out / "validate.json") as tmp:
         Path(tmp).write_text(json.dumps(doc, indent=2, default=float))
+    print(f"wrote {out / 'validate.json'}")
     failed = [c for c in checks if not c.passed]
     if failed:
         print(f"FAIL: {len(failed)} of {len(checks)} checks outside tolerance", file=sys.stderr)
@@ -232,7 +251,9 @@ def cmd_sweep(args) -> int:
     fmu = _check_fmu(args.fmu)
     _check_step(args.step)
     if not args.distance > 0:
-        raise BadInput(f"--distance {args.distance}: must be > 0 m")
+        raise BadInput(f"--distance {args.distance}: must be > 0 m"
+                       + (f" (RAILTWIN_SWEEP_DISTANCE_M = {os.environ['RAILTWIN_SWEEP_DISTANCE_M']!r})"
+                          if "RAILTWIN_SWEEP_DISTANCE_M" in os.environ else ""))
     if args.workers < 1 or args.threads_per_worker < 1:
         raise BadInput("--workers and --threads-per-worker must be >= 1")
     md = read_model_description(str(fmu))
@@ -308,6 +329,11 @@ def main(argv: Optional[List[str]] = None) -> int:
     except BadInput as e:
         print(f"railtwin-batch {args.command}: error: {e}", file=sys.stderr)
         return 2
+    except KeyboardInterrupt:
+        raise
+    except Exception as e:  # a failure of the run: exit 1 with the message, not a traceback
+        print(f"railtwin-batch {args.command}: error: {type(e).__name__}: {e}", file=sys.stderr)
+        return 1
 
 
 if __name__ == "__main__":

@@ -26,11 +26,31 @@ pub fn temp_beside(path: &Path, suffix: &str) -> Result<NamedTempFile, CliError>
     b.prefix(".railtwin-").suffix(suffix);
     #[cfg(unix)]
     {
-        // Readable by others like any file a command writes (tempfile's default is 0600).
+        // The mode of any new file, 0666 less the umask (tempfile's default is 0600).
         use std::os::unix::fs::PermissionsExt;
-        b.permissions(std::fs::Permissions::from_mode(0o644));
+        b.permissions(std::fs::Permissions::from_mode(0o666));
     }
     b.tempfile_in(&dir).map_err(|e| CliError::io(&dir, e))
+}
+
+/// Gives the finished files `paths` the mode a new file gets here (0666 less the umask), for
+/// files written by library code that creates them 0600 (`railtwin synth`'s). The mode is
+/// read from a probe file made in the same directory, so no process-wide umask is touched.
+pub fn honour_umask(paths: &[PathBuf]) -> Result<(), CliError> {
+    #[cfg(unix)]
+    for path in paths {
+        let probe = temp_beside(path, ".mode")?;
+        let mode = probe
+            .as_file()
+            .metadata()
+            .map_err(|e| CliError::io(path, e))?
+            .permissions();
+        drop(probe);
+        std::fs::set_permissions(path, mode).map_err(|e| CliError::io(path, e))?;
+    }
+    #[cfg(not(unix))]
+    let _ = paths;
+    Ok(())
 }
 
 /// Renames the finished temporary file to `path`.

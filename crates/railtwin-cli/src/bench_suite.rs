@@ -2,6 +2,7 @@
 //! moving window and whole rail), the peak memory of a 10 km run with sensors every 100 m,
 //! and a batch of 16 paper-sized scenarios on one core and on all cores.
 
+use std::path::PathBuf;
 use std::time::Instant;
 
 use railtwin_model::batch::{run_batch, run_to_end};
@@ -82,6 +83,13 @@ fn time_case(case: &str, sc: &Scenario, runs: u32) -> Result<Row, CliError> {
 
 /// Runs the suite and prints its tables.
 pub fn run(runs: u32) -> Result<(), CliError> {
+    let cap = max_distance_m()?;
+    let capped = |mut sc: Scenario| {
+        if let Some(d) = cap {
+            sc.run.distance_m = sc.run.distance_m.min(d);
+        }
+        sc
+    };
     let paper = Scenario::default();
     let mut paper_win = paper.clone();
     paper_win.run.moving_window = true;
@@ -109,6 +117,13 @@ pub fn run(runs: u32) -> Result<(), CliError> {
             1,
         ),
     ];
+    let cases: Vec<(String, Scenario, u32)> = cases
+        .into_iter()
+        .map(|(name, sc, n)| (name, capped(sc), n))
+        .collect();
+    if let Some(d) = cap {
+        println!("(every run cut to at most {d} m of travel by {MAX_DISTANCE_ENV})");
+    }
     println!(
         "{:<36} {:>9} {:>8} {:>9} {:>9} {:>9} {:>11} {:>13} {:>12}",
         "case",
@@ -156,7 +171,7 @@ pub fn run(runs: u32) -> Result<(), CliError> {
         .map(|i| {
             let mut sc = Scenario::default();
             sc.track.failed_fasteners[0].gamma = f64::from(i) / 15.0;
-            sc
+            capped(sc)
         })
         .collect();
     let time_batch = |threads: Option<usize>| -> Result<f64, CliError> {
@@ -177,13 +192,34 @@ pub fn run(runs: u32) -> Result<(), CliError> {
         "batch of 16 paper cases (whole rail), fastest of 3 alternating rounds: 1 thread {one:.3} s, {cores} threads {all:.3} s, ratio {:.3}",
         all / one
     );
-    peak_memory_of_long_run()
+    peak_memory_of_long_run(cap)
+}
+
+/// The environment variable that caps the travel of every run of the suite, m (a quick look,
+/// e.g. the test that runs the README's commands).
+pub const MAX_DISTANCE_ENV: &str = "RAILTWIN_BENCH_MAX_DISTANCE_M";
+
+/// The cap of [`MAX_DISTANCE_ENV`], if set; a value that is not a positive number is bad input.
+fn max_distance_m() -> Result<Option<f64>, CliError> {
+    let Ok(text) = std::env::var(MAX_DISTANCE_ENV) else {
+        return Ok(None);
+    };
+    match text.trim().parse::<f64>() {
+        Ok(d) if d.is_finite() && d > 0.0 => Ok(Some(d)),
+        _ => Err(CliError::BadFile {
+            path: PathBuf::from("environment"),
+            message: format!("{MAX_DISTANCE_ENV} = '{text}': allowed a distance in m > 0"),
+        }),
+    }
 }
 
 /// `railtwin simulate` of the 10 km window case with rail sensors every 100 m and a CSV row
 /// every 100 steps, in a child process, whose peak memory `simulate` reports.
-fn peak_memory_of_long_run() -> Result<(), CliError> {
+fn peak_memory_of_long_run(cap: Option<f64>) -> Result<(), CliError> {
     let mut sc = long_track(10000.0, None, true);
+    if let Some(d) = cap {
+        sc.run.distance_m = sc.run.distance_m.min(d);
+    }
     sc.output.every_n_steps = 100;
     let mut x = sc.track.x_start_m + 100.0;
     while x < sc.track.x_end_m {

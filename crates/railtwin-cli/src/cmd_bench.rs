@@ -9,15 +9,20 @@ use railtwin_model::Simulation;
 use crate::scenario_file;
 use crate::CliError;
 
+/// The long help of the command (also set on its subcommand in `main.rs`: clap lets the
+/// subcommand's doc comment replace the long help of its arguments otherwise).
+pub const LONG_ABOUT: &str =
+    "Time the model on the paper's gamma = 1 case at 80 km/h (dt = 1e-4 s, one \
+    element per fastener spacing, 100 m run: 45,000 steps), or on --scenario.\n\n\
+    Each run builds the model (static start, timed apart) and steps it to the end of the \
+    run without writing anything. Prints, per run and as the minimum and median over the \
+    runs: microseconds per time step, the whole-run time and steps per second. Run it on \
+    an otherwise idle machine, with a release build.";
+
 /// Arguments of `railtwin bench`.
 #[derive(Debug, Args)]
 #[command(
-    long_about = "Time the model on the paper's gamma = 1 case at 80 km/h (dt = 1e-4 s, one \
-        element per fastener spacing, 100 m run: 45,000 steps), or on --scenario.\n\n\
-        Each run builds the model (static start, timed apart) and steps it to the end of the \
-        run without writing anything. Prints, per run and as the minimum and median over the \
-        runs: microseconds per time step, the whole-run time and steps per second. Run it on \
-        an otherwise idle machine, with a release build.",
+    long_about = LONG_ABOUT,
     after_help = "Examples:\n  \
         railtwin bench\n  \
         railtwin bench --runs 10 --scenario fine-mesh.toml"
@@ -31,7 +36,8 @@ pub struct BenchArgs {
     pub scenario: Option<PathBuf>,
     /// The speed-and-scale table instead: paper case, 1 km and 10 km of track, with the
     /// moving window and with the whole rail; cost per metre; a batch of 16 runs on one core
-    /// and on all cores. Takes about a minute.
+    /// and on all cores. Takes about a minute; RAILTWIN_BENCH_MAX_DISTANCE_M=M in the
+    /// environment cuts every run to M metres of travel (a quick look).
     #[arg(long, conflicts_with = "scenario")]
     pub suite: bool,
 }

@@ -68,9 +68,10 @@ Experiment file (units: m, s, N, positive downward):
   measurements = { file = \"pass2.csv\", time_column = \"time_s\" }
   [[experiments.sensors]]          #   its sensors, as above
 
-Bad input (a missing column, a non-numeric or NaN cell, time not strictly increasing, a
-sensor off the rail, an empty search range or one wider than the track) exits with code 2
-and names the file and the line and column or key. Example:
+Bad input (a missing or empty file, a missing column, a non-numeric or NaN cell, time not
+strictly increasing, a sensor off the rail, an empty search range or one wider than the
+track, more rail sensors than the --fmu has slots) exits with code 2 and names the file and
+the line and column or key; a fit or forward run that fails exits with code 1. Example:
   railtwin synth --out synth && railtwin identify --experiment synth/experiment.toml";
 
 /// The CLI's error for an identification error.
@@ -124,6 +125,13 @@ pub fn run(args: IdentifyArgs) -> Result<(), CliError> {
         set.search.x_max_m
     );
     let model: Box<dyn ForwardModel> = match &args.fmu {
+        Some(p) if !p.is_file() => {
+            return Err(CliError::BadFile {
+                path: p.clone(),
+                message: "--fmu: no such file (build it with scripts/build-fmu.sh or railtwin fmu)"
+                    .into(),
+            })
+        }
         Some(p) => Box::new(FmuModel::new(p, &set).map_err(cli_error)?),
         None => Box::new(InProcessModel::new(&set)),
     };

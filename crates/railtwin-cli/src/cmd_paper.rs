@@ -34,24 +34,28 @@ pub mod reference {
     pub const ACC_RATIO: [f64; 2] = [14.69, 36.56];
 }
 
+/// The long help of the command (also set on its subcommand in `main.rs`: clap lets the
+/// subcommand's doc comment replace the long help of its arguments otherwise).
+pub const LONG_ABOUT: &str = "Reproduce Section 5 of the paper (Wang, Mao & Hu 2015).\n\n\
+    Runs four cases with the paper's data: gamma = 0, 0.5 and 1 for the fastener at \
+    x = 65.2 m at 80 km/h (Cases three, one and two), and the 62 km/h validation case \
+    (no failed fastener, rail displacement read at x = 65.2 m). Cases run in parallel. \
+    Prints this model's numbers beside the paper's with their relative differences, and \
+    writes into the output directory:\n  \
+    - one time-history CSV per case (the columns of `railtwin simulate --help`),\n  \
+    - fig5_rail_displacement_62kmh.png, fig6_contact_force_w1.png, \
+    fig7_carbody_acceleration.png, fig8_rail_displacement_fsf.png (the paper's Figs. 5-8),\n  \
+    - paper.json: {\"cases\": [{gamma, speed_kmh, contact_force_w1_min_N, \
+    contact_force_w1_max_N, contact_force_max_N, rail_u_fsf_max_m, carbody_acc_max_m_s2, \
+    wall_s}, ...]} (one entry per case, in the order above; contact_force_max_N is over \
+    all four wheelsets, carbody_acc_max_m_s2 is the largest magnitude).\n\n\
+    --dt and --elements-per-spacing change the time step and the mesh of every case, to \
+    see how the results move with them.";
+
 /// Arguments of `railtwin paper`.
 #[derive(Debug, Args)]
 #[command(
-    long_about = "Reproduce Section 5 of the paper (Wang, Mao & Hu 2015).\n\n\
-        Runs four cases with the paper's data: gamma = 0, 0.5 and 1 for the fastener at \
-        x = 65.2 m at 80 km/h (Cases three, one and two), and the 62 km/h validation case \
-        (no failed fastener, rail displacement read at x = 65.2 m). Cases run in parallel. \
-        Prints this model's numbers beside the paper's with their relative differences, and \
-        writes into the output directory:\n  \
-        - one time-history CSV per case (the columns of `railtwin simulate --help`),\n  \
-        - fig5_rail_displacement_62kmh.png, fig6_contact_force_w1.png, \
-        fig7_carbody_acceleration.png, fig8_rail_displacement_fsf.png (the paper's Figs. 5-8),\n  \
-        - paper.json: {\"cases\": [{gamma, speed_kmh, contact_force_w1_min_N, \
-        contact_force_w1_max_N, contact_force_max_N, rail_u_fsf_max_m, carbody_acc_max_m_s2, \
-        wall_s}, ...]} (one entry per case, in the order above; contact_force_max_N is over \
-        all four wheelsets, carbody_acc_max_m_s2 is the largest magnitude).\n\n\
-        --dt and --elements-per-spacing change the time step and the mesh of every case, to \
-        see how the results move with them.",
+    long_about = LONG_ABOUT,
     after_help = "Examples:\n  \
         railtwin paper                                   # paper settings, into out/paper\n  \
         railtwin paper --dt 5e-5 --elements-per-spacing 4 --out-dir out/paper-fine"

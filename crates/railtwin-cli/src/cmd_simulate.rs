@@ -11,25 +11,29 @@ use crate::scenario_file;
 use crate::summary::RunSummary;
 use crate::CliError;
 
+/// The long help of the command (also set on its subcommand in `main.rs`: clap lets the
+/// subcommand's doc comment replace the long help of its arguments otherwise).
+pub const LONG_ABOUT: &str = "Run one scenario and write its time history as CSV.\n\n\
+    The scenario is a TOML file whose every key has its unit in its name and whose every \
+    default is the paper's value: without --scenario (or with an empty file) the run is \
+    the paper's gamma = 1 case at 80 km/h (fastener at x = 65.2 m fully failed, 100 m run, \
+    dt = 1e-4 s, one beam element per fastener spacing).\n\n\
+    The CSV has one row at t = 0 (static equilibrium), one every output.every_n_steps \
+    steps and one at the last step, with the columns: time_s, x_front_m, contact_force_w1_n..contact_force_w4_n, \
+    carbody_z_m, carbody_pitch_rad, carbody_acc_m_s2, bogie1_z_m, bogie1_pitch_rad, \
+    bogie2_z_m, bogie2_pitch_rad, wheelset1_z_m..wheelset4_z_m, rail_u_w1_m..rail_u_w4_m \
+    (rail under each wheel), rail_u_x<pos>_m (each sensor of output.rail_sensors_x_m), \
+    rail_u_ff_x<pos>_m (each failed fastener), iterations (coupling iterations of the \
+    step). Displacements are positive downward, pitch positive front-down. Floats are \
+    written at full round-trip precision.\n\n\
+    Exit codes: 0 success, 2 bad input (the message names the file, the key, the value \
+    and the allowed range), 1 a run that failed (coupling not converged, vehicle off the \
+    rail). On failure no output file is left behind (an existing one is kept as it was).";
+
 /// Arguments of `railtwin simulate`.
 #[derive(Debug, Args)]
 #[command(
-    long_about = "Run one scenario and write its time history as CSV.\n\n\
-        The scenario is a TOML file whose every key has its unit in its name and whose every \
-        default is the paper's value: without --scenario (or with an empty file) the run is \
-        the paper's gamma = 1 case at 80 km/h (fastener at x = 65.2 m fully failed, 100 m run, \
-        dt = 1e-4 s, one beam element per fastener spacing).\n\n\
-        The CSV has one row at t = 0 (static equilibrium), one every output.every_n_steps \
-        steps and one at the last step, with the columns: time_s, x_front_m, contact_force_w1_n..contact_force_w4_n, \
-        carbody_z_m, carbody_pitch_rad, carbody_acc_m_s2, bogie1_z_m, bogie1_pitch_rad, \
-        bogie2_z_m, bogie2_pitch_rad, wheelset1_z_m..wheelset4_z_m, rail_u_w1_m..rail_u_w4_m \
-        (rail under each wheel), rail_u_x<pos>_m (each sensor of output.rail_sensors_x_m), \
-        rail_u_ff_x<pos>_m (each failed fastener), iterations (coupling iterations of the \
-        step). Displacements are positive downward, pitch positive front-down. Floats are \
-        written at full round-trip precision.\n\n\
-        Exit codes: 0 success, 2 bad input (the message names the file, the key, the value \
-        and the allowed range), 1 a run that failed (coupling not converged, vehicle off the \
-        rail). On failure no output file is left behind (an existing one is kept as it was).",
+    long_about = LONG_ABOUT,
     after_help = "Examples:\n  \
         railtwin simulate                                  # paper case gamma = 1, 80 km/h -> run.csv\n  \
         railtwin simulate --scenario my.toml --out out/my.csv --plots out/plots\n\n\

@@ -204,6 +204,9 @@ pub fn run(args: SynthArgs) -> Result<(), CliError> {
     );
     let data = synth::synthesize(&spec).map_err(cli_error)?;
     synth::write(&args.out, &spec, &data).map_err(cli_error)?;
+    crate::atomic_file::honour_umask(
+        &["measurements.csv", "experiment.toml", "truth.json"].map(|f| args.out.join(f)),
+    )?;
     println!(
         "wrote {}/measurements.csv ({} samples x {} sensors), experiment.toml, truth.json",
         args.out.display(),

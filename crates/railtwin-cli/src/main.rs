@@ -35,13 +35,19 @@ pub use cli_error::CliError;
         a 10-DOF vehicle on an Euler-Bernoulli rail on discrete fasteners with Hertz contact.\n\n\
         A run is described by a scenario file (TOML) whose every key carries its unit in its \
         name and defaults to the paper's value; no file at all is the paper's gamma = 1 case \
-        at 80 km/h. Bad input exits with code 2 and a message naming the key, the value and \
-        the allowed range; a run that fails exits with code 1.",
+        at 80 km/h.\n\n\
+        Exit codes, the same for every command (and for railtwin-batch): 0 success; 1 a \
+        failure of the run (the coupling did not converge, the vehicle left the rail, a check \
+        of verify or paper failed, an output could not be written); 2 bad input or usage (an \
+        unknown option, a bad value, an input file that is missing, unreadable or invalid). \
+        The message names the file, the line and column or the key, the value and what is \
+        allowed.",
     after_help = "Start here:\n  \
         railtwin paper                       # reproduce the paper's Section 5 into out/paper\n  \
         railtwin simulate --out run.csv      # one run (the paper's gamma = 1 case) as CSV\n  \
-        railtwin simulate --help             # scenario keys and CSV columns\n  \
-        railtwin bench                       # time per step"
+        railtwin simulate --help             # a scenario file and the CSV columns\n  \
+        railtwin bench                       # time per step\n\n\
+        Exit codes: 0 success, 1 the run failed, 2 bad input or usage (missing files included)."
 )]
 struct Cli {
     #[command(subcommand)]
@@ -59,10 +65,13 @@ enum Command {
     /// Package the FMI 2.0 Co-Simulation FMU (default: dist/railtwin.fmu).
     Fmu(cmd_fmu::FmuArgs),
     /// Run one scenario and write its time history (CSV) and, optionally, plots.
+    #[command(long_about = cmd_simulate::LONG_ABOUT)]
     Simulate(cmd_simulate::SimulateArgs),
     /// Reproduce the paper's Section 5 (four cases) and compare with its numbers.
+    #[command(long_about = cmd_paper::LONG_ABOUT)]
     Paper(cmd_paper::PaperArgs),
     /// Time the model's step (microseconds per step, whole-run time).
+    #[command(long_about = cmd_bench::LONG_ABOUT)]
     Bench(cmd_bench::BenchArgs),
     /// Identify failed fasteners (gamma per fastener, with its std) from measured responses.
     Identify(cmd_identify::IdentifyArgs),
@@ -76,12 +85,13 @@ fn run(cli: Cli) -> Result<(), CliError> {
     match cli.command {
         Command::Check { scenario } => {
             let sc = scenario_file::load(scenario.as_deref())?;
+            let n = sc.track.elements_per_spacing;
             println!(
-                "valid scenario: {} steps of {} s at {} km/h, {} elements per fastener spacing",
+                "valid scenario: {} steps of {} s at {} km/h, {n} element{} per fastener spacing",
                 sc.run.n_steps(),
                 sc.run.dt_s,
                 sc.run.speed_kmh,
-                sc.track.elements_per_spacing
+                if n == 1 { "" } else { "s" }
             );
             Ok(())
         }

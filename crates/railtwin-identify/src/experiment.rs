@@ -257,11 +257,11 @@ impl Src<'_> {
     }
 }
 
+/// Reads an experiment file; one that cannot be read (missing, a directory, no permission)
+/// is bad input.
 fn read(path: &Path) -> Result<String, IdentifyError> {
-    std::fs::read_to_string(path).map_err(|source| IdentifyError::Io {
-        path: path.to_path_buf(),
-        source,
-    })
+    std::fs::read_to_string(path)
+        .map_err(|e| IdentifyError::bad(path, "experiment file", format!("cannot read it: {e}")))
 }
 
 impl ExperimentSet {
@@ -533,7 +533,16 @@ fn load_pass(
     }
     let file = dir.join(meas.file.get_ref());
     let duration_s = sc.run.n_steps() as f64 * sc.run.dt_s;
-    let (times_s, values) = read_csv(&file, meas.time_column.get_ref(), &sensors, duration_s)?;
+    let (times_s, values) = read_csv(&file, meas.time_column.get_ref(), &sensors, duration_s)
+        .map_err(|e| match e {
+            // A measurements file that cannot be read is bad input: say which key names it.
+            IdentifyError::Io { path, source } => src.at(
+                meas.file.span(),
+                "measurements.file",
+                format!("cannot read measurements file {}: {source}", path.display()),
+            ),
+            other => other,
+        })?;
     Ok(Experiment {
         scenario: sc.clone(),
         sensors,
@@ -564,6 +573,16 @@ fn read_csv(
         IdentifyError::bad(path, loc, e.to_string())
     };
     let headers = rd.headers().map_err(csv_err)?.clone();
+    if headers.iter().all(str::is_empty) {
+        return Err(IdentifyError::bad(
+            path,
+            "line 1",
+            format!(
+                "the file is empty: expected a header line with the time column '{time_column}' and the sensor columns ({}), then one row per sample",
+                sensors.iter().map(|s| s.column.as_str()).collect::<Vec<_>>().join(", ")
+            ),
+        ));
+    }
     let find = |name: &str| {
         headers.iter().position(|h| h == name).ok_or_else(|| {
             IdentifyError::bad(

@@ -78,7 +78,10 @@ fn scenario_parameters(sc: &railtwin_model::Scenario) -> Vec<(String, f64)> {
 impl FmuModel {
     /// Opens the FMU at `path` for the experiments of `set`.
     pub fn new(path: &std::path::Path, set: &ExperimentSet) -> Result<Self, IdentifyError> {
-        let fmu = Fmu::open(path).map_err(fmu_err)?;
+        // An FMU that cannot be opened (missing, not a zip, no usable model description or
+        // binary) is bad input, not a failed run.
+        let fmu = Fmu::open(path)
+            .map_err(|e| IdentifyError::bad(path, "FMU", format!("cannot open the FMU: {e}")))?;
         let md = fmu.description().clone();
         let has_param = |name: &str| {
             md.variable(name)
@@ -88,12 +91,17 @@ impl FmuModel {
             .take_while(|i| md.variable(&format!("fastener_gamma[{i}]")).is_some())
             .count();
         if let Some(c) = set.candidates.iter().find(|c| c.index >= n_gammas) {
-            return Err(IdentifyError::Fmu(format!(
-                "the FMU has fastener_gamma[0 .. {}]; the fastener at {} m is number {}",
-                n_gammas.saturating_sub(1),
-                c.x_m,
-                c.index
-            )));
+            return Err(IdentifyError::bad(
+                &set.path,
+                "search",
+                format!(
+                    "the FMU {} has fastener_gamma[0 .. {}]; the fastener at {} m is number {}",
+                    path.display(),
+                    n_gammas.saturating_sub(1),
+                    c.x_m,
+                    c.index
+                ),
+            ));
         }
         let mut passes = Vec::new();
         let mut n_outputs = 0;
@@ -103,17 +111,29 @@ impl FmuModel {
                 .filter(|(n, _)| has_param(n))
                 .collect();
             let mut outputs = Vec::new();
-            let mut slot = 0;
+            let mut slot: usize = 0;
             let mut first_x = None;
             for s in &e.sensors {
                 let name = match (s.quantity, s.place) {
                     (Quantity::RailDisplacement, Place::Rail { x_m }) => {
                         let p = format!("sensor_x_m[{slot}]");
                         if !has_param(&p) {
-                            return Err(IdentifyError::Fmu(format!(
-                                "the FMU has {slot} rail sensor slots (sensor_x_m[i]); sensor {} needs one more",
-                                s.column
-                            )));
+                            // The experiment does not fit this FMU: bad input, not a failed run.
+                            let n_rail = e
+                                .sensors
+                                .iter()
+                                .filter(|s| s.quantity == Quantity::RailDisplacement)
+                                .count();
+                            return Err(IdentifyError::bad(
+                                &set.path,
+                                "sensors",
+                                format!(
+                                    "{n_rail} rail displacement sensors, but the FMU {} has {slot} rail sensor slots (sensor_x_m[0..{}]), so sensor {} has none: use at most {slot} rail displacement sensors with --fmu (e.g. railtwin synth with fewer sensors: a larger --wayside-every or a shorter --from/--to stretch), or identify without --fmu (the in-process model takes any number)",
+                                    path.display(),
+                                    slot.saturating_sub(1),
+                                    s.column
+                                ),
+                            ));
                         }
                         parameters.push((p, x_m));
                         first_x.get_or_insert(x_m);
@@ -127,11 +147,16 @@ impl FmuModel {
                         format!("rail_displacement_under_wheel_m[{}]", w + 1)
                     }
                     (q, _) => {
-                        return Err(IdentifyError::Fmu(format!(
-                            "sensor {}: {} is not an output of the FMU",
-                            s.column,
-                            q.name()
-                        )))
+                        return Err(IdentifyError::bad(
+                            &set.path,
+                            "sensors",
+                            format!(
+                                "sensor {}: {} is not an output of the FMU {}",
+                                s.column,
+                                q.name(),
+                                path.display()
+                            ),
+                        ))
                     }
                 };
                 if md.variable(&name).is_none() {
