@@ -34,8 +34,10 @@ def _figure(series: Dict[str, Dict[str, np.ndarray]], x: str, y: str, y_scale: f
         ax.axvline(mark_x, color="k", lw=0.5, ls="--")
     ax.set(xlabel=xlabel, ylabel=ylabel, title=title)
     if len(series) > 1:
-        ax.legend()
+        # Beside the axes, so that it covers no curve.
+        ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
     ax.grid(alpha=0.3)
+    fig.tight_layout()
     return _save(fig, path)
 
 
@@ -88,12 +90,22 @@ def heatmap(df: pd.DataFrame, path: Path, columns=None, title: str = "") -> Path
                 for ix, gx in enumerate(g):
                     z = piv.to_numpy()[iy, ix]
                     if np.isfinite(z):
-                        ax.text(gx, vy, f"{z:.3g}", ha="center", va="center", fontsize=6, color="w")
+                        ax.text(gx, vy, f"{z:.3g}", ha="center", va="center", fontsize=7,
+                                color=label_colour(im.cmap(im.norm(z))))
         ax.set(xlabel="gamma of the failed fastener", ylabel="speed [km/h]")
     if title:
         fig.suptitle(title)
     fig.tight_layout()
     return _save(fig, path)
+
+
+def label_colour(rgba) -> str:
+    """Black on light cells (the yellow end of viridis), white on dark ones: the colour of
+    higher contrast by relative luminance (WCAG)."""
+    lin = [c / 12.92 if c <= 0.04045 else ((c + 0.055) / 1.055) ** 2.4 for c in rgba[:3]]
+    lum = 0.2126 * lin[0] + 0.7152 * lin[1] + 0.0722 * lin[2]
+    # contrast with white (1.05 / (lum + 0.05)) vs with black ((lum + 0.05) / 0.05)
+    return "k" if (lum + 0.05) / 0.05 > 1.05 / (lum + 0.05) else "w"
 
 
 def _edges(c: np.ndarray) -> np.ndarray:

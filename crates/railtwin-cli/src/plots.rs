@@ -180,6 +180,22 @@ const COLOURS: [RGBColor; 5] = [
     RGBColor(0, 0, 0),
 ];
 
+/// Height of one legend row and the legend's padding, and of the plotting area, in pixels
+/// (a 600 px image less the caption, the x label area and the margins).
+const LEGEND_ROW_PX: f64 = 21.0;
+const LEGEND_PAD_PX: f64 = 30.0;
+const PLOT_AREA_PX: f64 = 490.0;
+
+/// Whether two curves have the same points (to 1e-9 of their largest magnitude).
+fn coincide(a: &[(f64, f64)], b: &[(f64, f64)]) -> bool {
+    let scale = a.iter().map(|p| p.1.abs()).fold(0.0, f64::max).max(1e-300);
+    !a.is_empty()
+        && a.len() == b.len()
+        && a.iter()
+            .zip(b)
+            .all(|(p, q)| p.0 == q.0 && (p.1 - q.1).abs() <= 1e-9 * scale)
+}
+
 /// Draws `chart` to the PNG `path`, through a temporary file renamed on success.
 pub fn draw(path: &Path, chart: &Chart) -> Result<PathBuf, CliError> {
     let tmp = atomic_file::temp_beside(path, ".png")?;
@@ -188,7 +204,20 @@ pub fn draw(path: &Path, chart: &Chart) -> Result<PathBuf, CliError> {
     atomic_file::persist(tmp, path)
 }
 
+/// Image size of every chart, pixels.
+const SIZE: (u32, u32) = (1000, 600);
+
 fn render(path: &Path, chart: &Chart) -> Result<(), Box<dyn std::error::Error>> {
+    render_on(BitMapBackend::new(path, SIZE).into_drawing_area(), chart)
+}
+
+fn render_on<DB: DrawingBackend>(
+    root: DrawingArea<DB, plotters::coord::Shift>,
+    chart: &Chart,
+) -> Result<(), Box<dyn std::error::Error>>
+where
+    DB::ErrorType: 'static,
+{
     let (mut x0, mut x1, mut y0, mut y1) = (
         f64::INFINITY,
         f64::NEG_INFINITY,
@@ -214,9 +243,26 @@ fn render(path: &Path, chart: &Chart) -> Result<(), Box<dyn std::error::Error>> 
     } else {
         0.5 * y0.abs().max(1e-12)
     };
-    let (y0, y1) = (y0 - pad, y1 + pad);
+    let (y0, mut y1) = (y0 - pad, y1 + pad);
+    let legend = chart.curves.len() > 1 || chart.curves.iter().any(|c| !c.label.is_empty());
+    if legend {
+        // Headroom above the curves for the legend, so that it covers none of them.
+        let legend_px = LEGEND_ROW_PX * chart.curves.len() as f64 + LEGEND_PAD_PX;
+        y1 += (y1 - y0) * legend_px / (PLOT_AREA_PX - legend_px);
+    }
+    // A curve that coincides with a later one (a failed fastener that is also a sensor) is
+    // drawn wide and pale underneath it, so that both stay visible.
+    let under: Vec<bool> = chart
+        .curves
+        .iter()
+        .enumerate()
+        .map(|(i, c)| {
+            chart.curves[i + 1..]
+                .iter()
+                .any(|later| coincide(c.points, later.points))
+        })
+        .collect();
 
-    let root = BitMapBackend::new(path, (1000, 600)).into_drawing_area();
     root.fill(&WHITE)?;
     let mut ctx = ChartBuilder::on(&root)
         .caption(&chart.title, ("sans-serif", 22))
@@ -231,15 +277,23 @@ fn render(path: &Path, chart: &Chart) -> Result<(), Box<dyn std::error::Error>> 
         .draw()?;
     for (i, c) in chart.curves.iter().enumerate() {
         let colour = COLOURS[i % COLOURS.len()];
-        ctx.draw_series(LineSeries::new(
-            c.points.iter().copied(),
-            colour.stroke_width(1),
-        ))?
-        .label(c.label.clone())
-        .legend(move |(x, y)| PathElement::new([(x, y), (x + 20, y)], colour.stroke_width(2)));
+        let style = if under[i] {
+            colour.mix(0.45).stroke_width(6)
+        } else {
+            colour.stroke_width(1)
+        };
+        let legend_style = if under[i] {
+            style
+        } else {
+            colour.stroke_width(2)
+        };
+        ctx.draw_series(LineSeries::new(c.points.iter().copied(), style))?
+            .label(c.label.clone())
+            .legend(move |(x, y)| PathElement::new([(x, y), (x + 20, y)], legend_style));
     }
-    if chart.curves.len() > 1 || chart.curves.iter().any(|c| !c.label.is_empty()) {
+    if legend {
         ctx.configure_series_labels()
+            .position(SeriesLabelPosition::UpperRight)
             .background_style(WHITE.mix(0.85))
             .border_style(BLACK)
             .label_font(("sans-serif", 15))
@@ -270,6 +324,100 @@ mod tests {
         assert!(p.len() as u64 <= TARGET_POINTS + 2, "{} points", p.len());
         assert!(p.contains(&(51_234.0, 10.0)));
         assert!(p.windows(2).all(|w| w[0].0 < w[1].0), "kept in x order");
+    }
+
+    /// A chart drawn into memory: RGB bytes, row by row.
+    fn pixels(chart: &Chart) -> Vec<u8> {
+        let mut buf = vec![0u8; (SIZE.0 * SIZE.1 * 3) as usize];
+        render_on(
+            BitMapBackend::with_buffer(&mut buf, SIZE).into_drawing_area(),
+            chart,
+        )
+        .unwrap();
+        buf
+    }
+
+    fn count(buf: &[u8], c: RGBColor, columns: std::ops::Range<u32>) -> usize {
+        buf.chunks(3)
+            .enumerate()
+            .filter(|(i, p)| {
+                columns.contains(&(*i as u32 % SIZE.0)) && p[0] == c.0 && p[1] == c.1 && p[2] == c.2
+            })
+            .count()
+    }
+
+    #[test]
+    fn the_legend_covers_no_curve() {
+        // Two flat curves at the extremes of the range, over the whole width: without headroom
+        // the upper one would run under the legend box in the upper right corner.
+        let top: Vec<(f64, f64)> = (0..=100).map(|i| (f64::from(i), 1.0)).collect();
+        let bottom: Vec<(f64, f64)> = (0..=100).map(|i| (f64::from(i), 0.0)).collect();
+        let long = "a label long enough to make the legend box wide".to_string();
+        let chart = Chart {
+            title: "t".into(),
+            x_label: "x",
+            y_label: "y",
+            curves: vec![
+                Curve {
+                    label: long.clone(),
+                    points: &top,
+                },
+                Curve {
+                    label: long,
+                    points: &bottom,
+                },
+            ],
+        };
+        let buf = pixels(&chart);
+        // The columns of the legend's labels (right of its sample lines): both curves are
+        // still drawn there in their own colours, uncovered.
+        for (i, c) in COLOURS[..2].iter().enumerate() {
+            assert!(
+                count(&buf, *c, 900..980) >= 60,
+                "curve {i} is covered by the legend"
+            );
+        }
+    }
+
+    #[test]
+    fn a_curve_under_an_identical_one_stays_visible() {
+        let a: Vec<(f64, f64)> = (0..=200)
+            .map(|i| (f64::from(i), (f64::from(i) * 0.1).sin()))
+            .collect();
+        let b = a.clone();
+        assert!(coincide(&a, &b) && !coincide(&a, &a[1..]));
+        let chart = Chart {
+            title: "t".into(),
+            x_label: "x",
+            y_label: "y",
+            curves: vec![
+                Curve {
+                    label: "failed fastener".into(),
+                    points: &a,
+                },
+                Curve {
+                    label: "sensor".into(),
+                    points: &b,
+                },
+            ],
+        };
+        let buf = pixels(&chart);
+        let pale = COLOURS[0].mix(0.45);
+        // The pale wide band of the first curve is blended with white: find its colour.
+        let band = RGBColor(
+            (f64::from(COLOURS[0].0) * pale.3 + 255.0 * (1.0 - pale.3)).round() as u8,
+            (f64::from(COLOURS[0].1) * pale.3 + 255.0 * (1.0 - pale.3)).round() as u8,
+            (f64::from(COLOURS[0].2) * pale.3 + 255.0 * (1.0 - pale.3)).round() as u8,
+        );
+        let near = |p: &[u8]| {
+            (i32::from(p[0]) - i32::from(band.0)).abs() <= 3
+                && (i32::from(p[1]) - i32::from(band.1)).abs() <= 3
+                && (i32::from(p[2]) - i32::from(band.2)).abs() <= 3
+        };
+        let band_px = buf.chunks(3).filter(|p| near(p)).count();
+        let top_px = count(&buf, COLOURS[1], 0..SIZE.0);
+        assert!(band_px > 2000, "the first curve's band: {band_px} pixels");
+        assert!(top_px > 200, "the second curve on top: {top_px} pixels");
     }
 
     #[test]
