@@ -38,7 +38,7 @@ pub use cli_error::CliError;
         at 80 km/h.\n\n\
         Exit codes, the same for every command (and for railtwin-batch): 0 success; 1 a \
         failure of the run (the coupling did not converge, the vehicle left the rail, a check \
-        of verify or paper failed, an output could not be written); 2 bad input or usage (an \
+        of verify failed, an output could not be written); 2 bad input or usage (an \
         unknown option, a bad value, an input file that is missing, unreadable or invalid). \
         The message names the file, the line and column or the key, the value and what is \
         allowed.",
