@@ -9,6 +9,10 @@ the command lines: ``RAILTWIN_BENCH_MAX_DISTANCE_M`` cuts every run of ``railtwi
 --suite``, ``RAILTWIN_SWEEP_DISTANCE_M`` is the default ``--distance`` of
 ``railtwin-batch sweep``.
 
+The commands quoted inline in the README's text and tables are too long to run (whole
+benchmarks, ignored tests, the fuzzer); their subcommands, options, packages, tests, examples,
+benches and scripts must exist.
+
 Also here: the README links only files of the repository, and no tracked file points outside
 it.
 """
@@ -111,6 +115,69 @@ def test_every_readme_command_runs_as_written(railtwin_cli, tmp_path):
               "out/batch/b.csv", "dist/railtwin.fmu", "synth/experiment.toml", "result.json",
               "plots/gamma.png", "out/validate-paper/validate.json", "out/sweep/results.csv"]:
         assert (tmp_path / p).is_file(), f"{p} was not written"
+
+
+def _inline_commands():
+    """Inline code spans of the README (outside fenced blocks) that are commands."""
+    prose = re.sub(r"^```.*?^```", "", README, flags=re.S | re.M)
+    spans = [" ".join(m.split()) for m in re.findall(r"`([^`]+)`", prose)]
+    # "... sweep" in the batch table continues railtwin-batch.
+    spans = [("railtwin-batch" + sp[3:]) if sp.startswith("... sweep") else sp for sp in spans]
+    return [shlex.split(sp.replace("[", " ").replace("]", " ")) for sp in spans
+            if re.match(r"(\S+=\S+ )?(railtwin|\.venv/bin/railtwin-batch|railtwin-batch|cargo|bash"
+                        r"|\.venv/bin/python) ", sp)]
+
+
+def test_every_inline_readme_command_names_options_that_exist(railtwin_cli):
+    """Commands in the README's prose and tables are too long to run in the suite (whole
+    benchmarks, the fuzzer, ignored tests): their subcommands, options, packages, tests,
+    examples and benches must exist."""
+    cmds = _inline_commands()
+    assert len(cmds) >= 15, cmds
+    helps = {}
+    batch = [str(REPO / ".venv" / "bin" / "railtwin-batch")]
+    packages = {p.parent.name: p.parent for p in REPO.glob("*/Cargo.toml")}
+    packages.update({p.parent.name: p.parent for p in REPO.glob("crates/*/Cargo.toml")})
+    packages["railtwin-fmu"] = REPO / "fmu"
+    packages["railtwin-cli"] = REPO / "crates" / "railtwin-cli"
+    checked = 0
+    for argv in cmds:
+        if "=" in argv[0]:
+            argv = argv[1:]  # an environment assignment
+        if argv[0] == "cargo":
+            if "-p" in argv:
+                pkg = argv[argv.index("-p") + 1]
+                assert pkg in packages, f"{shlex.join(argv)}: no package {pkg}"
+                for flag, sub in [("--test", "tests"), ("--example", "examples"), ("--bench", "benches")]:
+                    if flag in argv:
+                        name = argv[argv.index(flag) + 1]
+                        assert (packages[pkg] / sub / f"{name}.rs").is_file(), f"{shlex.join(argv)}: no {sub}/{name}.rs"
+                checked += 1
+            continue
+        if argv[0] in ("bash", ".venv/bin/python"):
+            script = REPO / argv[1]
+            assert script.is_file(), f"{shlex.join(argv)}: no {argv[1]}"
+            if argv[0] == ".venv/bin/python" and len(argv) > 2:
+                r = subprocess.run([sys.executable, str(script), "--help"], capture_output=True, text=True)
+                for opt in (t for t in argv[2:] if t.startswith("--")):
+                    assert opt in r.stdout, f"{shlex.join(argv)}: {opt} is not an option of {argv[1]}"
+            checked += 1
+            continue
+        prog = [railtwin_cli] if argv[0] == "railtwin" else batch
+        sub = argv[1] if len(argv) > 1 and not argv[1].startswith(("-", "<")) else None
+        if sub is None:
+            continue
+        key = (prog[0], sub)
+        if key not in helps:
+            r = subprocess.run(prog + [sub, "--help"], capture_output=True, text=True)
+            assert r.returncode == 0, f"{shlex.join(argv)}: `{sub} --help` exited {r.returncode}: {r.stderr}"
+            helps[key] = r.stdout
+        for tok in argv[2:]:
+            opt = tok.split("=", 1)[0]
+            if opt.startswith("--"):
+                assert re.search(re.escape(opt) + r"\b", helps[key]), f"{shlex.join(argv)}: {opt} is not an option of {sub}"
+        checked += 1
+    assert checked >= 25, checked
 
 
 def _tracked_files():
