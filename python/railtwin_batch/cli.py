@@ -171,6 +171,12 @@ def _check_fmu(path: str) -> Path:
     with zipfile.ZipFile(p) as z:
         if "modelDescription.xml" not in z.namelist():
             raise BadInput(f"--fmu {path}: not an FMU (no modelDescription.xml at the zip root)")
+    from fmpy import read_model_description
+
+    try:
+        read_model_description(str(p))
+    except Exception as e:  # fmpy raises plain exceptions for invalid XML
+        raise BadInput(f"--fmu {path}: invalid modelDescription.xml: {e}") from None
     return p
 
 

@@ -58,11 +58,31 @@ def test_not_an_fmu_exits_2(tmp_path):
     assert r.returncode == 2 and "not an FMU" in r.stderr, r.stderr
 
 
+def test_an_fmu_with_an_invalid_model_description_exits_2(tmp_path):
+    import zipfile
+
+    with zipfile.ZipFile(tmp_path / "x.fmu", "w") as z:
+        z.writestr("modelDescription.xml", "<fmiModelDescription")
+    for cmd in ["validate-paper", "sweep"]:
+        r = _run(BATCH + [cmd, "--fmu", "x.fmu"], tmp_path)
+        assert r.returncode == 2, r.stderr
+        assert "invalid modelDescription.xml" in r.stderr, r.stderr
+
+
 def test_a_failed_run_with_fail_on_error_exits_1(fmu_path, tmp_path):
     r = _run(BATCH + ["sweep", "--fmu", fmu_path, "--gamma", "1.5", "--speed", "80", "--distance", "2",
                       "--serial", "--no-progress", "--fail-on-error", "--out-dir", "o"], tmp_path)
     assert r.returncode == 1, r.stderr
     assert "outside its allowed range" in r.stdout, r.stdout
+
+
+def test_an_output_that_cannot_be_written_exits_1_with_a_message(fmu_path, tmp_path):
+    (tmp_path / "file").write_text("not a directory")
+    r = _run(BATCH + ["sweep", "--fmu", fmu_path, "--gamma", "0", "--speed", "80", "--distance", "2",
+                      "--serial", "--no-progress", "--out-dir", "file/s"], tmp_path)
+    assert r.returncode == 1, r.stderr
+    assert "railtwin-batch sweep: error:" in r.stderr and "file" in r.stderr, r.stderr
+    assert "Traceback" not in r.stderr, r.stderr
 
 
 def test_validate_paper_exits_0_lists_every_file_and_honours_umask_022(fmu_path, tmp_path):
