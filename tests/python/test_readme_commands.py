@@ -200,7 +200,7 @@ def test_the_readme_links_only_files_of_the_repository():
 
 def test_no_tracked_file_points_outside_the_repository():
     # Written split so that this file does not match itself.
-    words = ["MODEL" + "_NOTES", "FMU" + "_NOTES", "STYLE" + ".md", "../" + "shared", "shared" + "/"]
+    words = ["MODEL" + "_NOTES", "FMU" + "_NOTES", "IDENTIFY" + "_NOTES", "STYLE" + ".md", "../" + "shared", "shared" + "/"]
     hits = []
     for p in _tracked_files():
         try:
