@@ -574,8 +574,8 @@ fn load_pass(
         });
     }
     let file = dir.join(meas.file.get_ref());
-    let (times_s, values, lines) = read_csv(&file, meas.time_column.get_ref(), &sensors)
-        .map_err(|e| match e {
+    let (times_s, values, lines) =
+        read_csv(&file, meas.time_column.get_ref(), &sensors).map_err(|e| match e {
             // A measurements file that cannot be read is bad input: say which key names it.
             IdentifyError::Io { path, source } => src.at(
                 meas.file.span(),

@@ -387,32 +387,10 @@ fn support_params(
     if lay.stiffness.is_some() || lay.damping.is_some() {
         let rail = RailBeam::new(sc);
         if lay.stiffness.is_some() {
-            out.push(SupportParam {
-                terms: rail
-                    .fasteners
-                    .iter()
-                    .enumerate()
-                    .map(|(i, f)| FastenerTerm {
-                        fastener: i,
-                        dk_n_per_m: f.stiffness_n_per_m / ph.stiffness_factor,
-                        dc_n_s_per_m: 0.0,
-                    })
-                    .collect(),
-            });
+            out.push(SupportParam::stiffness_scale(&rail, ph.stiffness_factor));
         }
         if lay.damping.is_some() {
-            out.push(SupportParam {
-                terms: rail
-                    .fasteners
-                    .iter()
-                    .enumerate()
-                    .map(|(i, f)| FastenerTerm {
-                        fastener: i,
-                        dk_n_per_m: 0.0,
-                        dc_n_s_per_m: f.damping_n_s_per_m / ph.damping_factor,
-                    })
-                    .collect(),
-            });
+            out.push(SupportParam::damping_scale(&rail, ph.damping_factor));
         }
     }
     out
@@ -865,6 +843,25 @@ fn resample(t: &[f64], v: &[f64], present: &[bool], tq: f64) -> f64 {
 /// The standard normal.
 fn std_normal() -> Normal {
     Normal::new(0.0, 1.0).expect("unit normal")
+}
+
+/// The test of one fastener against the healthy population: `(z, P(failed))` from its
+/// posterior mean `g` and variance `v` under the prior `N(0, tau^2)` (none if `no_prior`).
+/// The data-only estimate `g_d = g / (v / v_d)` and variance `v_d` (`1/v_d = 1/v - 1/tau^2`)
+/// give `z = g_d / sqrt(tau^2 + v_d)`; `P(failed)` weighs the healthy density `N(0, tau^2 +
+/// v_d)` against a failure uniform in [0, 1] at the prior odds [`FAILURE_PRIOR`].
+fn failure_test(normal: &Normal, g: f64, v: f64, tau: f64, no_prior: bool) -> (f64, f64) {
+    let prior_prec = if no_prior { 0.0 } else { 1.0 / (tau * tau) };
+    let pd_prec = (1.0 / v - prior_prec).max(1e-12);
+    let gd = g / (v * pd_prec);
+    let vd = 1.0 / pd_prec;
+    let s = (tau * tau + vd).sqrt();
+    let z = gd / s;
+    let l1 = normal.cdf(z) - normal.cdf((gd - 1.0) / s);
+    let l0 = normal.pdf(z) / s;
+    let p = FAILURE_PRIOR * l1
+        / (FAILURE_PRIOR * l1 + (1.0 - FAILURE_PRIOR) * l0).max(f64::MIN_POSITIVE);
+    (z, p)
 }
 
 /// The prior standard deviation of parameter `i` in the last round (infinite: none).
@@ -1331,21 +1328,9 @@ pub fn identify_field(
         let mut n_h = 0usize;
         for k in 0..nc {
             let v = cov[(k, k)].max(f64::MIN_POSITIVE);
-            let prior_prec = if failed[k] {
-                0.0
-            } else {
-                1.0 / (tau_h * tau_h)
-            };
-            let pd_prec = (1.0 / v - prior_prec).max(1e-12);
-            let gd = theta[k] / (v * pd_prec);
-            let vd = 1.0 / pd_prec;
-            let s = (tau_h * tau_h + vd).sqrt();
-            let z = gd / s;
+            let (z, p) = failure_test(&normal, theta[k], v, tau_h, failed[k]);
             z_all[k] = z;
-            let l1 = normal.cdf(gd / s) - normal.cdf((gd - 1.0) / s);
-            let l0 = normal.pdf(z) / s;
-            pfail[k] = FAILURE_PRIOR * l1
-                / (FAILURE_PRIOR * l1 + (1.0 - FAILURE_PRIOR) * l0).max(f64::MIN_POSITIVE);
+            pfail[k] = p;
             new_failed[k] = z > z_crit;
             if !new_failed[k] && !failed[k] {
                 ss += theta[k] * theta[k];
@@ -1419,20 +1404,7 @@ pub fn identify_field(
             // the test again with the corrected estimates
             for k in 0..nc {
                 let v = cov[(k, k)].max(f64::MIN_POSITIVE);
-                let prior_prec = if failed[k] {
-                    0.0
-                } else {
-                    1.0 / (tau_h * tau_h)
-                };
-                let pd_prec = (1.0 / v - prior_prec).max(1e-12);
-                let gd = theta[k] / (v * pd_prec);
-                let vd = 1.0 / pd_prec;
-                let s = (tau_h * tau_h + vd).sqrt();
-                z_all[k] = gd / s;
-                let l1 = normal.cdf(gd / s) - normal.cdf((gd - 1.0) / s);
-                let l0 = normal.pdf(z_all[k]) / s;
-                pfail[k] = FAILURE_PRIOR * l1
-                    / (FAILURE_PRIOR * l1 + (1.0 - FAILURE_PRIOR) * l0).max(f64::MIN_POSITIVE);
+                (z_all[k], pfail[k]) = failure_test(&normal, theta[k], v, tau_h, failed[k]);
             }
         }
     }

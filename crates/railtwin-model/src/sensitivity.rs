@@ -64,6 +64,42 @@ pub struct SupportParam {
     pub terms: Vec<FastenerTerm>,
 }
 
+impl SupportParam {
+    /// A factor on the stiffness of every fastener of `rail`, at factor `current` (the
+    /// derivative of each fastener's stiffness is its stiffness / `current`).
+    pub fn stiffness_scale(rail: &crate::rail::RailBeam, current: f64) -> Self {
+        Self::scale(rail, current, true)
+    }
+
+    /// A factor on the damping of every fastener of `rail`, at factor `current`.
+    pub fn damping_scale(rail: &crate::rail::RailBeam, current: f64) -> Self {
+        Self::scale(rail, current, false)
+    }
+
+    fn scale(rail: &crate::rail::RailBeam, current: f64, stiffness: bool) -> Self {
+        Self {
+            terms: rail
+                .fasteners
+                .iter()
+                .enumerate()
+                .map(|(i, f)| FastenerTerm {
+                    fastener: i,
+                    dk_n_per_m: if stiffness {
+                        f.stiffness_n_per_m / current
+                    } else {
+                        0.0
+                    },
+                    dc_n_s_per_m: if stiffness {
+                        0.0
+                    } else {
+                        f.damping_n_s_per_m / current
+                    },
+                })
+                .collect(),
+        }
+    }
+}
+
 /// One parameter as the recursion uses it: free displacement DOF and `-dk`, `-dc` (a term at
 /// a clamped end has no effect and is dropped).
 #[derive(Debug, Clone, PartialEq)]

@@ -74,6 +74,19 @@ fn run(sc: &Scenario) -> Vec<Vec<f64>> {
     out
 }
 
+/// Central differences `D(h) = (y(p + h) - y(p - h)) / 2h` at `h`, `h/2`, `h/4` (each run a
+/// triple `(h, y(p + h), y(p - h))`), extrapolated twice (Richardson): truncation error
+/// O(h^6).
+fn richardson<Y>(runs: &[(f64, Y, Y)], read: impl Fn(&Y) -> f64) -> f64 {
+    let d: Vec<f64> = runs
+        .iter()
+        .map(|(hh, yp, ym)| (read(yp) - read(ym)) / (2.0 * hh))
+        .collect();
+    let r1 = (4.0 * d[1] - d[0]) / 3.0;
+    let r2 = (4.0 * d[2] - d[1]) / 3.0;
+    (16.0 * r2 - r1) / 15.0
+}
+
 #[test]
 fn sensitivities_match_central_finite_differences() {
     let sc = small_case();
@@ -172,15 +185,7 @@ fn sensitivities_match_central_finite_differences() {
             .iter()
             .map(|&hh| (hh, with(gamma0 + hh), with(gamma0 - hh)))
             .collect();
-        let fd_of = |t: usize, s: usize| {
-            let d: Vec<f64> = runs
-                .iter()
-                .map(|(hh, yp, ym)| (yp[t][s] - ym[t][s]) / (2.0 * hh))
-                .collect();
-            let r1 = (4.0 * d[1] - d[0]) / 3.0;
-            let r2 = (4.0 * d[2] - d[1]) / 3.0;
-            (16.0 * r2 - r1) / 15.0
-        };
+        let fd_of = |t: usize, s: usize| richardson(&runs, |y| y[t][s]);
         for series in 0..n_series {
             assert!(scale[series] > 0.0, "{} has no sensitivity", names[series]);
             let err = (0..=STEPS).fold(0.0f64, |a, t| {
@@ -216,22 +221,10 @@ fn support_parameter_sensitivities_match_finite_differences() {
         .iter()
         .position(|f| (f.x_m - x_one).abs() < 1e-9)
         .unwrap();
-    let all = |stiff: bool| SupportParam {
-        terms: rail
-            .fasteners
-            .iter()
-            .enumerate()
-            .map(|(i, f)| FastenerTerm {
-                fastener: i,
-                dk_n_per_m: if stiff { f.stiffness_n_per_m } else { 0.0 },
-                dc_n_s_per_m: if stiff { 0.0 } else { f.damping_n_s_per_m },
-            })
-            .collect(),
-    };
     let f1 = &rail.fasteners[one];
     let params = vec![
-        all(true),
-        all(false),
+        SupportParam::stiffness_scale(&rail, 1.0),
+        SupportParam::damping_scale(&rail, 1.0),
         SupportParam {
             terms: vec![FastenerTerm {
                 fastener: one,
@@ -303,13 +296,7 @@ fn support_parameter_sensitivities_match_finite_differences() {
             .collect();
         for s in 0..n_series {
             let err = (0..=STEPS).fold(0.0f64, |a, t| {
-                let d: Vec<f64> = runs
-                    .iter()
-                    .map(|(hh, yp, ym)| (yp[t][s] - ym[t][s]) / (2.0 * hh))
-                    .collect();
-                let r1 = (4.0 * d[1] - d[0]) / 3.0;
-                let r2 = (4.0 * d[2] - d[1]) / 3.0;
-                a.max((exact[t][s][p] - (16.0 * r2 - r1) / 15.0).abs())
+                a.max((exact[t][s][p] - richardson(&runs, |y: &Vec<Vec<f64>>| y[t][s])).abs())
             });
             let rel = err / scale[s];
             worst = worst.max(rel);
