@@ -69,6 +69,16 @@ pub struct ModelState {
     pub iterations: u32,
 }
 
+/// Rest of an [`Simulation::advance_to`] target below which (as a fraction of `dt`) it counts
+/// as rounding noise: hosts that accumulate their time (`t += h`) drift from `i * h` by far
+/// less than this (about 1e-13 s after 1e4 steps).
+pub const TIME_SNAP_FRACTION: f64 = 1e-6;
+
+/// Shortest internal step as a fraction of `dt`. A step of `r * dt` perturbs the contact force
+/// of the paper case by about 1e-4 relative for r = 1e-4 and by the truncation level of any
+/// partial step (2e-7 .. 6e-6) for r >= 1e-3; 1e-2 keeps a factor 10 from the knee.
+pub const MIN_STEP_FRACTION: f64 = 1e-2;
+
 /// What one step reports.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct StepInfo {
@@ -463,22 +473,41 @@ impl Simulation {
         Ok(info)
     }
 
-    /// Advances to `t_target_s` in full steps and, if `t_target_s` is not a whole number of
-    /// steps away, one shorter step that lands on it exactly. Times within `1e-9 dt` count as
-    /// equal. Returns the number of steps taken; on error the state is that of the last step
-    /// that succeeded.
+    /// Advances to `t_target_s` and returns the number of steps taken; on error the state is
+    /// that of the last step that succeeded. No step is longer than `dt` or shorter than
+    /// [`MIN_STEP_FRACTION`]` * dt` (a Newmark step much shorter than `dt` amplifies the
+    /// coupling iteration's residual into the accelerations: a 1e-13 s step blows up):
+    /// - full steps of `dt` while at least `(1 + MIN_STEP_FRACTION) dt` remains;
+    /// - then the rest `r`: within [`TIME_SNAP_FRACTION`]` * dt` of 0 or of `dt`, it is rounding
+    ///   (nothing, or one full step, landing within that much of `t_target_s`); from
+    ///   `MIN_STEP_FRACTION * dt` to `dt`, one shorter step that lands on `t_target_s` exactly;
+    ///   from `dt` to `(1 + MIN_STEP_FRACTION) dt`, two equal steps of `r / 2`;
+    /// - a target less than `MIN_STEP_FRACTION * dt` ahead (and more than the snap) is not
+    ///   stepped to at all: the model stays where it is (behind the target by less than
+    ///   `MIN_STEP_FRACTION * dt`) and catches up at the next call.
+    ///
+    /// So a target a whole number of steps away (within the snap) gives exactly the full steps,
+    /// whatever rounding noise it carries.
     pub fn advance_to(&mut self, t_target_s: f64) -> Result<u32, ModelError> {
         let dt = self.s.scenario.run.dt_s;
-        let eps = 1e-9 * dt;
+        let snap = TIME_SNAP_FRACTION * dt;
+        let min_step = MIN_STEP_FRACTION * dt;
         let mut steps = 0;
         loop {
             let remaining = t_target_s - self.time_s();
-            if remaining <= eps {
+            // (snap < min_step: a rest within the snap is covered too.)
+            if remaining < min_step {
                 return Ok(steps);
             }
-            if remaining >= dt - eps {
+            if remaining >= dt + min_step || (dt - snap..=dt + snap).contains(&remaining) {
                 self.step()?;
+            } else if remaining < dt {
+                self.step_partial(t_target_s)?;
             } else {
+                // dt + snap < remaining < dt + min_step: two equal steps instead of a full one
+                // and a sliver.
+                self.step_partial(self.time_s() + 0.5 * remaining)?;
+                steps += 1;
                 self.step_partial(t_target_s)?;
             }
             steps += 1;
