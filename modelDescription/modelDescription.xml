@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="railtwin" guid="{01a1eba7-961f-66c0-513b-38205af9d048}" description="Metro vehicle (10 DOF) on a direct-fixation track with failed rail fasteners: Euler-Bernoulli rail of Hermite elements on discrete fasteners, Hertz contact, Newmark-beta (Wang, Mao &amp; Hu 2015, corrected as in MODEL_NOTES.md)" version="0.1.0" generationTool="railtwin-fmu (generated from fmu/src/variables.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="railtwin" guid="{1275174a-9972-b6d7-00ed-6f3ad830a4b6}" description="Metro vehicle (10 DOF) on a direct-fixation track with failed rail fasteners: Euler-Bernoulli rail of Hermite elements on discrete fasteners, Hertz contact, Newmark-beta (Wang, Mao &amp; Hu 2015, corrected as in MODEL_NOTES.md)" version="0.1.0" generationTool="railtwin-fmu (generated from fmu/src/variables.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="railtwin" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -53,43 +53,43 @@
   <DefaultExperiment startTime="0" stopTime="4.5" stepSize="0.001"/>
   <ModelVariables>
     <ScalarVariable name="run.speed_kmh" valueReference="0" description="Constant vehicle speed (paper Section 5: 80 km/h)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="km/h" min="0" start="80"/>
+      <Real unit="km/h" min="2.2250738585072014e-308" start="80"/>
     </ScalarVariable>
     <ScalarVariable name="run.x_front_start_m" valueReference="1" description="Position of the leading wheelset at the start time (x = 0 in the paper)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="run.dt_s" valueReference="2" description="Internal Newmark time step; a communication step is sub-stepped with it and lands exactly on the communication point" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0" max="0.01" start="0.0001"/>
+      <Real unit="s" min="2.2250738585072014e-308" max="0.01" start="0.0001"/>
     </ScalarVariable>
     <ScalarVariable name="run.tolerance_m" valueReference="3" description="Convergence tolerance of the wheel/rail coupling iteration (paper Eq. 21: 1e-6 m)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0" start="0.000001"/>
+      <Real unit="m" min="2.2250738585072014e-308" start="0.000001"/>
     </ScalarVariable>
     <ScalarVariable name="run.max_iterations" valueReference="4" description="Largest number of coupling iterations in one time step; more ends the run (fmi2Discard)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="10000" start="50"/>
     </ScalarVariable>
     <ScalarVariable name="run.gravity_m_s2" valueReference="5" description="Gravitational acceleration (MODEL_NOTES.md: 9.8)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s2" min="0" start="9.8"/>
+      <Real unit="m/s2" min="2.2250738585072014e-308" start="9.8"/>
     </ScalarVariable>
     <ScalarVariable name="vehicle.carbody_mass_kg" valueReference="6" description="Car body mass m_v (Table 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="0" start="21800"/>
+      <Real unit="kg" min="2.2250738585072014e-308" start="21800"/>
     </ScalarVariable>
     <ScalarVariable name="vehicle.bogie_mass_kg" valueReference="7" description="Mass of one bogie m_t (Table 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="0" start="1300"/>
+      <Real unit="kg" min="2.2250738585072014e-308" start="1300"/>
     </ScalarVariable>
     <ScalarVariable name="vehicle.wheelset_mass_kg" valueReference="8" description="Mass of one wheelset m_w (Table 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="0" start="900"/>
+      <Real unit="kg" min="2.2250738585072014e-308" start="900"/>
     </ScalarVariable>
     <ScalarVariable name="vehicle.carbody_pitch_inertia_kg_m2" valueReference="9" description="Car body pitch moment of inertia I_v (Table 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="0" start="250000"/>
+      <Real unit="kg.m2" min="2.2250738585072014e-308" start="250000"/>
     </ScalarVariable>
     <ScalarVariable name="vehicle.bogie_pitch_inertia_kg_m2" valueReference="10" description="Bogie pitch moment of inertia I_t (Table 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="0" start="800"/>
+      <Real unit="kg.m2" min="2.2250738585072014e-308" start="800"/>
     </ScalarVariable>
     <ScalarVariable name="vehicle.primary_stiffness_n_per_m" valueReference="11" description="Primary suspension stiffness k_p per wheelset (Table 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" min="0" start="1400000"/>
+      <Real unit="N/m" min="2.2250738585072014e-308" start="1400000"/>
     </ScalarVariable>
     <ScalarVariable name="vehicle.secondary_stiffness_n_per_m" valueReference="12" description="Secondary suspension stiffness k_s per bogie (Table 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" min="0" start="480000"/>
+      <Real unit="N/m" min="2.2250738585072014e-308" start="480000"/>
     </ScalarVariable>
     <ScalarVariable name="vehicle.primary_damping_n_s_per_m" valueReference="13" description="Primary suspension damping c_p per wheelset (Table 1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" min="0" start="30000"/>
@@ -98,10 +98,10 @@
       <Real unit="N.s/m" min="0" start="160000"/>
     </ScalarVariable>
     <ScalarVariable name="vehicle.bogie_half_spacing_m" valueReference="15" description="Half the distance between the bogie centres l_t (Table 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0" start="6.3"/>
+      <Real unit="m" min="2.2250738585072014e-308" start="6.3"/>
     </ScalarVariable>
     <ScalarVariable name="vehicle.axle_half_spacing_m" valueReference="16" description="Half the axle distance of a bogie l_w (Table 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0" start="1.1"/>
+      <Real unit="m" min="2.2250738585072014e-308" start="1.1"/>
     </ScalarVariable>
     <ScalarVariable name="track.x_start_m" valueReference="17" description="Position of the rail&apos;s first (clamped) end; must lie on the node grid" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="-39.8"/>
@@ -116,16 +116,16 @@
       <Integer min="1" max="64" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="track.rail_mass_kg_per_m" valueReference="21" description="Rail mass per unit length m_r (Table 2)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg/m" min="0" start="60.64"/>
+      <Real unit="kg/m" min="2.2250738585072014e-308" start="60.64"/>
     </ScalarVariable>
     <ScalarVariable name="track.rail_youngs_modulus_pa" valueReference="22" description="Young&apos;s modulus of the rail E_r (Table 2)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Pa" min="0" start="206000000000"/>
+      <Real unit="Pa" min="2.2250738585072014e-308" start="206000000000"/>
     </ScalarVariable>
     <ScalarVariable name="track.rail_second_moment_m4" valueReference="23" description="Second moment of area of the rail I_r (Table 2)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m4" min="0" start="0.00003217"/>
+      <Real unit="m4" min="2.2250738585072014e-308" start="0.00003217"/>
     </ScalarVariable>
     <ScalarVariable name="track.fastener_spacing_m" valueReference="24" description="Fastener spacing l_s (Table 2)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0" start="0.625"/>
+      <Real unit="m" min="2.2250738585072014e-308" start="0.625"/>
     </ScalarVariable>
     <ScalarVariable name="track.fastener_stiffness_n_per_m" valueReference="25" description="Stiffness of a healthy fastener k_f (Table 2)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="0" start="16256000"/>
@@ -134,7 +134,7 @@
       <Real unit="N.s/m" min="0" start="10000"/>
     </ScalarVariable>
     <ScalarVariable name="contact.hertz_constant_n_per_m1_5" valueReference="27" description="Hertz contact constant C_H (Eq. 11)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m1.5" min="0" start="93700000000"/>
+      <Real unit="N/m1.5" min="2.2250738585072014e-308" start="93700000000"/>
     </ScalarVariable>
     <ScalarVariable name="fastener_gamma[0]" valueReference="28" description="Invalidation factor of fastener 0 counted from the rail start (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0"/>

@@ -6,7 +6,8 @@
 //! - every call is checked against the phases in which the standard allows it ([`allowed`]);
 //!   a call in the wrong phase returns `fmi2Error` and logs why;
 //! - status escalation: after a call returned `fmi2Error` the instance is in the `Error` phase
-//!   (only getters, FMU-state functions, reset and free are legal); after `fmi2Fatal` only
+//!   (only getters, FMU-state functions, terminate, reset and free are legal: hosts call
+//!   `fmi2Terminate` and `fmi2FreeInstance` after an error, and may); after `fmi2Fatal` only
 //!   `fmi2FreeInstance` is;
 //! - an early stop of the model (`fmi2DoStep` returns `fmi2Discard`) puts the instance in the
 //!   `StepFailed` phase, with `fmi2Terminated` true and `fmi2LastSuccessfulTime` set.
@@ -68,7 +69,9 @@ pub fn allowed(call: Call, phase: Phase) -> bool {
         Call::SetDebugLogging => phase != Fatal,
         Call::SetupExperiment | Call::EnterInitializationMode => phase == Instantiated,
         Call::ExitInitializationMode => phase == InitializationMode,
-        Call::Terminate => matches!(phase, StepComplete | StepFailed),
+        // FMI 2.0 lists only StepComplete and StepFailed; hosts also terminate after an error
+        // (the FMU Compliance Checker always does), which does no harm.
+        Call::Terminate => matches!(phase, StepComplete | StepFailed | Error),
         Call::Reset | Call::FmuState => phase != Fatal,
         Call::Get | Call::DirectionalDerivative => matches!(
             phase,
@@ -155,7 +158,9 @@ pub trait Model: Sized {
     fn set(&mut self, var: &Variable, value: f64) -> Result<(), String>;
     /// Current communication time, s.
     fn time_s(&self) -> f64;
-    /// One communication step from `time_s()` to `t_end_s`.
+    /// One communication step from `time_s()` to `t_end_s`. The model may end within
+    /// rounding of `t_end_s` rather than on it (its own time grid); the FMI layer checks the
+    /// host's next communication point against `t_end_s`, not against `time_s()`.
     fn do_step(&mut self, t_end_s: f64) -> Result<StepOutcome, String>;
     /// Time of the last successful step after an early stop, s.
     fn last_successful_time_s(&self) -> f64;
@@ -179,6 +184,10 @@ pub struct FmuState<S> {
     pub start_time_s: f64,
     /// `fmi2SetupExperiment` stop time, s (`None`: not defined).
     pub stop_time_s: Option<f64>,
+    /// End of the last communication step as the host computed it (`t + h`), s; `None`
+    /// before the first step (states of older builds lack it: the model's time is used).
+    #[serde(default)]
+    pub host_time_s: Option<f64>,
     pub model: S,
 }
 
@@ -200,6 +209,10 @@ pub struct Instance<M: Model> {
     sink: Box<dyn LogSink>,
     start_time_s: f64,
     stop_time_s: Option<f64>,
+    /// End of the last communication step as the host computed it (`t + h`): the time the
+    /// next `currentCommunicationPoint` is checked against. The model's own time may differ
+    /// from it by rounding (see [`Model::do_step`]).
+    host_time_s: Option<f64>,
     pub model: M,
 }
 
@@ -248,6 +261,7 @@ impl<M: Model> Instance<M> {
             sink,
             start_time_s: 0.0,
             stop_time_s: None,
+            host_time_s: None,
             model: M::new(),
         })
     }
@@ -345,6 +359,7 @@ impl<M: Model> Instance<M> {
         }
         self.start_time_s = start_s;
         self.stop_time_s = stop_s;
+        self.host_time_s = None;
         self.model.setup_experiment(start_s, stop_s);
         Ok(())
     }
@@ -385,6 +400,7 @@ impl<M: Model> Instance<M> {
         self.model = M::new();
         self.start_time_s = 0.0;
         self.stop_time_s = None;
+        self.host_time_s = None;
         self.phase = Phase::Instantiated;
         Ok(())
     }
@@ -492,7 +508,18 @@ impl<M: Model> Instance<M> {
         }
     }
 
-    /// `fmi2DoStep`.
+    /// `fmi2DoStep`. Time handling (FMI 2.0.4 section 4.2.2: the FMU may take
+    /// `(tc - ts) + hc` as its increment):
+    /// - `currentCommunicationPoint` is compared with the end of the previous step as the host
+    ///   computed it (`t + h` of the last call), not with a time the FMU accumulates: a host
+    ///   that adds `t += h` passes that very number back, a host computing `t = i h` differs
+    ///   from it by rounding. A mismatch within [`time_tolerance`] is ignored; up to
+    ///   [`GAP_FRACTION`] of the step it is logged as a warning (status `fmi2Warning`); more is
+    ///   a gap (a skipped or repeated step) and rejected with `fmi2Error`.
+    /// - the model steps from its own time to `currentCommunicationPoint + h`.
+    /// - `stopTime`: a step that starts before it may end after it (hosts with a fixed output
+    ///   interval overshoot); the model is defined there and computes it, with a message in the
+    ///   `logEvents` category. A step that starts after `stopTime` is an error.
     pub fn do_step(&mut self, t_s: f64, h_s: f64) -> CallResult<()> {
         self.check(Call::DoStep, "fmi2DoStep")?;
         if !h_s.is_finite() || h_s <= 0.0 {
@@ -501,28 +528,68 @@ impl<M: Model> Instance<M> {
                 &format!("fmi2DoStep: communicationStepSize = {h_s} must be finite and > 0"),
             );
         }
-        let now = self.model.time_s();
-        let tol = time_tolerance(now, h_s);
-        if !t_s.is_finite() || (t_s - now).abs() > tol {
+        if !t_s.is_finite() {
             return self.fail(
                 Status::Error,
-                &format!("fmi2DoStep: currentCommunicationPoint = {t_s} s is not the FMU's current time {now} s (tolerance {tol:e} s)"),
+                &format!("fmi2DoStep: currentCommunicationPoint = {t_s} is not finite"),
+            );
+        }
+        let now = self.host_time_s.unwrap_or_else(|| self.model.time_s());
+        let mismatch = t_s - now;
+        let tol = time_tolerance(now, h_s);
+        let mut status = Status::Ok;
+        if mismatch.abs() > tol {
+            let what = if mismatch > 0.0 { "after" } else { "before" };
+            if mismatch.abs() > GAP_FRACTION * h_s {
+                return self.fail(
+                    Status::Error,
+                    &format!(
+                        "fmi2DoStep: currentCommunicationPoint = {t_s} s is {:e} s {what} the end of the previous step, {now} s: \
+                         a gap in time (a skipped or repeated step?); this FMU accepts differences up to {:e} s \
+                         ({GAP_FRACTION} of communicationStepSize = {h_s} s); to go back in time, restore a state with fmi2SetFMUstate",
+                        mismatch.abs(),
+                        GAP_FRACTION * h_s
+                    ),
+                );
+            }
+            status = Status::Warning;
+            self.log(
+                Status::Warning,
+                &format!(
+                    "fmi2DoStep: currentCommunicationPoint = {t_s} s is {:e} s {what} the end of the previous step, {now} s \
+                     (more than rounding, {tol:e} s); the FMU steps from its own time to {} s",
+                    mismatch.abs(),
+                    t_s + h_s
+                ),
             );
         }
         let t_end = t_s + h_s;
         if let Some(stop) = self.stop_time_s {
-            if t_end > stop + time_tolerance(stop, h_s) {
+            if t_s > stop + time_tolerance(stop, h_s) {
                 return self.fail(
                     Status::Error,
-                    &format!("fmi2DoStep: the step ends at {t_end} s, after stopTime = {stop} s"),
+                    &format!("fmi2DoStep: the step starts at {t_s} s, after stopTime = {stop} s (fmi2SetupExperiment)"),
+                );
+            }
+            if t_end > stop + time_tolerance(stop, h_s) {
+                self.log(
+                    Status::Ok,
+                    &format!("fmi2DoStep: the step ends at {t_end} s, {:e} s after stopTime = {stop} s; computed (the model is defined beyond stopTime)", t_end - stop),
                 );
             }
         }
         match self.model.do_step(t_end) {
-            Ok(StepOutcome::Completed) => Ok(()),
+            Ok(StepOutcome::Completed) => {
+                self.host_time_s = Some(t_end);
+                match status {
+                    Status::Ok => Ok(()),
+                    s => Err(s),
+                }
+            }
             Ok(StepOutcome::Stopped { reason }) => {
                 self.phase = Phase::StepFailed;
                 let t = self.model.last_successful_time_s();
+                self.host_time_s = None;
                 self.log(
                     Status::Discard,
                     &format!("fmi2DoStep: the model stopped at t = {t} s: {reason}; fmi2Terminated is true, fmi2LastSuccessfulTime = {t}"),
@@ -545,7 +612,7 @@ impl<M: Model> Instance<M> {
         Ok(if self.phase == Phase::StepFailed {
             self.model.last_successful_time_s()
         } else {
-            self.model.time_s()
+            self.host_time_s.unwrap_or_else(|| self.model.time_s())
         })
     }
 
@@ -587,6 +654,7 @@ impl<M: Model> Instance<M> {
             phase: self.phase,
             start_time_s: self.start_time_s,
             stop_time_s: self.stop_time_s,
+            host_time_s: self.host_time_s,
             model: self.model.snapshot(),
         })
     }
@@ -603,6 +671,7 @@ impl<M: Model> Instance<M> {
                 self.phase = s.phase;
                 self.start_time_s = s.start_time_s;
                 self.stop_time_s = s.stop_time_s;
+                self.host_time_s = s.host_time_s;
                 self.log(
                     Status::Ok,
                     &format!("fmi2SetFMUstate: restored t = {} s", self.model.time_s()),
@@ -657,8 +726,19 @@ fn check_header<S>(s: &FmuState<S>) -> Result<(), String> {
     Ok(())
 }
 
-/// Tolerance for comparing communication times near `t_s` with steps of `h_s`: 1e-9 of the
-/// step, and never below a few ulps of `t_s` (hosts accumulate `t += h` with rounding noise).
+/// Largest difference between times near `t_s` (with communication steps of `h_s`) that is
+/// rounding: 1e-9 of the step or 64 ulps of the time, whichever is larger, plus what a host
+/// that adds `t += h` can accumulate over `t / h` steps of half an ulp each
+/// (`eps t^2 / (2 h)`), never more than 1e-3 of the step.
 pub fn time_tolerance(t_s: f64, h_s: f64) -> f64 {
-    (1e-9 * h_s.abs()).max(16.0 * f64::EPSILON * t_s.abs().max(1.0))
+    let t = t_s.abs().max(1.0);
+    let h = h_s.abs();
+    let base = (1e-9 * h).max(64.0 * f64::EPSILON * t);
+    let drift = f64::EPSILON * t * t / (2.0 * h.max(f64::MIN_POSITIVE));
+    (base + drift).min(1e-3 * h).max(base)
 }
+
+/// A `currentCommunicationPoint` more than this fraction of the communication step away from
+/// the end of the previous step is a gap in time (a skipped or repeated step): `fmi2Error`.
+/// Between [`time_tolerance`] and this, a warning.
+pub const GAP_FRACTION: f64 = 1e-2;

@@ -4,8 +4,10 @@
 //! `fmi2ExitInitializationMode` (or at the first read of an output in initialization mode) a
 //! [`Scenario`] is built from them and a [`Simulation`] started in static equilibrium. A
 //! communication step `[t, t + h]` is `Simulation::advance_to(t + h - t_start)`: full internal
-//! steps of `run.dt_s`, then one shorter step that lands on the communication point exactly;
-//! the model's time is `anchor + n * dt`, never accumulated.
+//! steps of `run.dt_s`, and no internal step shorter than 1 % of it (a rest within 1e-6 of
+//! `run.dt_s` is rounding and dropped; a rest below 1 % is merged with the last full step into
+//! two equal steps; a rest from 1 % to 100 % is one shorter step landing on `t + h`); the
+//! model's time is `anchor + n * dt`, never accumulated.
 
 use railtwin_model::{
     FailedFastener, FastenerStiffness, ModelError, ModelState, Scenario, Simulation,
@@ -52,7 +54,7 @@ impl RailtwinModel {
     fn ensure_sim(&mut self) -> Result<&mut Simulation, String> {
         if self.sim.is_none() || self.dirty {
             let sc = self.scenario()?;
-            let mut sim = Simulation::new(&sc).map_err(|e| rename_keys(&e.to_string()))?;
+            let mut sim = Simulation::new(&sc).map_err(|e| e.to_string())?;
             let r = self.irregularity();
             if r != [0.0; 4] {
                 sim.set_irregularity_m(r).map_err(|e| e.to_string())?;
@@ -69,9 +71,27 @@ impl RailtwinModel {
     }
 }
 
-/// Scenario error messages name scenario keys; name the FMU variables instead where they differ.
-fn rename_keys(msg: &str) -> String {
-    msg.replace("output.rail_sensors_x_m[", "sensor_x_m[")
+/// Scenario error messages name scenario keys; name the FMU variables instead where they
+/// differ (`output.rail_sensors_x_m[i]` is `sensor_x_m[i]`; the `k`-th entry of the failed
+/// fastener or stiffness list is the variable `fastener_gamma[i]` or
+/// `fastener_stiffness_factor[i]` it was built from).
+fn rename_keys(msg: &str, gamma_of_entry: &[usize], factor_of_entry: &[usize]) -> String {
+    let mut out = msg.replace("output.rail_sensors_x_m[", "sensor_x_m[");
+    for (list, var, map) in [
+        ("track.failed_fasteners", "fastener_gamma", gamma_of_entry),
+        (
+            "track.fastener_stiffness",
+            "fastener_stiffness_factor",
+            factor_of_entry,
+        ),
+    ] {
+        for (k, i) in map.iter().enumerate() {
+            for field in [".gamma", ".factor", ".x_m"] {
+                out = out.replace(&format!("{list}[{k}]{field}"), &format!("{var}[{i}]"));
+            }
+        }
+    }
+    out
 }
 
 /// Builds and validates the scenario of a vector of values (by value reference).
@@ -96,7 +116,17 @@ pub fn scenario_from_values(values: &[f64]) -> Result<Scenario, String> {
     // is an early stop, fmi2Discard).
     sc.run.distance_m = 0.0;
     sc.output.rail_sensors_x_m = sensors.to_vec();
+    // The scenario's run-length rule (the front wheelset stays on the rail over
+    // run.distance_m) would name run.distance_m, which the FMU does not have: check the start.
+    let (x0, x_end) = (sc.run.x_front_start_m, sc.track.x_end_m);
+    if x0.is_finite() && x_end.is_finite() && x0 >= x_end {
+        return Err(format!(
+            "invalid parameter run.x_front_start_m = {x0}: allowed is < track.x_end_m = {x_end} m, \
+             so that the front wheelset starts on the rail"
+        ));
+    }
     let positions = fastener_positions_m(&sc);
+    let (mut gamma_of_entry, mut factor_of_entry) = (Vec::new(), Vec::new());
     sc.track.failed_fasteners.clear();
     for (i, &g) in gammas.iter().enumerate() {
         if g == 0.0 {
@@ -115,6 +145,7 @@ pub fn scenario_from_values(values: &[f64]) -> Result<Scenario, String> {
         sc.track
             .failed_fasteners
             .push(FailedFastener { x_m, gamma: g });
+        gamma_of_entry.push(i);
     }
     sc.track.fastener_stiffness.clear();
     for (i, &f) in factors.iter().enumerate() {
@@ -134,8 +165,10 @@ pub fn scenario_from_values(values: &[f64]) -> Result<Scenario, String> {
         sc.track
             .fastener_stiffness
             .push(FastenerStiffness { x_m, factor: f });
+        factor_of_entry.push(i);
     }
-    sc.validate().map_err(|e| rename_keys(&e.to_string()))?;
+    sc.validate()
+        .map_err(|e| rename_keys(&e.to_string(), &gamma_of_entry, &factor_of_entry))?;
     let elements = (sc.track.x_end_m - sc.track.x_start_m) / sc.element_length_m();
     if elements > MAX_RAIL_ELEMENTS as f64 {
         return Err(format!(

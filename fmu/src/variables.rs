@@ -393,7 +393,11 @@ pub fn fastener_positions_m(sc: &Scenario) -> Vec<f64> {
 
 fn build() -> Table {
     let mut b = Builder { vars: Vec::new() };
-    let pos = (Some(0.0), None);
+    // FMI's min is inclusive: a value that must be > 0 declares the smallest positive f64 as
+    // its min (0 is outside the declared range, so hosts and fmi2SetReal reject it with the
+    // variable's name), one that may be 0 declares 0.
+    let pos = (Some(f64::MIN_POSITIVE), None);
+    let nonneg = (Some(0.0), None);
     let any = (None, None);
     macro_rules! real {
         ($name:literal, $unit:expr, $desc:literal, $($field:ident).+, $range:expr) => {
@@ -422,7 +426,7 @@ fn build() -> Table {
         run.x_front_start_m,
         any
     );
-    real!("run.dt_s", Some("s"), "Internal Newmark time step; a communication step is sub-stepped with it and lands exactly on the communication point", run.dt_s, (Some(0.0), Some(0.01)));
+    real!("run.dt_s", Some("s"), "Internal Newmark time step; a communication step is sub-stepped with it and lands exactly on the communication point", run.dt_s, (Some(f64::MIN_POSITIVE), Some(0.01)));
     real!(
         "run.tolerance_m",
         Some("m"),
@@ -499,14 +503,14 @@ fn build() -> Table {
         Some("N.s/m"),
         "Primary suspension damping c_p per wheelset (Table 1)",
         vehicle.primary_damping_n_s_per_m,
-        pos
+        nonneg
     );
     real!(
         "vehicle.secondary_damping_n_s_per_m",
         Some("N.s/m"),
         "Secondary suspension damping c_s per bogie (Table 1)",
         vehicle.secondary_damping_n_s_per_m,
-        pos
+        nonneg
     );
     real!(
         "vehicle.bogie_half_spacing_m",
@@ -578,14 +582,14 @@ fn build() -> Table {
         Some("N/m"),
         "Stiffness of a healthy fastener k_f (Table 2)",
         track.fastener_stiffness_n_per_m,
-        pos
+        nonneg
     );
     real!(
         "track.fastener_damping_n_s_per_m",
         Some("N.s/m"),
         "Damping of a healthy fastener c_f (Table 2, unit corrected to N s/m)",
         track.fastener_damping_n_s_per_m,
-        pos
+        nonneg
     );
     // --- contact, Eq. 11 ---
     real!(

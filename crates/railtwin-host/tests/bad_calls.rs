@@ -2,7 +2,9 @@
 
 mod common;
 
-use railtwin_host::{status, Fmu, HostError, Instance, InstantiateOptions, ResourceLocation};
+use railtwin_host::{
+    status, Fmu, HostError, Instance, InstantiateOptions, ResourceLocation, StepResult,
+};
 
 fn logged(err: &HostError, words: &str) {
     let all: Vec<&str> = err.log().iter().map(|m| m.message.as_str()).collect();
@@ -98,14 +100,117 @@ fn bad_communication_steps() {
         (0.0, -1e-3, "must be finite and > 0"),
         (0.0, f64::NAN, "must be finite and > 0"),
         (0.0, 0.0, "must be finite and > 0"),
-        (0.5, 1e-3, "is not the FMU's current time 0 s"),
-        (0.0, 20.0, "after stopTime = 10 s"),
+        // A gap: the host skipped half a second.
+        (
+            0.5,
+            1e-3,
+            "is 5e-1 s after the end of the previous step, 0 s: a gap in time",
+        ),
+        (11.0, 1e-3, "a gap in time"),
     ] {
         let mut inst = stepping(&fmu);
         expect_error(inst.do_step(t, h), words);
         // Error ends the instance: the next step is refused too (status escalation).
         expect_error(inst.do_step(0.0, 1e-3), "not allowed in phase Error");
+        // The host may still terminate, reset and free it (hosts do all three after an error).
+        inst.terminate().unwrap();
+        inst.reset().unwrap();
     }
+}
+
+#[test]
+fn steps_past_stop_time() {
+    let fmu = common::open();
+    let mut inst = common::initialized(&fmu, "stop", 2e-3, |_| {});
+    inst.set_debug_logging(true, &[]).unwrap();
+    assert_eq!(inst.do_step(0.0, 1e-3).unwrap(), StepResult::Completed);
+    // A step that starts before stopTime may end after it (a host with a fixed output
+    // interval): computed, with a logEvents message.
+    assert_eq!(inst.do_step(1e-3, 1.5e-3).unwrap(), StepResult::Completed);
+    let msgs = inst.log_messages();
+    assert!(
+        msgs.iter()
+            .any(|m| m.status == status::OK
+                && m.message.contains("after stopTime = 0.002 s; computed")),
+        "{msgs:?}"
+    );
+    let x = inst.get_real_by_name("x_front_m").unwrap();
+    let v = 80.0 / 3.6;
+    assert!((x - 2.5e-3 * v).abs() < 1e-9, "x_front = {x}");
+    // A step that starts after stopTime is an error.
+    expect_error(inst.do_step(2.5e-3, 1e-3), "after stopTime = 0.002 s");
+    inst.terminate().unwrap();
+}
+
+#[test]
+fn after_an_error_terminate_reset_and_free_work() {
+    let fmu = common::open();
+    let mut inst = stepping(&fmu);
+    assert_eq!(inst.do_step(0.0, 1e-3).unwrap(), StepResult::Completed);
+    expect_error(inst.do_step(5.0, 1e-3), "a gap in time");
+    // Getters still answer (for debugging), then terminate, reset, and a fresh run.
+    assert!(inst.get_real_by_name("contact_force_n[1]").unwrap() > 0.0);
+    inst.terminate().unwrap();
+    inst.reset().unwrap();
+    inst.setup_experiment(0.0, Some(1.0)).unwrap();
+    inst.enter_initialization_mode().unwrap();
+    inst.exit_initialization_mode().unwrap();
+    assert_eq!(inst.do_step(0.0, 1e-3).unwrap(), StepResult::Completed);
+    // An error straight after instantiation: terminate is still refused in phase
+    // Instantiated (nothing to terminate), and free (drop) works in every phase.
+    let mut other = fresh(&fmu);
+    expect_error(
+        other.do_step(0.0, 1e-3),
+        "not allowed in phase Instantiated",
+    );
+    inst.terminate().unwrap();
+    other.terminate().unwrap();
+    drop(other);
+    drop(inst);
+}
+
+#[test]
+fn error_messages_name_the_model_description_variables() {
+    let fmu = common::open();
+    // The front wheelset starting beyond the rail end: named run.x_front_start_m (the
+    // scenario's own rule would name run.distance_m, which the FMU does not have).
+    let mut inst = fresh(&fmu);
+    inst.set_real_by_name("run.x_front_start_m", 200.0).unwrap();
+    inst.enter_initialization_mode().unwrap();
+    let e = expect_error(inst.exit_initialization_mode(), "run.x_front_start_m = 200");
+    let all: Vec<&str> = e.log().iter().map(|m| m.message.as_str()).collect();
+    assert!(all.iter().all(|m| !m.contains("run.distance_m")), "{all:?}");
+    // Every name an error message mentions is a variable of the model description.
+    let names: Vec<String> = fmu
+        .description()
+        .variables
+        .iter()
+        .map(|v| v.name.clone())
+        .collect();
+    for m in &all {
+        for word in m.split(|c: char| c.is_whitespace() || c == ',' || c == '(' || c == ')') {
+            if word.starts_with("run.")
+                || word.starts_with("track.")
+                || word.starts_with("vehicle.")
+            {
+                let w = word.trim_end_matches([':', '.', ';']);
+                assert!(
+                    names.iter().any(|n| n == w),
+                    "{w:?} in {m:?} is not a variable"
+                );
+            }
+        }
+    }
+    // A spacing of 0 is outside the declared range (min > 0), so fmi2SetReal names it.
+    let mut inst = fresh(&fmu);
+    expect_error(
+        inst.set_real_by_name("track.fastener_spacing_m", 0.0),
+        "track.fastener_spacing_m = 0 is outside its allowed range",
+    );
+    // A damping of 0 is allowed (declared min 0, the model accepts it).
+    let mut inst = fresh(&fmu);
+    inst.set_real_by_name("track.fastener_damping_n_s_per_m", 0.0)
+        .unwrap();
 }
 
 #[test]
