@@ -20,6 +20,7 @@
 
 use std::ffi::{c_char, c_int, c_uint, c_void, CStr, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::sync::atomic::{AtomicUsize, Ordering};
 
 use crate::fmi::{Call, CallResult, FmuState, Instance, InstantiateArgs, LogSink, Status};
 use crate::model::{RailtwinModel, Snapshot};
@@ -267,11 +268,14 @@ fn instantiate(
             logging_on: logging_on != 0,
         };
         match Inst::instantiate(args, Box::new(sink)) {
-            Some(inst) => Box::into_raw(Box::new(Component {
-                magic: COMPONENT_MAGIC,
-                inst,
-            }))
-            .cast(),
+            Some(inst) => {
+                LIVE_COMPONENTS.fetch_add(1, Ordering::AcqRel);
+                Box::into_raw(Box::new(Component {
+                    magic: COMPONENT_MAGIC,
+                    inst,
+                }))
+                .cast()
+            }
             None => std::ptr::null_mut(),
         }
     }));
@@ -288,6 +292,31 @@ fn free_instance(c: fmi2Component) {
             drop(Box::from_raw(p));
         }
     }));
+    LIVE_COMPONENTS.fetch_sub(1, Ordering::AcqRel);
+}
+
+/// Components instantiated and not yet freed.
+static LIVE_COMPONENTS: AtomicUsize = AtomicUsize::new(0);
+
+/// The library destructor (ELF `.fini_array`): runs when the host unloads the FMU (`dlclose`)
+/// or the process exits. Statics are never dropped by Rust, so without it every
+/// load/instantiate/free/unload cycle would lose the variable table (about 600 kB): glibc
+/// unmaps a Rust cdylib on `dlclose` but frees nothing its statics point to.
+#[cfg(all(target_os = "linux", not(test)))]
+#[used]
+#[link_section = ".fini_array"]
+static RELEASE_AT_UNLOAD: extern "C" fn() = release_at_unload;
+
+#[cfg_attr(any(not(target_os = "linux"), test), allow(dead_code))]
+extern "C" fn release_at_unload() {
+    // A host that unloads with instances alive cannot use them any more (their code is
+    // gone), but a process that exits with one alive may still run its threads: keep the
+    // table then.
+    if LIVE_COMPONENTS.load(Ordering::Acquire) == 0 {
+        // SAFETY: no component is alive, so no reference into the table is held by one; the
+        // library is being unloaded or the process is exiting, so no fmi2* call runs now.
+        unsafe { crate::variables::release_table() };
+    }
 }
 
 fn set_debug_logging(

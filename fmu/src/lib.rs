@@ -13,8 +13,9 @@
 //! - [`fmi2_c`]: the C ABI, the only file with raw pointers and `unsafe`;
 //! - [`model_description`]: `modelDescription.xml` generated from the table.
 //!
-//! No global mutable state: the table is built once and immutable; each instance owns its
-//! model. Many instances may run in many threads.
+//! No global mutable state: the table is built once per load of the library, immutable, and
+//! freed by the library destructor when the host unloads the FMU (a load/unload loop keeps
+//! its memory flat); each instance owns its model. Many instances may run in many threads.
 
 pub mod fmi;
 pub mod fmi2_c;
