@@ -519,7 +519,8 @@ impl<M: Model> Instance<M> {
     /// - the model steps from its own time to `currentCommunicationPoint + h`.
     /// - `stopTime`: a step that starts before it may end after it (hosts with a fixed output
     ///   interval overshoot); the model is defined there and computes it, with a message in the
-    ///   `logEvents` category. A step that starts after `stopTime` is an error.
+    ///   `logEvents` category. A step that starts at or after `stopTime` and ends after it is
+    ///   an error.
     pub fn do_step(&mut self, t_s: f64, h_s: f64) -> CallResult<()> {
         self.check(Call::DoStep, "fmi2DoStep")?;
         if !h_s.is_finite() || h_s <= 0.0 {
@@ -544,7 +545,7 @@ impl<M: Model> Instance<M> {
                 return self.fail(
                     Status::Error,
                     &format!(
-                        "fmi2DoStep: currentCommunicationPoint = {t_s} s is {:e} s {what} the end of the previous step, {now} s: \
+                        "fmi2DoStep: currentCommunicationPoint = {t_s} s is {:.4e} s {what} the end of the previous step, {now} s: \
                          a gap in time (a skipped or repeated step?); this FMU accepts differences up to {:e} s \
                          ({GAP_FRACTION} of communicationStepSize = {h_s} s); to go back in time, restore a state with fmi2SetFMUstate",
                         mismatch.abs(),
@@ -556,8 +557,8 @@ impl<M: Model> Instance<M> {
             self.log(
                 Status::Warning,
                 &format!(
-                    "fmi2DoStep: currentCommunicationPoint = {t_s} s is {:e} s {what} the end of the previous step, {now} s \
-                     (more than rounding, {tol:e} s); the FMU steps from its own time to {} s",
+                    "fmi2DoStep: currentCommunicationPoint = {t_s} s is {:.4e} s {what} the end of the previous step, {now} s \
+                     (more than rounding, {tol:.4e} s); the FMU steps from its own time to {} s",
                     mismatch.abs(),
                     t_s + h_s
                 ),
@@ -565,16 +566,17 @@ impl<M: Model> Instance<M> {
         }
         let t_end = t_s + h_s;
         if let Some(stop) = self.stop_time_s {
-            if t_s > stop + time_tolerance(stop, h_s) {
-                return self.fail(
-                    Status::Error,
-                    &format!("fmi2DoStep: the step starts at {t_s} s, after stopTime = {stop} s (fmi2SetupExperiment)"),
-                );
-            }
-            if t_end > stop + time_tolerance(stop, h_s) {
+            let tol = time_tolerance(stop, h_s);
+            if t_end > stop + tol {
+                if t_s >= stop - tol {
+                    return self.fail(
+                        Status::Error,
+                        &format!("fmi2DoStep: the step from {t_s} s to {t_end} s starts at or after stopTime = {stop} s (fmi2SetupExperiment)"),
+                    );
+                }
                 self.log(
                     Status::Ok,
-                    &format!("fmi2DoStep: the step ends at {t_end} s, {:e} s after stopTime = {stop} s; computed (the model is defined beyond stopTime)", t_end - stop),
+                    &format!("fmi2DoStep: the step ends at {t_end} s, {:.4e} s after stopTime = {stop} s; computed (the model is defined beyond stopTime)", t_end - stop),
                 );
             }
         }

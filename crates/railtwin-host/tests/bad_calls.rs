@@ -104,7 +104,7 @@ fn bad_communication_steps() {
         (
             0.5,
             1e-3,
-            "is 5e-1 s after the end of the previous step, 0 s: a gap in time",
+            "is 5.0000e-1 s after the end of the previous step, 0 s: a gap in time",
         ),
         (11.0, 1e-3, "a gap in time"),
     ] {
@@ -138,7 +138,10 @@ fn steps_past_stop_time() {
     let v = 80.0 / 3.6;
     assert!((x - 2.5e-3 * v).abs() < 1e-9, "x_front = {x}");
     // A step that starts after stopTime is an error.
-    expect_error(inst.do_step(2.5e-3, 1e-3), "after stopTime = 0.002 s");
+    expect_error(
+        inst.do_step(2.5e-3, 1e-3),
+        "starts at or after stopTime = 0.002 s",
+    );
     inst.terminate().unwrap();
 }
 
