@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="railtwin" guid="{cb67079b-3e8d-0f92-6f30-006b66203357}" description="Metro vehicle (10 DOF) on a direct-fixation track with failed rail fasteners: Euler-Bernoulli rail of Hermite elements on discrete fasteners, Hertz contact, Newmark-beta (Wang, Mao &amp; Hu 2015, corrected as in MODEL_NOTES.md)" version="0.1.0" generationTool="railtwin-fmu (generated from fmu/src/variables.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="railtwin" guid="{a906ffd6-8393-0648-f2b8-8bec4d2f426d}" description="Metro vehicle (10 DOF) on a direct-fixation track with failed rail fasteners: Euler-Bernoulli rail of Hermite elements on discrete fasteners, Hertz contact, Newmark-beta (Wang, Mao &amp; Hu 2015, corrected as in MODEL_NOTES.md)" version="0.1.0" generationTool="railtwin-fmu (generated from fmu/src/variables.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="railtwin" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -58,7 +58,7 @@
     <ScalarVariable name="run.x_front_start_m" valueReference="1" description="Position of the leading wheelset at the start time (x = 0 in the paper)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="run.dt_s" valueReference="2" description="Internal Newmark time step: a communication step is sub-stepped with steps no longer than it and no shorter than 1 % of it, landing on the communication point (within 1e-6 of it)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="run.dt_s" valueReference="2" description="Internal Newmark time step: a communication step is sub-stepped with it, landing on the communication point (within 1e-6 of it); no internal step is shorter than 1 % of it (a shorter rest is folded into the last step)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="2.2250738585072014e-308" max="0.01" start="0.0001"/>
     </ScalarVariable>
     <ScalarVariable name="run.tolerance_m" valueReference="3" description="Convergence tolerance of the wheel/rail coupling iteration (paper Eq. 21: 1e-6 m)" causality="parameter" variability="fixed" initial="exact">

@@ -5,9 +5,9 @@
 //! [`Scenario`] is built from them and a [`Simulation`] started in static equilibrium. A
 //! communication step `[t, t + h]` is `Simulation::advance_to(t + h - t_start)`: full internal
 //! steps of `run.dt_s`, and no internal step shorter than 1 % of it (a rest within 1e-6 of
-//! `run.dt_s` is rounding and dropped; a rest below 1 % is merged with the last full step into
-//! two equal steps; a rest from 1 % to 100 % is one shorter step landing on `t + h`); the
-//! model's time is `anchor + n * dt`, never accumulated.
+//! `run.dt_s` is rounding and dropped; a rest below 1 % is folded into the last full step; a
+//! rest from 1 % to 100 % is one shorter step landing on `t + h`); the model's time is
+//! `anchor + n * dt`, never accumulated.
 
 use railtwin_model::{
     FailedFastener, FastenerStiffness, ModelError, ModelState, Scenario, Simulation,

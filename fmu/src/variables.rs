@@ -464,7 +464,7 @@ fn build() -> Table {
         run.x_front_start_m,
         any
     );
-    real!("run.dt_s", Some("s"), "Internal Newmark time step: a communication step is sub-stepped with steps no longer than it and no shorter than 1 % of it, landing on the communication point (within 1e-6 of it)", run.dt_s, (Some(f64::MIN_POSITIVE), Some(0.01)));
+    real!("run.dt_s", Some("s"), "Internal Newmark time step: a communication step is sub-stepped with it, landing on the communication point (within 1e-6 of it); no internal step is shorter than 1 % of it (a shorter rest is folded into the last step)", run.dt_s, (Some(f64::MIN_POSITIVE), Some(0.01)));
     real!(
         "run.tolerance_m",
         Some("m"),

@@ -144,6 +144,42 @@ fn accumulated_time_gives_the_results_of_t_equals_i_h() {
     }
 }
 
+/// The issue's own case: steps a hair longer than a whole number of internal steps
+/// (h = 1e-3 + 2e-13 s), which used to leave a 2e-13 s Newmark step per communication step.
+/// The host's clock runs ahead of the 1 ms grid by i * 2e-13 s (9e-10 s at the end), so the
+/// contact force may differ from the plain 1 ms run by the force's rate of change times that
+/// offset (bounded with the largest rate the plain run shows between two samples, and a factor 2).
+#[test]
+fn steps_a_hair_longer_than_whole_internal_steps() {
+    let fmu = common::open();
+    let h0 = 1e-3;
+    let n = (STOP_S / h0).round() as usize;
+    let mut plain = instance(&fmu, "plain", STOP_S + 1.0, &[]);
+    let fp = run(&mut plain, &multiplied(h0, n));
+    let h = h0 + 2e-13;
+    let calls = accumulated(h, n);
+    let mut hair = instance(&fmu, "hair", STOP_S + 1.0, &[]);
+    let fh = run(&mut hair, &calls);
+    let rate = fp
+        .windows(2)
+        .map(|w| (w[1] - w[0]).abs() / h0)
+        .fold(0.0, f64::max);
+    let mut worst = 0.0f64;
+    for (i, ((t, hh), (a, b))) in calls.iter().zip(fh.iter().zip(&fp)).enumerate() {
+        let offset = (t + hh) - (i + 1) as f64 * h0;
+        let bound = 2.0 * rate * offset.abs() + 1e-9 * b.abs();
+        assert!(
+            (a - b).abs() <= bound,
+            "step {i}: {a} vs {b}, bound {bound:e}"
+        );
+        worst = worst.max((a - b).abs() / b.abs());
+    }
+    eprintln!(
+        "h = 1e-3 + 2e-13 s: largest relative difference from the plain 1 ms run {worst:e} \
+         (largest rate {rate:e} N/s)"
+    );
+}
+
 #[test]
 fn random_steps_match_the_in_process_model_at_the_same_times() {
     let fmu = common::open();

@@ -474,14 +474,17 @@ impl Simulation {
     }
 
     /// Advances to `t_target_s` and returns the number of steps taken; on error the state is
-    /// that of the last step that succeeded. No step is longer than `dt` or shorter than
+    /// that of the last step that succeeded. No step is shorter than
     /// [`MIN_STEP_FRACTION`]` * dt` (a Newmark step much shorter than `dt` amplifies the
-    /// coupling iteration's residual into the accelerations: a 1e-13 s step blows up):
+    /// coupling iteration's residual into the accelerations: a 1e-13 s step blows up) or
+    /// longer than `(1 + MIN_STEP_FRACTION) dt`:
     /// - full steps of `dt` while at least `(1 + MIN_STEP_FRACTION) dt` remains;
     /// - then the rest `r`: within [`TIME_SNAP_FRACTION`]` * dt` of 0 or of `dt`, it is rounding
     ///   (nothing, or one full step, landing within that much of `t_target_s`); from
     ///   `MIN_STEP_FRACTION * dt` to `dt`, one shorter step that lands on `t_target_s` exactly;
-    ///   from `dt` to `(1 + MIN_STEP_FRACTION) dt`, two equal steps of `r / 2`;
+    ///   from `dt` to `(1 + MIN_STEP_FRACTION) dt`, one step of `r` (the sliver beyond `dt` is
+    ///   folded into the last step: the result moves continuously with `r`, and a step at most
+    ///   1 % longer than `dt` has a truncation error at most 2 % larger);
     /// - a target less than `MIN_STEP_FRACTION * dt` ahead (and more than the snap) is not
     ///   stepped to at all: the model stays where it is (behind the target by less than
     ///   `MIN_STEP_FRACTION * dt`) and catches up at the next call.
@@ -501,20 +504,17 @@ impl Simulation {
             }
             if remaining >= dt + min_step || (dt - snap..=dt + snap).contains(&remaining) {
                 self.step()?;
-            } else if remaining < dt {
-                self.step_partial(t_target_s)?;
             } else {
-                // dt + snap < remaining < dt + min_step: two equal steps instead of a full one
-                // and a sliver.
-                self.step_partial(self.time_s() + 0.5 * remaining)?;
-                steps += 1;
+                // min_step <= remaining < dt - snap: a shorter step; dt + snap < remaining <
+                // dt + min_step: a full step with the sliver folded in.
                 self.step_partial(t_target_s)?;
             }
             steps += 1;
         }
     }
 
-    /// One step shorter than `dt_s` that ends at `t_new_s` exactly.
+    /// One step other than `dt_s` (shorter, or at most 1 % longer) that ends at `t_new_s`
+    /// exactly.
     fn step_partial(&mut self, t_new_s: f64) -> Result<StepInfo, ModelError> {
         let h = t_new_s - self.time_s();
         let dt = self.s.scenario.run.dt_s;

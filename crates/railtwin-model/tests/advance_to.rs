@@ -34,26 +34,27 @@ fn rounding_noise_on_the_target_gives_exactly_the_full_steps() {
 }
 
 #[test]
-fn a_short_rest_is_merged_with_the_last_full_step() {
+fn a_short_rest_is_folded_into_the_last_full_step() {
     let dt = Scenario::default().run.dt_s;
     let n = 2000;
     for frac in [1e-5, 1e-3, 0.5 * MIN_STEP_FRACTION] {
         let target = n as f64 * dt + frac * dt;
         let mut s = sim();
         let taken = s.advance_to(target).unwrap();
-        // n - 1 full steps and two of (dt + rest) / 2.
-        assert_eq!(taken as u64, n + 1, "rest {frac} dt");
+        // n - 1 full steps and one of dt + rest.
+        assert_eq!(taken as u64, n, "rest {frac} dt");
         assert_eq!(s.time_s(), target, "lands on the target");
-        // After the rest the run goes on like the plain one, within the truncation-level
-        // difference of two half steps for one full step (measured 2e-7 .. 6e-6 relative for
-        // any partial step; a 1e-13 s step gave orders of magnitude).
+        // After the rest the run goes on like the plain one, shifted in time by the rest: the
+        // difference is about the force's rate of change (1e6 N/s at most, at the failed
+        // fastener) times the rest, under 1e-5 relative at 1 % of dt (a 1e-13 s step gave
+        // orders of magnitude more).
         let mut plain = stepped(n);
         for k in 1..=500 {
             s.advance_to(target + k as f64 * dt).unwrap();
             plain.step().unwrap();
             let (a, b) = (s.contact_force_n()[0], plain.contact_force_n()[0]);
             assert!(
-                (a - b).abs() <= 1e-4 * b.abs(),
+                (a - b).abs() <= 2e-5 * b.abs(),
                 "rest {frac} dt, step {k}: {a} vs {b}"
             );
         }
