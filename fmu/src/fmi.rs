@@ -508,7 +508,7 @@ impl<M: Model> Instance<M> {
         }
     }
 
-    /// `fmi2DoStep`. Time handling (FMI 2.0.4 section 4.2.2: the FMU may take
+    /// `fmi2DoStep`. Time handling (FMI 2.0, `fmi2DoStep`: the FMU may take
     /// `(tc - ts) + hc` as its increment):
     /// - `currentCommunicationPoint` is compared with the end of the previous step as the host
     ///   computed it (`t + h` of the last call), not with a time the FMU accumulates: a host
@@ -729,7 +729,7 @@ fn check_header<S>(s: &FmuState<S>) -> Result<(), String> {
 }
 
 /// Largest difference between times near `t_s` (with communication steps of `h_s`) that is
-/// rounding: 1e-9 of the step or 64 ulps of the time, whichever is larger, plus what a host
+/// rounding: 1e-9 of the step or 64 eps |t|, whichever is larger, plus what a host
 /// that adds `t += h` can accumulate over `t / h` steps of half an ulp each
 /// (`eps t^2 / (2 h)`), never more than 1e-3 of the step.
 pub fn time_tolerance(t_s: f64, h_s: f64) -> f64 {

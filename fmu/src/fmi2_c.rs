@@ -312,10 +312,14 @@ extern "C" fn release_at_unload() {
     // A host that unloads with instances alive cannot use them any more (their code is
     // gone), but a process that exits with one alive may still run its threads: keep the
     // table then.
-    if LIVE_COMPONENTS.load(Ordering::Acquire) == 0 {
-        // SAFETY: no component is alive, so no reference into the table is held by one; the
-        // library is being unloaded or the process is exiting, so no fmi2* call runs now.
-        unsafe { crate::variables::release_table() };
+    if LIVE_COMPONENTS.load(Ordering::Acquire) != 0 {
+        return;
+    }
+    if let Some(t) = crate::variables::take_table() {
+        // SAFETY: `t` is the `Box::leak` of variables::table(), now unpublished; no component
+        // is alive, so none holds a reference into it, and the library is being unloaded (or
+        // the process is exiting), so no fmi2* call is running or will run.
+        drop(unsafe { Box::from_raw(std::ptr::from_ref(t).cast_mut()) });
     }
 }
 

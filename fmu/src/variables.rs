@@ -21,8 +21,7 @@
 //!   `contact_force_n[1]` is the leading wheelset.
 
 use std::collections::HashMap;
-use std::ptr;
-use std::sync::atomic::{AtomicPtr, Ordering};
+use std::sync::{PoisonError, RwLock};
 
 use railtwin_model::scenario::MAX_STIFFNESS_FACTOR;
 use railtwin_model::Scenario;
@@ -238,47 +237,32 @@ impl Table {
     }
 }
 
-/// The table: built at the first call, immutable, kept until [`release_table`] (the FMU's
-/// library destructor, when a host unloads the library: memory a static holds is never
-/// freed otherwise, and a host that loads and unloads the FMU in a loop would lose the
-/// table's 600 kB on every cycle).
-static TABLE: AtomicPtr<Table> = AtomicPtr::new(ptr::null_mut());
+/// The table: built at the first call, leaked into a `&'static`, and published here until
+/// the FMU's library destructor takes it back ([`take_table`], in `fmi2_c.rs`) when a host
+/// unloads the library. Memory a static holds is never freed otherwise, and a host that loads
+/// and unloads the FMU in a loop would lose the table's 600 kB on every cycle.
+static TABLE: RwLock<Option<&'static Table>> = RwLock::new(None);
 
-/// The table (built once, immutable).
+/// The table (built once per load of the library, immutable).
 pub fn table() -> &'static Table {
-    let p = TABLE.load(Ordering::Acquire);
-    if !p.is_null() {
-        // SAFETY: a non-NULL TABLE came from Box::into_raw below and is freed only by
-        // release_table, whose contract is that no reference from table() is used afterwards.
-        return unsafe { &*p };
+    if let Some(t) = *TABLE.read().unwrap_or_else(PoisonError::into_inner) {
+        return t;
     }
-    let fresh = Box::into_raw(Box::new(build()));
-    match TABLE.compare_exchange(ptr::null_mut(), fresh, Ordering::AcqRel, Ordering::Acquire) {
-        // SAFETY: as above; `fresh` is now the published table.
-        Ok(_) => unsafe { &*fresh },
-        Err(other) => {
-            // Another thread published its table first: drop ours (never shared).
-            // SAFETY: `fresh` came from Box::into_raw above and was not published.
-            drop(unsafe { Box::from_raw(fresh) });
-            // SAFETY: `other` is the published table (as above).
-            unsafe { &*other }
+    let mut w = TABLE.write().unwrap_or_else(PoisonError::into_inner);
+    match *w {
+        Some(t) => t,
+        None => {
+            let t: &'static Table = Box::leak(Box::new(build()));
+            *w = Some(t);
+            t
         }
     }
 }
 
-/// Frees the table (the next [`table`] call builds it again).
-///
-/// # Safety
-/// No reference returned by [`table`] may be used after this call, and no other thread may
-/// call [`table`] during it: the library destructor calls it when the host unloads the FMU,
-/// after freeing every instance.
-pub unsafe fn release_table() {
-    let p = TABLE.swap(ptr::null_mut(), Ordering::AcqRel);
-    if !p.is_null() {
-        // SAFETY: `p` came from Box::into_raw in table() and is no longer published; the
-        // caller guarantees that no reference into it is used any more.
-        drop(unsafe { Box::from_raw(p) });
-    }
+/// Unpublishes the table and returns it (the next [`table`] call builds it again). The
+/// returned reference is that of a `Box::leak`: the library destructor frees it.
+pub fn take_table() -> Option<&'static Table> {
+    TABLE.write().unwrap_or_else(PoisonError::into_inner).take()
 }
 
 struct Builder {
