@@ -172,9 +172,13 @@ pub fn scenario_from_values(values: &[f64]) -> Result<Scenario, String> {
     let elements = (sc.track.x_end_m - sc.track.x_start_m) / sc.element_length_m();
     if elements > MAX_RAIL_ELEMENTS as f64 {
         return Err(format!(
-            "the rail [track.x_start_m, track.x_end_m] = [{}, {}] m with {} elements per spacing has {elements:.0} \
-             elements; this FMU allows at most {MAX_RAIL_ELEMENTS} (shorten the track or coarsen the mesh)",
-            sc.track.x_start_m, sc.track.x_end_m, sc.track.elements_per_spacing
+            "the rail [track.x_start_m, track.x_end_m] = [{}, {}] m with track.fastener_spacing_m = {} m and \
+             track.elements_per_spacing = {} has {elements:.3e} elements; this FMU allows at most {MAX_RAIL_ELEMENTS} \
+             (shorten the track or coarsen the mesh)",
+            sc.track.x_start_m,
+            sc.track.x_end_m,
+            crate::model_description::num(sc.track.fastener_spacing_m),
+            sc.track.elements_per_spacing
         ));
     }
     Ok(sc)

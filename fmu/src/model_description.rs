@@ -23,7 +23,7 @@ pub const DEFAULT_STEP_SIZE_S: f64 = 1e-3;
 /// A number as xs:double text that reads back to the same f64: plain decimals, and the
 /// exponent form for magnitudes below 1e-15 or from 1e21 on (the smallest positive f64 as
 /// `2.2250738585072014e-308`, not 300 zeros).
-fn num(x: f64) -> String {
+pub(crate) fn num(x: f64) -> String {
     let a = x.abs();
     if a != 0.0 && !(1e-15..1e21).contains(&a) {
         format!("{x:e}")

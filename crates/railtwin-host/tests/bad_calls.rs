@@ -175,32 +175,51 @@ fn after_an_error_terminate_reset_and_free_work() {
 #[test]
 fn error_messages_name_the_model_description_variables() {
     let fmu = common::open();
-    // The front wheelset starting beyond the rail end: named run.x_front_start_m (the
-    // scenario's own rule would name run.distance_m, which the FMU does not have).
-    let mut inst = fresh(&fmu);
-    inst.set_real_by_name("run.x_front_start_m", 200.0).unwrap();
-    inst.enter_initialization_mode().unwrap();
-    let e = expect_error(inst.exit_initialization_mode(), "run.x_front_start_m = 200");
-    let all: Vec<&str> = e.log().iter().map(|m| m.message.as_str()).collect();
-    assert!(all.iter().all(|m| !m.contains("run.distance_m")), "{all:?}");
-    // Every name an error message mentions is a variable of the model description.
     let names: Vec<String> = fmu
         .description()
         .variables
         .iter()
         .map(|v| v.name.clone())
         .collect();
-    for m in &all {
-        for word in m.split(|c: char| c.is_whitespace() || c == ',' || c == '(' || c == ')') {
-            if word.starts_with("run.")
-                || word.starts_with("track.")
-                || word.starts_with("vehicle.")
-            {
-                let w = word.trim_end_matches([':', '.', ';']);
-                assert!(
-                    names.iter().any(|n| n == w),
-                    "{w:?} in {m:?} is not a variable"
-                );
+    // (variable, value, what the message must say). The front wheelset starting beyond the
+    // rail end is named run.x_front_start_m (the scenario's own rule would name
+    // run.distance_m, which the FMU does not have); a step so short that the effective
+    // stiffness overflows is named run.dt_s (it used to be "vehicle"); a spacing that gives
+    // astronomically many elements names the spacing.
+    for (name, value, words) in [
+        ("run.x_front_start_m", 200.0, "run.x_front_start_m = 200"),
+        ("run.dt_s", 1e-300, "run.dt_s = 1e-300"),
+        (
+            "track.fastener_spacing_m",
+            1e-300,
+            "track.fastener_spacing_m = 1e-300 m",
+        ),
+    ] {
+        let mut inst = fresh(&fmu);
+        inst.set_real_by_name(name, value).unwrap();
+        inst.enter_initialization_mode().unwrap();
+        let e = expect_error(inst.exit_initialization_mode(), words);
+        // Every scenario-like name a message mentions, and the key after "invalid
+        // parameter", is a variable of the model description.
+        for m in e.log().iter().map(|m| m.message.as_str()) {
+            let words: Vec<&str> = m
+                .split(|c: char| c.is_whitespace() || c == ',' || c == '(' || c == ')')
+                .map(|w| {
+                    w.trim_matches(|c: char| ":;[]".contains(c))
+                        .trim_end_matches('.')
+                })
+                .collect();
+            for (k, w) in words.iter().enumerate() {
+                let after_key = k > 1 && words[k - 2] == "invalid" && words[k - 1] == "parameter";
+                let scenario_like = ["run.", "track.", "vehicle.", "contact."]
+                    .iter()
+                    .any(|p| w.starts_with(p));
+                if after_key || scenario_like {
+                    assert!(
+                        names.iter().any(|n| n == w),
+                        "{w:?} in {m:?} is not a variable"
+                    );
+                }
             }
         }
     }

@@ -123,10 +123,13 @@ impl StepOperator {
         let kv = vehicle.stiffness + vehicle.mass * nm.a0 + vehicle.damping * nm.a1;
         let vehicle_inv = kv
             .cholesky()
+            // The masses are validated > 0, so this fails only when M / (beta dt^2) overflows.
             .ok_or_else(|| ModelError::InvalidParameter {
-                key: "vehicle".into(),
-                value: "the assembled vehicle".into(),
-                allowed: "a positive-definite effective stiffness (check masses)".into(),
+                key: "run.dt_s".into(),
+                value: format!("{dt_s:e}"),
+                allowed: "a step for which the vehicle's effective stiffness K + M / (beta dt^2) \
+                          is finite and positive definite (larger)"
+                    .into(),
             })?
             .inverse();
         let mut h = Matrix4::zeros();
