@@ -82,7 +82,7 @@ def test_accumulated_time_gives_the_t_equals_i_h_results(unpacked, h, whole):
     assert 70_000 < fa.max() < 71_000
 
 
-def test_random_steps_follow_the_fine_grid_run(unpacked):
+def test_random_steps_follow_the_t_equals_i_dt_run(unpacked):
     rng = np.random.default_rng(10)
     calls, t = [], 0.0
     while t < STOP:
