@@ -2,9 +2,10 @@
 
 A host that accumulates its time (`t += h`, as the FMU Compliance Checker does) must get the
 results of a host that computes `t = i h`: bit for bit when h is a whole number of internal
-steps (dt = 1e-4 s), within 1e-9 relative otherwise (3.3e-4 s: the rest of 0.3 dt per step
-differs by rounding, and the wheel/rail coupling iteration, which stops at a tolerance, may
-then take one iteration more or less). Random step lengths must give the in-process
+steps (dt = 1e-4 s), within 1e-9 relative otherwise (3.3e-4 s: the two hosts' points differ
+by up to an ulp of t, so the rests of 0.3 dt and the wheel positions differ by that much at
+every step, and the differences add up to 7.8e-10 over the 13,636 steps to 4.5 s). Random
+step lengths must give the in-process
 model's numbers at the same times (crates/railtwin-host/tests/host_time_arithmetic.rs) and
 stay as close to a run with dt / 10 as the plain run is; here they are checked against the
 `t = i h` run at 1e-4 s interpolated, with the bound that run's own discretization error sets.

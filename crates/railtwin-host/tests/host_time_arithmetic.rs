@@ -10,8 +10,10 @@
 //! - `t += h` against `t = i h` through the same FMU: for `h` a whole number of internal
 //!   steps (1e-3, 1e-4, 2.5e-3 s with dt = 1e-4 s) both hosts must give the very same
 //!   internal steps, so the contact force must agree bit for bit; for 3.3e-4 s (three full
-//!   steps and a rest of 0.3 dt per communication step) the rests differ by rounding only, so
-//!   1e-9 relative.
+//!   steps and a rest of 0.3 dt per communication step) the two hosts' points differ by up
+//!   to an ulp of t, so rests and wheel positions differ by that much at every step and the
+//!   differences add up over the run (7.8e-10 relative after the 13,636 steps to 4.5 s, 2e-11
+//!   after 100): 1e-9 relative.
 //! - random communication steps (1e-5 .. 1e-2 s): the in-process model advanced to the same
 //!   times (1e-12 relative: the FMU adds nothing), and, independently, a run with a ten times
 //!   finer internal step through the same times: the random run's discretization error must
