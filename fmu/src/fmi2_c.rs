@@ -20,7 +20,7 @@
 
 use std::ffi::{c_char, c_int, c_uint, c_void, CStr, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
-use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 
 use crate::fmi::{Call, CallResult, FmuState, Instance, InstantiateArgs, LogSink, Status};
 use crate::model::{RailtwinModel, Snapshot};
@@ -233,6 +233,7 @@ fn instantiate(
     functions: *const fmi2CallbackFunctions,
     logging_on: fmi2Boolean,
 ) -> fmi2Component {
+    SERVED_A_HOST.store(true, Ordering::Release);
     let r = catch_unwind(AssertUnwindSafe(|| {
         if functions.is_null() {
             return std::ptr::null_mut();
@@ -298,6 +299,10 @@ fn free_instance(c: fmi2Component) {
 /// Components instantiated and not yet freed.
 static LIVE_COMPONENTS: AtomicUsize = AtomicUsize::new(0);
 
+/// `fmi2Instantiate` ran in this load of the library: it serves a host. (A program that links
+/// the rlib and never calls the C ABI, such as `railtwin fmu`, keeps its table to the end.)
+static SERVED_A_HOST: AtomicBool = AtomicBool::new(false);
+
 /// The library destructor (ELF `.fini_array`): runs when the host unloads the FMU (`dlclose`)
 /// or the process exits. Statics are never dropped by Rust, so without it every
 /// load/instantiate/free/unload cycle would lose the variable table (about 600 kB): glibc
@@ -312,7 +317,7 @@ extern "C" fn release_at_unload() {
     // A host that unloads with instances alive cannot use them any more (their code is
     // gone), but a process that exits with one alive may still run its threads: keep the
     // table then.
-    if LIVE_COMPONENTS.load(Ordering::Acquire) != 0 {
+    if !SERVED_A_HOST.load(Ordering::Acquire) || LIVE_COMPONENTS.load(Ordering::Acquire) != 0 {
         return;
     }
     if let Some(t) = crate::variables::take_table() {
