@@ -21,7 +21,7 @@
 //!   `contact_force_n[1]` is the leading wheelset.
 
 use std::collections::HashMap;
-use std::sync::OnceLock;
+use std::sync::{PoisonError, RwLock};
 
 use railtwin_model::scenario::MAX_STIFFNESS_FACTOR;
 use railtwin_model::Scenario;
@@ -237,10 +237,32 @@ impl Table {
     }
 }
 
-/// The table (built once, immutable).
+/// The table: built at the first call, leaked into a `&'static`, and published here until
+/// the FMU's library destructor takes it back ([`take_table`], in `fmi2_c.rs`) when a host
+/// unloads the library. Memory a static holds is never freed otherwise, and a host that loads
+/// and unloads the FMU in a loop would lose the table's 600 kB on every cycle.
+static TABLE: RwLock<Option<&'static Table>> = RwLock::new(None);
+
+/// The table (built once per load of the library, immutable).
 pub fn table() -> &'static Table {
-    static TABLE: OnceLock<Table> = OnceLock::new();
-    TABLE.get_or_init(build)
+    if let Some(t) = *TABLE.read().unwrap_or_else(PoisonError::into_inner) {
+        return t;
+    }
+    let mut w = TABLE.write().unwrap_or_else(PoisonError::into_inner);
+    match *w {
+        Some(t) => t,
+        None => {
+            let t: &'static Table = Box::leak(Box::new(build()));
+            *w = Some(t);
+            t
+        }
+    }
+}
+
+/// Unpublishes the table and returns it (the next [`table`] call builds it again). The
+/// returned reference is that of a `Box::leak`: the library destructor frees it.
+pub fn take_table() -> Option<&'static Table> {
+    TABLE.write().unwrap_or_else(PoisonError::into_inner).take()
 }
 
 struct Builder {
@@ -393,7 +415,11 @@ pub fn fastener_positions_m(sc: &Scenario) -> Vec<f64> {
 
 fn build() -> Table {
     let mut b = Builder { vars: Vec::new() };
-    let pos = (Some(0.0), None);
+    // FMI's min is inclusive: a value that must be > 0 declares the smallest positive f64 as
+    // its min (0 is outside the declared range, so hosts and fmi2SetReal reject it with the
+    // variable's name), one that may be 0 declares 0.
+    let pos = (Some(f64::MIN_POSITIVE), None);
+    let nonneg = (Some(0.0), None);
     let any = (None, None);
     macro_rules! real {
         ($name:literal, $unit:expr, $desc:literal, $($field:ident).+, $range:expr) => {
@@ -422,7 +448,7 @@ fn build() -> Table {
         run.x_front_start_m,
         any
     );
-    real!("run.dt_s", Some("s"), "Internal Newmark time step; a communication step is sub-stepped with it and lands exactly on the communication point", run.dt_s, (Some(0.0), Some(0.01)));
+    real!("run.dt_s", Some("s"), "Internal Newmark time step: a communication step is sub-stepped with it, landing on the communication point (within 1e-6 of it); no internal step is shorter than 1 % of it (a shorter rest is folded into the last step)", run.dt_s, (Some(f64::MIN_POSITIVE), Some(0.01)));
     real!(
         "run.tolerance_m",
         Some("m"),
@@ -499,14 +525,14 @@ fn build() -> Table {
         Some("N.s/m"),
         "Primary suspension damping c_p per wheelset (Table 1)",
         vehicle.primary_damping_n_s_per_m,
-        pos
+        nonneg
     );
     real!(
         "vehicle.secondary_damping_n_s_per_m",
         Some("N.s/m"),
         "Secondary suspension damping c_s per bogie (Table 1)",
         vehicle.secondary_damping_n_s_per_m,
-        pos
+        nonneg
     );
     real!(
         "vehicle.bogie_half_spacing_m",
@@ -578,14 +604,14 @@ fn build() -> Table {
         Some("N/m"),
         "Stiffness of a healthy fastener k_f (Table 2)",
         track.fastener_stiffness_n_per_m,
-        pos
+        nonneg
     );
     real!(
         "track.fastener_damping_n_s_per_m",
         Some("N.s/m"),
         "Damping of a healthy fastener c_f (Table 2, unit corrected to N s/m)",
         track.fastener_damping_n_s_per_m,
-        pos
+        nonneg
     );
     // --- contact, Eq. 11 ---
     real!(
