@@ -266,44 +266,86 @@ fn draw_plots(
 ) -> Result<usize, CliError> {
     std::fs::create_dir_all(dir).map_err(|e| CliError::io(dir, e))?;
     let f = &id.result.fasteners;
-    let g: Vec<(f64, f64)> = f.iter().map(|e| (e.x_m, e.gamma)).collect();
+    let (x0, x1) = (set.search.x_min_m, set.search.x_max_m);
+    // the field method: the support (1 = nominal) with its band, detections marked; the
+    // others: gamma with its band and the threshold
+    let field = id.result.field.is_some();
+    let value = |e: &railtwin_identify::identify::FastenerEstimate| {
+        if field {
+            (e.support.unwrap_or(f64::NAN), e.support_std.unwrap_or(f64::NAN))
+        } else {
+            (e.gamma, e.gamma_std)
+        }
+    };
+    let g: Vec<(f64, f64)> = f.iter().map(|e| (e.x_m, value(e).0)).collect();
     let hi: Vec<(f64, f64)> = f
         .iter()
-        .map(|e| (e.x_m, (e.gamma + 2.0 * e.gamma_std).min(1.5)))
+        .map(|e| (e.x_m, (value(e).0 + 2.0 * value(e).1).min(2.5)))
         .collect();
     let lo: Vec<(f64, f64)> = f
         .iter()
-        .map(|e| (e.x_m, (e.gamma - 2.0 * e.gamma_std).max(-0.5)))
+        .map(|e| (e.x_m, (value(e).0 - 2.0 * value(e).1).max(-0.5)))
         .collect();
-    let (x0, x1) = (set.search.x_min_m, set.search.x_max_m);
-    let thr = [(x0, id.result.threshold), (x1, id.result.threshold)];
+    let (name, file, title, y_label, level, level_label) = if field {
+        (
+            "support",
+            "support.png",
+            "Fastener support along the track (1 = nominal)",
+            "support (-)",
+            1.0,
+            "nominal".to_string(),
+        )
+    } else {
+        (
+            "gamma",
+            "gamma.png",
+            "Invalidation factor along the track",
+            "gamma (-)",
+            id.result.threshold,
+            format!("threshold {}", id.result.threshold),
+        )
+    };
+    let thr = [(x0, level), (x1, level)];
+    // a detection: a vertical line at its fastener
+    let detected: Vec<[(f64, f64); 2]> = id
+        .result
+        .detections
+        .iter()
+        .map(|d| [(d.x_m, -0.2), (d.x_m, 1.6)])
+        .collect();
+    let mut curves = vec![
+        Curve {
+            label: name.into(),
+            points: &g,
+        },
+        Curve {
+            label: format!("{name} + 2 std"),
+            points: &hi,
+        },
+        Curve {
+            label: format!("{name} - 2 std"),
+            points: &lo,
+        },
+        Curve {
+            label: level_label,
+            points: &thr,
+        },
+    ];
+    if field {
+        for (d, pts) in id.result.detections.iter().zip(&detected) {
+            curves.push(Curve {
+                label: format!("detected at {:.3} m", d.x_m),
+                points: pts,
+            });
+        }
+    }
     plots::draw(
-        &dir.join("gamma.png"),
+        &dir.join(file),
         &Chart {
-            title: format!(
-                "Invalidation factor along the track ({} fasteners)",
-                f.len()
-            ),
+            title: format!("{title} ({} fasteners)", f.len()),
             x_label: "x (m)",
-            y_label: "gamma (-)",
-            curves: vec![
-                Curve {
-                    label: "gamma".into(),
-                    points: &g,
-                },
-                Curve {
-                    label: "gamma + 2 std".into(),
-                    points: &hi,
-                },
-                Curve {
-                    label: "gamma - 2 std".into(),
-                    points: &lo,
-                },
-                Curve {
-                    label: format!("threshold {}", id.result.threshold),
-                    points: &thr,
-                },
-            ],
+            y_label,
+            curves,
         },
     )?;
     let mut written = 1;

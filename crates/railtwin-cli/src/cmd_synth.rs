@@ -15,11 +15,17 @@ use crate::{scenario_file, CliError};
 /// and DIR/truth.json.
 #[derive(Debug, clap::Args)]
 #[command(
-    after_long_help = "Example (the issue's wayside case: 17 rail displacement sensors \
-    at every 5th fastener over 50 m, 2 % noise, two failures):\n  \
+    after_long_help = "Examples.\n\
+    A wayside case: 17 rail displacement sensors at every 5th fastener over 50 m, 2 % \
+    noise, two failures, data made by the identifying model itself:\n  \
     railtwin synth --failed 46.45:1 --failed 69.575:0.5 --wayside-every 5 \\\n    \
     --from 40.2 --to 90.2 --noise 0.02 --seed 1 --out synth\n  \
-    railtwin identify --experiment synth/experiment.toml --plots synth/plots"
+    railtwin identify --experiment synth/experiment.toml --plots synth/plots\n\
+    The same as field data (a finer rail, healthy scatter, wrong speed, clock, gains, \
+    offsets and load; the experiment file asks for method = \"field\"):\n  \
+    railtwin synth --failed 46.45:1 --failed 69.575:0.5 --wayside-every 5 --field-like \\\n    \
+    --out field\n  \
+    railtwin identify --experiment field/experiment.toml"
 )]
 pub struct SynthArgs {
     /// Scenario file (TOML). Without it, the paper's vehicle and rail at 80 km/h with the rail

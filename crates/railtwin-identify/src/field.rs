@@ -625,7 +625,7 @@ struct FieldProblem<'a, 'b> {
     /// The last Jacobian with fresh support columns, and where: its support columns are
     /// reused (rescaled by the gains) while the support parameters stay within
     /// [`REUSE_SUPPORT`] of it (a Gauss-Newton step with them frozen still decreases the
-    /// cost, which the solver checks; only the covariance needs them fresh).
+    /// cost, which the solver checks).
     frozen: RefCell<Option<(DVector<f64>, DMatrix<f64>)>>,
 }
 
@@ -643,14 +643,13 @@ impl FieldModel<'_> {
         &self,
         theta: &DVector<f64>,
         frozen: &RefCell<Option<(DVector<f64>, DMatrix<f64>)>>,
-        force_fresh: bool,
     ) -> Result<(DVector<f64>, DMatrix<f64>), IdentifyError> {
         let sup = self.support_indices();
         let close = frozen.borrow().as_ref().is_some_and(|(t, _)| {
             sup.iter()
                 .all(|&i| (t[i] - theta[i]).abs() <= REUSE_SUPPORT)
         });
-        if close && !force_fresh {
+        if close {
             let (p, j) = self.eval(theta, true, false)?;
             let mut j = j.expect("asked");
             let fr = frozen.borrow();
@@ -722,7 +721,7 @@ impl Jacobian for FieldProblem<'_, '_> {
     fn jacobian(&self, theta: &DVector<f64>) -> Result<DMatrix<f64>, Error> {
         let (p, j) = self
             .model
-            .jacobian_reusing(theta, &self.frozen, false)
+            .jacobian_reusing(theta, &self.frozen)
             .map_err(Error::new)?;
         let nd = p.len();
         let mut out = DMatrix::zeros(nd + self.priors.len(), j.ncols());
@@ -1267,15 +1266,10 @@ pub fn identify_field(
         theta =
             best_param(res.state()).ok_or_else(|| IdentifyError::Solver("no parameters".into()))?;
         let problem = res.problem.problem.expect("problem returned");
-        // prediction and a fresh Jacobian at the optimum
+        // prediction and Jacobian at the optimum (support columns from within
+        // REUSE_SUPPORT of it: the covariance and the test need them only to first order)
         *frozen.borrow_mut() = problem.frozen.borrow_mut().take();
-        let fresh_here = frozen.borrow().as_ref().is_some_and(|(t, _)| *t == theta);
-        let (pred, jac) = if fresh_here {
-            let (p, _) = model.eval(&theta, false, false)?;
-            (p, frozen.borrow().as_ref().expect("checked").1.clone())
-        } else {
-            model.jacobian_reusing(&theta, &frozen, true)?
-        };
+        let (pred, jac) = model.jacobian_reusing(&theta, &frozen)?;
         // robust residual scale, Huber weights, correlation time per sensor
         let resid = &pred - &target;
         for (p, pd) in passes.iter().enumerate() {

@@ -210,6 +210,7 @@ fn sensitivities_match_central_finite_differences() {
 /// through `fastener_stiffness` factors. Checked against Richardson-extrapolated central
 /// differences of the scenario's own keys, as above, to 1e-6 relative.
 #[test]
+#[allow(clippy::needless_range_loop)] // p indexes the parameters of both sides
 fn support_parameter_sensitivities_match_finite_differences() {
     use railtwin_model::{FastenerStiffness, FastenerTerm, SupportParam};
     let sc = small_case();
