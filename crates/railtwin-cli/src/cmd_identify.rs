@@ -272,7 +272,10 @@ fn draw_plots(
     let field = id.result.field.is_some();
     let value = |e: &railtwin_identify::identify::FastenerEstimate| {
         if field {
-            (e.support.unwrap_or(f64::NAN), e.support_std.unwrap_or(f64::NAN))
+            (
+                e.support.unwrap_or(f64::NAN),
+                e.support_std.unwrap_or(f64::NAN),
+            )
         } else {
             (e.gamma, e.gamma_std)
         }

@@ -14,8 +14,7 @@ use crate::{scenario_file, CliError};
 /// DIR/measurements.csv, DIR/experiment.toml (for `railtwin identify`, without the truth)
 /// and DIR/truth.json.
 #[derive(Debug, clap::Args)]
-#[command(
-    after_long_help = "Examples.\n\
+#[command(after_long_help = "Examples.\n\
     A wayside case: 17 rail displacement sensors at every 5th fastener over 50 m, 2 % \
     noise, two failures, data made by the identifying model itself:\n  \
     railtwin synth --failed 46.45:1 --failed 69.575:0.5 --wayside-every 5 \\\n    \
@@ -25,8 +24,7 @@ use crate::{scenario_file, CliError};
     offsets and load; the experiment file asks for method = \"field\"):\n  \
     railtwin synth --failed 46.45:1 --failed 69.575:0.5 --wayside-every 5 --field-like \\\n    \
     --out field\n  \
-    railtwin identify --experiment field/experiment.toml"
-)]
+    railtwin identify --experiment field/experiment.toml")]
 pub struct SynthArgs {
     /// Scenario file (TOML). Without it, the paper's vehicle and rail at 80 km/h with the rail
     /// from -9.8 m and the vehicle from x_front = 30 m for 75 m (it crosses 40.2 .. 90.2 m).
