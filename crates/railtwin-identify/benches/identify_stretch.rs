@@ -7,8 +7,8 @@
 //! spacing, with on-board signals only, and the full (non-sparse) method for comparison;
 //! `... -- field` runs the field-like case (data from a 4-element rail with healthy scatter
 //! CoV 10 %, speed +2 %, clock 0.05 s, gains +-5 %, offsets, car body +25 %) with the field
-//! method, with every nuisance estimated and with none, and on board only, and prints the
-//! table of the README's field section.
+//! method, with every nuisance estimated and with none, and on board only (`-- field
+//! on-board`: that row alone), and prints the table of the README's field section.
 
 use std::time::Instant;
 
@@ -142,7 +142,13 @@ fn on_board() -> Vec<Sensor> {
 }
 
 /// One field-method run on field-like data: prints a table row.
-fn field_row(label: &str, sensors: Vec<Sensor>, switches: NuisanceSwitches, seed: u64) {
+fn field_row(
+    label: &str,
+    sensors: Vec<Sensor>,
+    switches: NuisanceSwitches,
+    seed: u64,
+    field: FieldEffects,
+) {
     let mut sc = synth::stretch_scenario();
     sc.track.failed_fasteners = FAILED_FIELD
         .iter()
@@ -157,7 +163,7 @@ fn field_row(label: &str, sensors: Vec<Sensor>, switches: NuisanceSwitches, seed
         seed,
         search_x_m: (STRETCH_FROM_M, STRETCH_TO_M),
         declare_noise: false,
-        field: FieldEffects::field_like(),
+        field,
     };
     let data = synth::synthesize(&spec).unwrap();
     synth::write(dir.path(), &spec, &data).unwrap();
@@ -218,23 +224,36 @@ const FAILED_FIELD: [(f64, f64); 2] = [(46.45, 1.0), (69.575, 0.5)];
 fn field_table() {
     println!("| case | failures found | false detections | max abs gamma error | speed error | clock error | car body mass error | true support within 2 std | healthy spread | forward runs | sensitivity columns | wall s |");
     println!("|---|---|---|---|---|---|---|---|---|---|---|---|");
+    let only = std::env::args().any(|a| a == "on-board");
+    if !only {
+        field_row(
+            "field-like, every nuisance estimated (benchmark)",
+            wayside(5),
+            NuisanceSwitches::default(),
+            1,
+            FieldEffects::field_like(),
+        );
+        field_row(
+            "field-like, no nuisance estimated",
+            wayside(5),
+            NuisanceSwitches::all(false),
+            1,
+            FieldEffects::field_like(),
+        );
+    }
+    // on board the record's times are referenced to the vehicle's position (odometry): no
+    // clock offset in the data, none estimated
+    let mut on_board_effects = FieldEffects::field_like();
+    on_board_effects.clock_offset_s = 0.0;
     field_row(
-        "field-like, every nuisance estimated (benchmark)",
-        wayside(5),
-        NuisanceSwitches::default(),
-        1,
-    );
-    field_row(
-        "field-like, no nuisance estimated",
-        wayside(5),
-        NuisanceSwitches::all(false),
-        1,
-    );
-    field_row(
-        "field-like, on board only (wheelsets 1 and 4), every nuisance",
+        "field-like but position-referenced (no clock offset), on board only (wheelsets 1 and 4), every other nuisance",
         on_board(),
-        NuisanceSwitches::default(),
+        NuisanceSwitches {
+            clock: false,
+            ..NuisanceSwitches::default()
+        },
         1,
+        on_board_effects,
     );
 }
 

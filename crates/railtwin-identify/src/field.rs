@@ -823,6 +823,54 @@ fn best_lag(a: &[f64], b: &[f64], h: f64, max_lag_s: f64) -> (f64, f64) {
     (((ib as i64 - lmax) as f64 + frac) * h, cb)
 }
 
+/// The frequency (Hz) within +-5 % of `f0` at which the de-meaned signal has the most power
+/// at it and its second and third harmonics (a scan in steps of 0.02 % of `f0`, refined by
+/// a parabola), and that power relative to the signal's variance.
+fn sleeper_frequency(t: &[f64], v: &[f64], present: &[bool], f0: f64) -> (f64, f64) {
+    let pts: Vec<(f64, f64)> = t
+        .iter()
+        .zip(v)
+        .zip(present)
+        .filter(|(_, p)| **p)
+        .map(|((t, v), _)| (*t, *v))
+        .collect();
+    let n = pts.len().max(1) as f64;
+    let mean = pts.iter().map(|p| p.1).sum::<f64>() / n;
+    let var = pts.iter().map(|p| (p.1 - mean).powi(2)).sum::<f64>() / n;
+    let power = |f: f64| {
+        let w = 2.0 * std::f64::consts::PI * f;
+        let (mut c, mut s) = (0.0, 0.0);
+        for (t, y) in &pts {
+            c += (y - mean) * (w * t).cos();
+            s += (y - mean) * (w * t).sin();
+        }
+        (c * c + s * s) / (n * n)
+    };
+    let steps = 500;
+    let fs: Vec<f64> = (0..=steps)
+        .map(|k| f0 * (0.95 + 0.1 * k as f64 / steps as f64))
+        .collect();
+    // the ripple is rich in harmonics: their powers summed sharpen the peak
+    let ps: Vec<f64> = fs
+        .iter()
+        .map(|&f| power(f) + power(2.0 * f) + power(3.0 * f))
+        .collect();
+    let (ib, &pb) = ps
+        .iter()
+        .enumerate()
+        .max_by(|a, b| a.1.total_cmp(b.1))
+        .expect("a scan");
+    let mut f = fs[ib];
+    if ib > 0 && ib < steps {
+        let (y0, y1, y2) = (ps[ib - 1], ps[ib], ps[ib + 1]);
+        let den = y0 - 2.0 * y1 + y2;
+        if den.abs() > 0.0 {
+            f += (0.5 * (y0 - y2) / den).clamp(-0.5, 0.5) * (fs[1] - fs[0]);
+        }
+    }
+    (f, pb / var.max(f64::MIN_POSITIVE))
+}
+
 /// Linear interpolation of `(t, v)` (with `present`) at `tq`; 0 outside or at gaps.
 fn resample(t: &[f64], v: &[f64], present: &[bool], tq: f64) -> f64 {
     if t.is_empty() || tq < t[0] || tq > t[t.len() - 1] {
@@ -1032,10 +1080,34 @@ pub fn identify_field(
                 sc.run.speed_kmh * vf,
                 tau
             ));
-        } else if sw.clock && lags.is_empty() {
-            warnings.push(format!(
-                "experiment {p}: clock offset not estimated: on-board signals alone cannot tell it from the position of the vehicle (0 s assumed)"
-            ));
+        } else if lags.is_empty() {
+            if sw.clock {
+                warnings.push(format!(
+                    "experiment {p}: clock offset not estimated: on-board signals alone cannot tell it from the position of the vehicle (0 s assumed: give position-referenced times)"
+                ));
+            }
+            // on board: the speed from the sleeper-passing frequency v / l_s
+            if sw.speed {
+                let ls = sc.track.fastener_spacing_m;
+                let f0 = v0 / ls;
+                let best = e
+                    .sensors
+                    .iter()
+                    .enumerate()
+                    .filter(|(s, _)| active[*s])
+                    .map(|(s, _)| sleeper_frequency(&e.times_s, &e.values[s], &present[s], f0))
+                    .max_by(|a, b| a.1.total_cmp(&b.1));
+                if let Some((f, _)) = best {
+                    vf = (f / f0).clamp(
+                        nuisance::SPEED_FACTOR_RANGE.0,
+                        nuisance::SPEED_FACTOR_RANGE.1,
+                    );
+                    say(&format!(
+                        "experiment {p}: start value from the sleeper-passing frequency {f:.3} Hz: speed {:.3} km/h",
+                        sc.run.speed_kmh * vf
+                    ));
+                }
+            }
         }
         // the samples inside the run
         let dur_v = dur / vf;
