@@ -1235,13 +1235,18 @@ pub fn identify_field(
     model.row_sensor = sensor_of_row.clone();
     let model = model;
     let frozen: RefCell<Option<(DVector<f64>, DMatrix<f64>)>> = RefCell::new(None);
-    // per-sensor scale: the data's noise at first
+    // per-sensor scale: the data's noise at first, at least 1e-6 of the signal's peak (noise-
+    // free data would otherwise weigh infinitely)
     let mut sigma: Vec<Vec<f64>> = passes
         .iter()
         .map(|pd| {
             pd.noise_data
                 .iter()
-                .map(|&s| s.max(f64::MIN_POSITIVE))
+                .zip(&pd.meas)
+                .map(|(&s, m)| {
+                    let peak = m.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+                    s.max(1e-6 * peak).max(f64::MIN_POSITIVE)
+                })
                 .collect()
         })
         .collect();
@@ -1337,6 +1342,12 @@ pub fn identify_field(
         iterations += res.state().get_iter();
         theta =
             best_param(res.state()).ok_or_else(|| IdentifyError::Solver("no parameters".into()))?;
+        if let Some(i) = theta.iter().position(|v| !v.is_finite()) {
+            return Err(IdentifyError::Solver(format!(
+                "round {rounds}: the fit gave a non-finite {} (check the data for constant or extreme columns)",
+                lay.names[i]
+            )));
+        }
         let problem = res.problem.problem.expect("problem returned");
         // prediction and Jacobian at the optimum (support columns from within
         // REUSE_SUPPORT of it: the covariance and the test need them only to first order)
@@ -1355,8 +1366,10 @@ pub fn identify_field(
                     .filter(|&r| present[r])
                     .collect();
                 let mut ab: Vec<f64> = rows.iter().map(|&r| resid[r].abs()).collect();
+                let peak = pd.meas[s].iter().fold(0.0f64, |a, v| a.max(v.abs()));
                 let scale = (1.4826 * median(&mut ab))
                     .max(1e-6 * pd.noise_data[s])
+                    .max(1e-9 * peak)
                     .max(f64::MIN_POSITIVE);
                 sigma[p][s] = scale;
                 for &r in &rows {
