@@ -233,13 +233,25 @@ fn probe_effects() -> FieldEffects {
     f
 }
 
+/// A case for measuring: `PROBE` as above, `PROBE_SEED` (default 1), `PROBE_FAILED` as
+/// `K:GAMMA,...` with K the fastener of the stretch (default `10:1,47:0.5`).
 #[test]
 #[ignore]
 fn probe() {
+    let seed = std::env::var("PROBE_SEED").map_or(1, |s| s.parse().unwrap());
+    let failed: Vec<(f64, f64)> = std::env::var("PROBE_FAILED")
+        .unwrap_or_else(|_| "10:1,47:0.5".into())
+        .split(',')
+        .filter(|w| !w.is_empty())
+        .map(|w| {
+            let (k, g) = w.split_once(':').unwrap();
+            (common::fastener_x(k.parse().unwrap()), g.parse().unwrap())
+        })
+        .collect();
     run(&Case {
-        name: "field-like, k=10 gamma 1, k=47 gamma 0.5",
-        failed: &[(common::fastener_x(10), 1.0), (common::fastener_x(47), 0.5)],
-        seed: 1,
+        name: "probe",
+        failed: &failed,
+        seed,
         field: probe_effects(),
         search_x_m: STRETCH,
     });
