@@ -33,9 +33,17 @@ struct Row {
     wall_s: f64,
 }
 
-fn run(label: &str, sensors: Vec<Sensor>, noise: f64, seed: u64, method: Method) -> Row {
+/// Synthetic data of the stretch with these failures, written to a temporary directory and
+/// loaded back through its experiment file.
+fn synthesize(
+    failed: &[(f64, f64)],
+    sensors: Vec<Sensor>,
+    noise: f64,
+    seed: u64,
+    field: FieldEffects,
+) -> (tempfile::TempDir, ExperimentSet, synth::SynthData) {
     let mut sc = synth::stretch_scenario();
-    sc.track.failed_fasteners = FAILED
+    sc.track.failed_fasteners = failed
         .iter()
         .map(|&(x_m, gamma)| FailedFastener { x_m, gamma })
         .collect();
@@ -48,11 +56,16 @@ fn run(label: &str, sensors: Vec<Sensor>, noise: f64, seed: u64, method: Method)
         seed,
         search_x_m: (STRETCH_FROM_M, STRETCH_TO_M),
         declare_noise: false,
-        field: Default::default(),
+        field,
     };
     let data = synth::synthesize(&spec).unwrap();
     synth::write(dir.path(), &spec, &data).unwrap();
     let set = ExperimentSet::load(&dir.path().join("experiment.toml")).unwrap();
+    (dir, set, data)
+}
+
+fn run(label: &str, sensors: Vec<Sensor>, noise: f64, seed: u64, method: Method) -> Row {
+    let (_dir, set, _) = synthesize(&FAILED, sensors, noise, seed, FieldEffects::default());
     let mut opts = Options::from_set(&set);
     opts.method = method;
     let t0 = Instant::now();
@@ -149,25 +162,7 @@ fn field_row(
     seed: u64,
     field: FieldEffects,
 ) {
-    let mut sc = synth::stretch_scenario();
-    sc.track.failed_fasteners = FAILED_FIELD
-        .iter()
-        .map(|&(x_m, gamma)| FailedFastener { x_m, gamma })
-        .collect();
-    let dir = tempfile::tempdir().unwrap();
-    let spec = SynthSpec {
-        scenario: sc,
-        sensors,
-        rate_hz: 1000.0,
-        noise_fraction: 0.02,
-        seed,
-        search_x_m: (STRETCH_FROM_M, STRETCH_TO_M),
-        declare_noise: false,
-        field,
-    };
-    let data = synth::synthesize(&spec).unwrap();
-    synth::write(dir.path(), &spec, &data).unwrap();
-    let mut set = ExperimentSet::load(&dir.path().join("experiment.toml")).unwrap();
+    let (_dir, mut set, data) = synthesize(&FAILED_FIELD, sensors, 0.02, seed, field);
     set.search.method = Method::Field;
     set.search.field.switches = switches;
     let opts = Options::from_set(&set);

@@ -74,6 +74,21 @@ fn run(sc: &Scenario) -> Vec<Vec<f64>> {
     out
 }
 
+/// The read-outs of the sensitivities at the start and after each of `STEPS` steps.
+fn carry<R>(
+    sim: &mut Simulation,
+    sens: &mut Sensitivities,
+    read: impl Fn(&Sensitivities) -> R,
+) -> Vec<R> {
+    let mut out = vec![read(sens)];
+    for _ in 0..STEPS {
+        sim.step().unwrap();
+        sens.step(sim).unwrap();
+        out.push(read(sens));
+    }
+    out
+}
+
 /// Central differences `D(h) = (y(p + h) - y(p - h)) / 2h` at `h`, `h/2`, `h/4` (each run a
 /// triple `(h, y(p + h), y(p - h))`), extrapolated twice (Richardson): truncation error
 /// O(h^6).
@@ -124,12 +139,7 @@ fn sensitivities_match_central_finite_differences() {
         }
         rows
     };
-    let mut exact = vec![read(&sens)];
-    for _ in 0..STEPS {
-        sim.step().unwrap();
-        sens.step(&sim).unwrap();
-        exact.push(read(&sens));
-    }
+    let exact = carry(&mut sim, &mut sens, read);
 
     let h = 0.04;
     let mut names: Vec<String> = SENSORS_X_M
@@ -250,12 +260,7 @@ fn support_parameter_sensitivities_match_finite_differences() {
         }
         rows
     };
-    let mut exact = vec![read(&sens)];
-    for _ in 0..STEPS {
-        sim.step().unwrap();
-        sens.step(&sim).unwrap();
-        exact.push(read(&sens));
-    }
+    let exact = carry(&mut sim, &mut sens, read);
     // the same read-outs of a run: rail displacement at the sensors, the contact forces
     let pick = |y: &[f64]| {
         let mut v = vec![y[0], y[2]];
