@@ -30,6 +30,18 @@ pub struct SynthArgs {
     /// from -9.8 m and the vehicle from x_front = 30 m for 75 m (it crosses 40.2 .. 90.2 m).
     #[arg(long)]
     pub scenario: Option<PathBuf>,
+    /// A pass over a line of this many metres of fasteners from 40.2 m (for `railtwin
+    /// identify-line`): the rail and the run sized for it (the rear wheelset passes 10 m
+    /// beyond the last fastener), the data simulated on a moving window of rail,
+    /// --from/--to set to the line's fasteners, and, without --sensor, the on-board
+    /// sensors of wheelsets 1 and 4 (contact force, wheelset acceleration, rail deflection).
+    #[arg(long, value_name = "M", conflicts_with = "scenario")]
+    pub line_m: Option<f64>,
+    /// A rail profile generated from a standard spectrum (german-low, german-high, fra-4,
+    /// fra-5, fra-6; wavelengths 1 to 80 m, phases from --seed) under the data, and written
+    /// to the experiment file's scenario (the profile is given to the fit).
+    #[arg(long, value_name = "NAME")]
+    pub spectrum: Option<railtwin_model::Spectrum>,
     /// A failed fastener, `X_M:GAMMA` (repeatable); replaces the scenario's failed fasteners.
     #[arg(long, value_name = "X_M:GAMMA", value_parser = parse_failed)]
     pub failed: Vec<FailedFastener>,
@@ -322,9 +334,20 @@ pub fn parse_sensor(s: &str) -> Result<Sensor, String> {
 }
 
 pub fn run(args: SynthArgs) -> Result<(), CliError> {
-    let sc = match &args.scenario {
-        Some(p) => scenario_file::load(Some(p))?,
-        None => synth::stretch_scenario(),
+    let sc = match (&args.scenario, args.line_m) {
+        (Some(p), _) => scenario_file::load(Some(p))?,
+        (None, Some(l)) => {
+            if !(l.is_finite() && (1.0..=100_000.0).contains(&l)) {
+                return Err(CliError::BadFile {
+                    path: PathBuf::from("command line"),
+                    message: format!("--line-m: {l}: allowed 1 <= length <= 100000 m"),
+                });
+            }
+            let mut sc = synth::line_scenario(l);
+            sc.run.moving_window = true;
+            sc
+        }
+        (None, None) => synth::stretch_scenario(),
     };
     let spec = spec(&args, sc)?;
     eprintln!(
@@ -353,6 +376,17 @@ pub fn spec(args: &SynthArgs, mut sc: railtwin_model::Scenario) -> Result<SynthS
     if !args.failed.is_empty() {
         sc.track.failed_fasteners = args.failed.clone();
     }
+    if let Some(sp) = args.spectrum {
+        sc.irregularity = Some(railtwin_model::IrregularityParams {
+            spectrum: Some(sp),
+            seed: args.seed,
+            ..Default::default()
+        });
+    }
+    let (from, to) = match args.line_m {
+        Some(l) => synth::line_search_m(l),
+        None => (args.from, args.to),
+    };
     let bad = |key: &str, message: String| CliError::BadFile {
         path: PathBuf::from("command line"),
         message: format!("{key}: {message}"),
@@ -366,10 +400,10 @@ pub fn spec(args: &SynthArgs, mut sc: railtwin_model::Scenario) -> Result<SynthS
     if !(args.rate_hz.is_finite() && args.rate_hz > 0.0) {
         return Err(bad("--rate-hz", format!("{}: allowed > 0", args.rate_hz)));
     }
-    if args.from.partial_cmp(&args.to) != Some(std::cmp::Ordering::Less) {
+    if from.partial_cmp(&to) != Some(std::cmp::Ordering::Less) {
         return Err(bad(
             "--from/--to",
-            format!("{} .. {}: --from must be below --to", args.from, args.to),
+            format!("{} .. {}: --from must be below --to", from, to),
         ));
     }
     sc.validate().map_err(|source| CliError::Model {
@@ -377,6 +411,9 @@ pub fn spec(args: &SynthArgs, mut sc: railtwin_model::Scenario) -> Result<SynthS
         source,
     })?;
     let mut sensors = args.sensor.clone();
+    if args.line_m.is_some() && sensors.is_empty() && args.wayside_every.is_none() {
+        sensors = synth::on_board_sensors(&[0, 3]);
+    }
     if let Some(n) = args.wayside_every {
         if !args.wayside_quantity.is_wayside() {
             return Err(bad(
@@ -388,8 +425,8 @@ pub fn spec(args: &SynthArgs, mut sc: railtwin_model::Scenario) -> Result<SynthS
             &sc,
             args.wayside_quantity,
             n,
-            args.from,
-            args.to,
+            from,
+            to,
         ));
     }
     if sensors.is_empty() {
@@ -418,7 +455,7 @@ pub fn spec(args: &SynthArgs, mut sc: railtwin_model::Scenario) -> Result<SynthS
         rate_hz: args.rate_hz,
         noise_fraction: args.noise,
         seed: args.seed,
-        search_x_m: (args.from, args.to),
+        search_x_m: (from, to),
         declare_noise: args.declare_noise,
         field,
     })

@@ -10,6 +10,7 @@ pub mod cli_error;
 pub mod cmd_bench;
 pub mod cmd_fmu;
 pub mod cmd_identify;
+pub mod cmd_identify_line;
 pub mod cmd_paper;
 pub mod cmd_profile;
 pub mod cmd_simulate;

@@ -5,8 +5,8 @@ use std::process::ExitCode;
 use clap::{Parser, Subcommand};
 
 use railtwin_cli::{
-    cmd_bench, cmd_fmu, cmd_identify, cmd_paper, cmd_profile, cmd_simulate, cmd_synth, cmd_verify,
-    scenario_file, CliError,
+    cmd_bench, cmd_fmu, cmd_identify, cmd_identify_line, cmd_paper, cmd_profile, cmd_simulate,
+    cmd_synth, cmd_verify, scenario_file, CliError,
 };
 
 /// Simulate a metro vehicle running over a direct-fixation track whose rail fasteners may
@@ -63,6 +63,8 @@ enum Command {
     Bench(cmd_bench::BenchArgs),
     /// Identify failed fasteners (gamma per fastener, with its std) from measured responses.
     Identify(cmd_identify::IdentifyArgs),
+    /// Map every fastener of a whole line from one long on-board pass, in segments.
+    IdentifyLine(cmd_identify_line::IdentifyLineArgs),
     /// Make synthetic measurements (and a matching experiment file) from a scenario.
     Synth(Box<cmd_synth::SynthArgs>),
     /// Run the analytic and convergence checks of the model (pass/fail table).
@@ -89,6 +91,7 @@ fn run(cli: Cli) -> Result<(), CliError> {
         Command::Profile(args) => cmd_profile::run(args),
         Command::Bench(args) => cmd_bench::run(args),
         Command::Identify(args) => cmd_identify::run(args),
+        Command::IdentifyLine(args) => cmd_identify_line::run(args),
         Command::Synth(args) => cmd_synth::run(*args),
         Command::Verify(args) => cmd_verify::run(args),
     }

@@ -57,7 +57,7 @@ use std::sync::atomic::{AtomicU64, Ordering};
 
 use crate::error::IdentifyError;
 use crate::experiment::{Candidate, ExperimentSet, Place, Quantity};
-use crate::forward::{contributions, sample_run, Columns, ScenarioRunner};
+use crate::forward::{contributions, sample_run, sample_run_reach, Columns, ScenarioRunner};
 use crate::identify::{
     Detection, FastenerEstimate, Identification, IdentifyResult, Options, SensorFit,
 };
@@ -78,6 +78,19 @@ pub struct FieldSettings {
     pub mesh_check: bool,
     /// How many times finer that mesh is (2: elements of half the length).
     pub mesh_refine: u32,
+    /// Least number of beam elements per fastener spacing of the fit's rail when on-board
+    /// signals are fitted (in-process model). They are read under the moving wheel, between
+    /// the rail's nodes, where the paper's mesh of one element per spacing is least exact:
+    /// on field-like data its error there is larger than the mesh correction can settle
+    /// (one failure of two found), with two elements it settles in two rounds.
+    pub on_board_elements_per_spacing: u32,
+    /// Reach of a fastener's sensitivity beyond the vehicle, m (`None`: carried through
+    /// the whole run). A fastener's Jacobian column is computed only while the vehicle is
+    /// within this distance of it, and taken as zero before and after
+    /// ([`railtwin_model::Sensitivities::set_reach`]): 12 m leaves 1.6e-3 of the column
+    /// (the car body's response after the vehicle has passed) and carries about 40 % of
+    /// the columns of a stretch at a time.
+    pub sensitivity_reach_m: Option<f64>,
     /// Whether a fastener's support parameter scales its damping with its stiffness (as
     /// gamma does) or its stiffness only (as the scatter of pads does).
     pub support_damping: bool,
@@ -92,6 +105,8 @@ impl Default for FieldSettings {
             max_rounds: 8,
             mesh_check: true,
             mesh_refine: 2,
+            on_board_elements_per_spacing: 2,
+            sensitivity_reach_m: Some(12.0),
             support_damping: true,
         }
     }
@@ -420,6 +435,9 @@ struct FieldModel<'a> {
     row_sensor: Vec<(usize, usize)>,
     /// Factor on the rail mesh (1: the experiment's mesh; 2: the mesh-error check).
     refine: u32,
+    /// Reach of the sensitivities beyond the vehicle, m (see
+    /// [`FieldSettings::sensitivity_reach_m`]).
+    reach_m: Option<f64>,
     runs: AtomicU64,
     columns: AtomicU64,
 }
@@ -504,7 +522,8 @@ impl FieldModel<'_> {
             }
             let results: Vec<(Vec<f64>, Vec<f64>)> = tasks
                 .par_iter()
-                .map(|t| match t {
+                .enumerate()
+                .map(|(ti, t)| match t {
                     Task::Main(_) if self.runner.is_some() => {
                         self.runs.fetch_add(1, Ordering::Relaxed);
                         let r = self.runner.expect("checked");
@@ -513,8 +532,18 @@ impl FieldModel<'_> {
                     Task::Main(cols) => {
                         self.runs.fetch_add(1, Ordering::Relaxed);
                         self.columns.fetch_add(cols.len() as u64, Ordering::Relaxed);
-                        sample_run(&sc, &pd.sensors, 3 * nu, &contrib, Columns::Support(cols))
-                            .map_err(err)
+                        // the first task gives the prediction; the others stop once their
+                        // columns are out of the vehicle's reach
+                        sample_run_reach(
+                            &sc,
+                            &pd.sensors,
+                            3 * nu,
+                            &contrib,
+                            Columns::Support(cols),
+                            self.reach_m,
+                            ti == 0,
+                        )
+                        .map_err(err)
                     }
                     Task::Fd { which, sign } => {
                         self.runs.fetch_add(1, Ordering::Relaxed);
@@ -1023,6 +1052,34 @@ fn wheelset_lag_speed(
     (lag > 0.0).then(|| (d / lag, c))
 }
 
+/// On board: the speed (m/s) of the pass `e` from its record alone, as the field method
+/// starts from it: the sleeper-passing frequency of the sensor that shows it best, refined
+/// by the front-to-rear wheelset delay; `None` without on-board sensors.
+pub(crate) fn on_board_speed_m_s(e: &crate::experiment::Experiment) -> Option<f64> {
+    let sc = &e.scenario;
+    let ls = sc.track.fastener_spacing_m;
+    let v0 = sc.run.speed_m_s();
+    let present: Vec<Vec<bool>> = e
+        .values
+        .iter()
+        .map(|v| v.iter().map(|x| x.is_finite()).collect())
+        .collect();
+    let active: Vec<bool> = e.sensors.iter().map(|s| !s.quantity.is_wayside()).collect();
+    let (f, _) = e
+        .sensors
+        .iter()
+        .enumerate()
+        .filter(|(s, _)| active[*s])
+        .map(|(s, _)| sleeper_frequency(&e.times_s, &e.values[s], &present[s], v0 / ls))
+        .max_by(|a, b| a.1.total_cmp(&b.1))?;
+    let v = f * ls;
+    let offs = sc.vehicle.wheelset_offsets_m();
+    match wheelset_lag_speed(e, &active, &present, &offs, ls, v) {
+        Some((vr, c)) if c > 0.0 && (vr / v - 1.0).abs() < 0.01 => Some(vr),
+        _ => Some(v),
+    }
+}
+
 /// The frequency (Hz) within +-5 % of `f0` at which the de-meaned signal has the most power
 /// at it and its second and third harmonics (a scan in steps of 0.02 % of `f0`, refined by
 /// a parabola), and that power relative to the signal's variance.
@@ -1122,7 +1179,7 @@ fn cov_prior_sd(lay: &Layout, i: usize, tau_h: f64, failed: &[bool]) -> f64 {
 /// How far beside the search range a fastener still moves the fitted data: `pi / beta`, the
 /// first zero of a Winkler beam's static deflection, with `beta = (k_f / (l_s 4 E I))^(1/4)`
 /// (the fasteners smeared over their spacing), m. About 3.2 m on the paper's track.
-fn guard_length_m(sc: &Scenario) -> f64 {
+pub(crate) fn guard_length_m(sc: &Scenario) -> f64 {
     let t = &sc.track;
     let ei = t.rail_youngs_modulus_pa * t.rail_second_moment_m4;
     let beta = (t.fastener_stiffness_n_per_m / t.fastener_spacing_m / (4.0 * ei)).powf(0.25);
@@ -1156,6 +1213,28 @@ fn guard_fasteners(set: &ExperimentSet) -> Vec<Candidate> {
         .collect()
 }
 
+/// `set` with the fit's rail refined to `on_board_elements_per_spacing` if it fits on-board
+/// signals with the in-process model on a coarser rail, `None` otherwise.
+fn on_board_mesh(
+    set: &ExperimentSet,
+    settings: &FieldSettings,
+    black_box: bool,
+) -> Option<ExperimentSet> {
+    let n = settings.on_board_elements_per_spacing;
+    let coarse = set.experiments.iter().any(|e| {
+        e.scenario.track.elements_per_spacing < n
+            && e.sensors.iter().any(|s| !s.quantity.is_wayside())
+    });
+    if black_box || !coarse {
+        return None;
+    }
+    let mut out = set.clone();
+    for e in &mut out.experiments {
+        e.scenario.track.elements_per_spacing = e.scenario.track.elements_per_spacing.max(n);
+    }
+    Some(out)
+}
+
 /// Identifies the fasteners of `set` with every nuisance of `settings`.
 // rows are addressed by (sensor, sample) arithmetic over several buffers
 #[allow(clippy::needless_range_loop)]
@@ -1179,6 +1258,19 @@ pub fn identify_field(
     let mut warnings = Vec::new();
     let mut flagged = Vec::new();
     let sw = settings.switches;
+    let refined;
+    let set = match on_board_mesh(set, settings, runner.is_some()) {
+        Some(s) => {
+            say(&format!(
+                "on-board signals: the fit's rail has {} elements per fastener spacing (the file's {}; on-board signals are read between the nodes)",
+                settings.on_board_elements_per_spacing,
+                set.experiments[0].scenario.track.elements_per_spacing
+            ));
+            refined = s;
+            &refined
+        }
+        None => set,
+    };
 
     // 1. The passes: masks, noise from the data, a nominal run for the start values.
     let mut passes: Vec<PassData> = Vec::new();
@@ -1480,6 +1572,7 @@ pub fn identify_field(
         n_rows,
         row_sensor: Vec::new(),
         refine: 1,
+        reach_m: settings.sensitivity_reach_m,
         runs: AtomicU64::new(init_runs),
         columns: AtomicU64::new(0),
     };

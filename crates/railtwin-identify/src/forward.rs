@@ -195,6 +195,21 @@ pub(crate) fn sample_run(
     contributions: &[Contribution],
     columns: Columns,
 ) -> Result<(Vec<f64>, Vec<f64>), ModelError> {
+    sample_run_reach(sc, sensors, n_samples, contributions, columns, None, true)
+}
+
+/// [`sample_run`] with the sensitivities carried only within `reach_m` of the vehicle
+/// ([`Sensitivities::set_reach`]); without `need_pred` the run stops once every column is
+/// retired (the predictions are then incomplete, the Jacobian is not).
+pub(crate) fn sample_run_reach(
+    sc: &Scenario,
+    sensors: &[Sensor],
+    n_samples: usize,
+    contributions: &[Contribution],
+    columns: Columns,
+    reach_m: Option<f64>,
+    need_pred: bool,
+) -> Result<(Vec<f64>, Vec<f64>), ModelError> {
     let mut sim = Simulation::new(sc)?;
     let m = columns.len();
     let mut sens = match columns {
@@ -202,6 +217,9 @@ pub(crate) fn sample_run(
         Columns::Gamma(idx) => Some(Sensitivities::new(&sim, idx)?),
         Columns::Support(sp) => Some(Sensitivities::of_support(&sim, sp)?),
     };
+    if let (Some(s), Some(r)) = (sens.as_mut(), reach_m) {
+        s.set_reach(&sim, r);
+    }
     let points: Vec<Option<RailPoint>> = sensors
         .iter()
         .map(|s| match s.place {
@@ -216,6 +234,9 @@ pub(crate) fn sample_run(
     let mut buf = vec![0.0; m];
     let mut ci = 0;
     for step in 0..=last_step {
+        if !need_pred && sens.as_ref().is_some_and(|s| s.all_retired()) {
+            break;
+        }
         if step > 0 {
             sim.step()?;
             if let Some(s) = sens.as_mut() {

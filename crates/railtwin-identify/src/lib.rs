@@ -16,6 +16,8 @@
 //! - [`field`]: field data: supports both ways against an estimated healthy population, a
 //!   test at a stated false-alarm rate, nuisances ([`nuisance`]) fitted jointly, the mesh's
 //!   error corrected, masks, robust weights and sensor flags;
+//! - [`line`]: whole lines: a long on-board record in overlapping segments of constant
+//!   cost, the pass's nuisances shared, the fastener map stitched;
 //! - [`synth`]: synthetic measurements from a scenario with known gammas.
 
 pub mod error;
@@ -24,6 +26,7 @@ pub mod field;
 pub mod fmu_model;
 pub mod forward;
 pub mod identify;
+pub mod line;
 pub mod nuisance;
 pub mod solver;
 pub mod synth;

@@ -34,6 +34,26 @@ pub fn stretch_scenario() -> Scenario {
     sc
 }
 
+/// A pass over a line whose search range is the `length_m` of fasteners from
+/// [`STRETCH_FROM_M`]: the rail and the vehicle's start as in [`stretch_scenario`], the run
+/// long enough for the rear wheelset to pass 10 m beyond the range's end, and the rail 20 m
+/// beyond the front wheelset's end.
+pub fn line_scenario(length_m: f64) -> Scenario {
+    let mut sc = stretch_scenario();
+    let ls = sc.track.fastener_spacing_m;
+    let n = (length_m / ls).round().max(1.0);
+    sc.run.distance_m = n * ls + 35.0;
+    sc.track.x_end_m = sc.run.x_front_start_m + sc.run.distance_m + 20.0 + 0.2;
+    sc
+}
+
+/// The search range of [`line_scenario`]: its first and last fastener, m.
+pub fn line_search_m(length_m: f64) -> (f64, f64) {
+    let ls = Scenario::default().track.fastener_spacing_m;
+    let n = (length_m / ls).round().max(1.0);
+    (STRETCH_FROM_M, STRETCH_FROM_M + (n - 1.0) * ls)
+}
+
 /// What to synthesise.
 #[derive(Debug, Clone)]
 pub struct SynthSpec {
@@ -232,9 +252,10 @@ pub fn synthesize(spec: &SynthSpec) -> Result<SynthData, IdentifyError> {
     };
     let n = times_s.len();
     let model_times: Vec<f64> = times_s.iter().map(|t| t + fe.clock_offset_s).collect();
+    // the scenario's own rail: the whole rail, or a moving window for a long line (the data
+    // then differ from the fit's whole-rail model by the window's truncation as well)
     let mut run_sc = sc.clone();
     run_sc.output.rail_sensors_x_m.clear();
-    run_sc.run.moving_window = false;
     let (pred, _) = sample_run(
         &run_sc,
         &spec.sensors,
@@ -441,6 +462,8 @@ pub fn write(dir: &Path, spec: &SynthSpec, data: &SynthData) -> Result<(), Ident
     }
     let mut healthy = spec.scenario.clone();
     healthy.track.failed_fasteners.clear();
+    // the fit differentiates whole-rail steps
+    healthy.run.moving_window = false;
     let exp = ExperimentOut {
         measurements: MeasOut {
             file: "measurements.csv",

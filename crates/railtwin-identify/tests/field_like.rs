@@ -29,7 +29,10 @@ const STRETCH: (f64, f64) = (common::X_FROM_M, common::X_TO_M);
 
 fn run(case: &Case) -> Run {
     let dir = tempfile::tempdir().unwrap();
-    let sc = common::scenario(case.failed);
+    let mut sc = common::scenario(case.failed);
+    if let Ok(n) = std::env::var("PROBE_FIT_MESH") {
+        sc.track.elements_per_spacing = n.parse().unwrap();
+    }
     let sensors = if case.on_board {
         common::on_board()
     } else {

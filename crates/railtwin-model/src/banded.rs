@@ -227,6 +227,17 @@ impl BandedLdl {
     /// row operation runs over `m` contiguous values. Used by the forward sensitivities, which
     /// carry one column per parameter.
     pub fn solve_many_in_place(&self, b: &mut [f64], m: usize) {
+        self.solve_many_in_place_cols(b, m, std::slice::from_ref(&(0..m)));
+    }
+
+    /// [`Self::solve_many_in_place`] for the columns in `cols` only (ranges within `0..m`);
+    /// the other columns of `b` are left as they are.
+    pub fn solve_many_in_place_cols(
+        &self,
+        b: &mut [f64],
+        m: usize,
+        cols: &[std::ops::Range<usize>],
+    ) {
         let n = self.n();
         assert_eq!(b.len(), n * m, "solve_many_in_place: length mismatch");
         if m == 0 {
@@ -240,8 +251,10 @@ impl BandedLdl {
                 let lik = self.l[k - 1][i];
                 if lik != 0.0 {
                     let prev = &before[(i - k) * m..(i - k + 1) * m];
-                    for (r, p) in row.iter_mut().zip(prev) {
-                        *r -= lik * p;
+                    for c in cols {
+                        for (r, p) in row[c.clone()].iter_mut().zip(&prev[c.clone()]) {
+                            *r -= lik * p;
+                        }
                     }
                 }
             }
@@ -251,13 +264,17 @@ impl BandedLdl {
             let (head, after) = b.split_at_mut((i + 1) * m);
             let row = &mut head[i * m..];
             let di = self.inv_d[i];
-            row.iter_mut().for_each(|r| *r *= di);
+            for c in cols {
+                row[c.clone()].iter_mut().for_each(|r| *r *= di);
+            }
             for k in 1..=BAND.min(n - 1 - i) {
                 let lki = self.u[k - 1][i];
                 if lki != 0.0 {
                     let next = &after[(k - 1) * m..k * m];
-                    for (r, x) in row.iter_mut().zip(next) {
-                        *r -= lki * x;
+                    for c in cols {
+                        for (r, x) in row[c.clone()].iter_mut().zip(&next[c.clone()]) {
+                            *r -= lki * x;
+                        }
                     }
                 }
             }

@@ -106,6 +106,8 @@ impl SupportParam {
 struct Param {
     /// (DOF, `-dk/dp` N/m, `-dc/dp` N s/m).
     terms: Vec<(usize, f64, f64)>,
+    /// Positions of its first and last fastener, m.
+    x_range: (f64, f64),
 }
 
 /// Forward sensitivities `d(state)/d(gamma_k)` for a list of fasteners, in step with a
@@ -142,6 +144,14 @@ pub struct Sensitivities {
     ta: VehicleMat,
     /// Per wheel: contact force sensitivities, N per unit gamma.
     df: [Vec<f64>; 4],
+    /// Reach of a parameter's influence beyond the vehicle, m (`None`: every parameter is
+    /// carried through the whole run). See [`Sensitivities::set_reach`].
+    reach_m: Option<f64>,
+    /// Per parameter: carried in this step; retired (the vehicle has left its reach).
+    active: Vec<bool>,
+    retired: Vec<bool>,
+    /// The active parameters as ranges of consecutive indices.
+    ranges: Vec<std::ops::Range<usize>>,
 }
 
 fn mismatch(reason: impl Into<String>) -> ModelError {
@@ -167,23 +177,54 @@ fn band_rows(a: &SymBanded) -> Vec<[f64; 2 * BAND + 1]> {
         .collect()
 }
 
-/// `Y = A X` for a banded `A` given by [`band_rows`] and `n x m` row-major `X`, `Y`.
-fn band_mul_many(rows: &[[f64; 2 * BAND + 1]], x: &[f64], y: &mut [f64], m: usize) {
+/// `Y = A X` for a banded `A` given by [`band_rows`] and `n x m` row-major `X`, `Y`, in the
+/// columns `cols` (the others of `Y` are left as they are).
+fn band_mul_many(
+    rows: &[[f64; 2 * BAND + 1]],
+    x: &[f64],
+    y: &mut [f64],
+    m: usize,
+    cols: &[std::ops::Range<usize>],
+) {
     let n = rows.len();
     for (i, row) in rows.iter().enumerate() {
         let out = &mut y[i * m..(i + 1) * m];
-        out.iter_mut().for_each(|v| *v = 0.0);
+        for cr in cols {
+            out[cr.clone()].iter_mut().for_each(|v| *v = 0.0);
+        }
         for (c, &a) in row.iter().enumerate() {
             let j = i as i64 - BAND as i64 + c as i64;
             if a == 0.0 || j < 0 || j as usize >= n {
                 continue;
             }
             let xj = &x[j as usize * m..(j as usize + 1) * m];
-            for (o, v) in out.iter_mut().zip(xj) {
-                *o += a * v;
+            for cr in cols {
+                for (o, v) in out[cr.clone()].iter_mut().zip(&xj[cr.clone()]) {
+                    *o += a * v;
+                }
             }
         }
     }
+}
+
+/// Ranges of consecutive `true` indices.
+fn runs(flags: &[bool]) -> Vec<std::ops::Range<usize>> {
+    let mut out = Vec::new();
+    let mut start = None;
+    for (i, &f) in flags.iter().enumerate() {
+        match (f, start) {
+            (true, None) => start = Some(i),
+            (false, Some(a)) => {
+                out.push(a..i);
+                start = None;
+            }
+            _ => {}
+        }
+    }
+    if let Some(a) = start {
+        out.push(a..flags.len());
+    }
+    out
 }
 
 /// `sum_k N_k x[dof_k, p]` for column `p` of an `n x m` row-major field.
@@ -255,6 +296,7 @@ impl Sensitivities {
         let mut params = Vec::with_capacity(m);
         for sp in support {
             let mut terms = Vec::with_capacity(sp.terms.len());
+            let mut x_range = (f64::INFINITY, f64::NEG_INFINITY);
             for term in &sp.terms {
                 let f = rail.fasteners.get(term.fastener).ok_or_else(|| {
                     ModelError::InvalidParameter {
@@ -265,9 +307,10 @@ impl Sensitivities {
                 })?;
                 if let Some(i) = rail.u_dof(f.node) {
                     terms.push((i, -term.dk_n_per_m, -term.dc_n_s_per_m));
+                    x_range = (x_range.0.min(f.x_m), x_range.1.max(f.x_m));
                 }
             }
-            params.push(Param { terms });
+            params.push(Param { terms, x_range });
         }
         let not_pd = |what: &str| ModelError::InvalidParameter {
             key: "track".into(),
@@ -326,6 +369,10 @@ impl Sensitivities {
             tv: VehicleMat::zeros(m),
             ta: VehicleMat::zeros(m),
             df: std::array::from_fn(|_| vec![0.0; m]),
+            reach_m: None,
+            active: vec![true; m],
+            retired: vec![false; m],
+            ranges: runs(&vec![true; m]),
         };
         s.static_start(sim)?;
         Ok(s)
@@ -347,7 +394,13 @@ impl Sensitivities {
         self.sq.copy_from_slice(&forcing);
         k.solve_many_in_place(&mut self.sq, m);
         // rail accelerations: M a = F - K u (v = 0): M da = k_f u0_i e_i - K s0 (~0)
-        band_mul_many(&band_rows(&rail.stiffness), &self.sq, &mut self.work, m);
+        band_mul_many(
+            &band_rows(&rail.stiffness),
+            &self.sq,
+            &mut self.work,
+            m,
+            std::slice::from_ref(&(0..m)),
+        );
         for (a, (f, ks)) in self.sa.iter_mut().zip(forcing.iter().zip(&self.work)) {
             *a = f - ks;
         }
@@ -393,6 +446,78 @@ impl Sensitivities {
         self.m
     }
 
+    /// Carries a parameter only while the vehicle is within `reach_m` of its fasteners:
+    /// from when the front wheelset comes within `reach_m` of its first fastener until the
+    /// rear wheelset is `reach_m` past its last one; before and after, its sensitivities are
+    /// taken as zero (a parameter on every fastener, such as a global stiffness factor, is
+    /// carried throughout). A fastener's influence on the rail under a load decays as
+    /// `exp(-beta x)` (`beta` about 1 /m on the paper's track) and the vehicle's response
+    /// to it decays after the vehicle has passed, so the truncation error falls fast with
+    /// the reach (measured in the tests). Call at the static start, before any step.
+    pub fn set_reach(&mut self, sim: &Simulation, reach_m: f64) {
+        self.reach_m = Some(reach_m);
+        self.update_activity(sim.wheelset_x_m());
+    }
+
+    /// Parameters carried in the last step.
+    pub fn active_params(&self) -> usize {
+        self.active.iter().filter(|&&a| a).count()
+    }
+
+    /// Whether every parameter is retired (the vehicle has left the reach of all of them:
+    /// their sensitivities are zero from now on).
+    pub fn all_retired(&self) -> bool {
+        self.reach_m.is_some() && self.retired.iter().all(|&r| r)
+    }
+
+    fn zero_param(&mut self, p: usize) {
+        let m = self.m;
+        for i in 0..self.n {
+            self.sq[i * m + p] = 0.0;
+            self.sv[i * m + p] = 0.0;
+            self.sa[i * m + p] = 0.0;
+        }
+        for r in 0..VEHICLE_DOFS {
+            self.tz[(r, p)] = 0.0;
+            self.tv[(r, p)] = 0.0;
+            self.ta[(r, p)] = 0.0;
+        }
+        for d in &mut self.df {
+            d[p] = 0.0;
+        }
+    }
+
+    /// Which parameters the vehicle at `wheels_x` (m) reaches (see [`Self::set_reach`]).
+    fn update_activity(&mut self, wheels_x: [f64; 4]) {
+        let Some(reach) = self.reach_m else {
+            return;
+        };
+        let front = wheels_x.iter().fold(f64::NEG_INFINITY, |a, &x| a.max(x));
+        let rear = wheels_x.iter().fold(f64::INFINITY, |a, &x| a.min(x));
+        let mut changed = false;
+        for p in 0..self.m {
+            if self.retired[p] {
+                continue;
+            }
+            let (x0, x1) = self.params[p].x_range;
+            let gone = rear > x1 + reach;
+            let on = !gone && front >= x0 - reach;
+            if gone {
+                self.retired[p] = true;
+            }
+            if on != self.active[p] {
+                changed = true;
+                if self.active[p] {
+                    self.zero_param(p);
+                }
+                self.active[p] = on;
+            }
+        }
+        if changed {
+            self.ranges = runs(&self.active);
+        }
+    }
+
     fn ensure_columns(&mut self, w: usize) {
         let p = self.points[w];
         if self.cache_element[w] == p.element {
@@ -418,37 +543,50 @@ impl Sensitivities {
             )));
         }
         let (n, m, nm) = (self.n, self.m, self.nm);
+        self.update_activity(sim.wheelset_x_m());
+        let cols = std::mem::take(&mut self.ranges);
         // 1. R = M (a0 s + a2 v + a3 a) + C (a1 s + a4 v + a5 a) + e_i (k_f u1_i + c_f v1_i)
-        for (h, ((q, v), a)) in self
-            .work
-            .iter_mut()
-            .zip(self.sq.iter().zip(&self.sv).zip(&self.sa))
-        {
-            *h = nm.a0 * q + nm.a2 * v + nm.a3 * a;
+        for i in 0..n {
+            for cr in &cols {
+                let row = i * m + cr.start..i * m + cr.end;
+                for (h, ((q, v), a)) in self.work[row.clone()].iter_mut().zip(
+                    self.sq[row.clone()]
+                        .iter()
+                        .zip(&self.sv[row.clone()])
+                        .zip(&self.sa[row]),
+                ) {
+                    *h = nm.a0 * q + nm.a2 * v + nm.a3 * a;
+                }
+            }
         }
-        band_mul_many(&self.mass_rows, &self.work, &mut self.work2, m);
+        band_mul_many(&self.mass_rows, &self.work, &mut self.work2, m, &cols);
         let r = &mut self.work2;
         for (i, &c) in self.damping_diag.iter().enumerate() {
             if c == 0.0 {
                 continue;
             }
-            let row = i * m..(i + 1) * m;
-            for (((ri, q), v), a) in r[row.clone()]
-                .iter_mut()
-                .zip(&self.sq[row.clone()])
-                .zip(&self.sv[row.clone()])
-                .zip(&self.sa[row])
-            {
-                *ri += c * (nm.a1 * q + nm.a4 * v + nm.a5 * a);
+            for cr in &cols {
+                let row = i * m + cr.start..i * m + cr.end;
+                for (((ri, q), v), a) in r[row.clone()]
+                    .iter_mut()
+                    .zip(&self.sq[row.clone()])
+                    .zip(&self.sv[row.clone()])
+                    .zip(&self.sa[row])
+                {
+                    *ri += c * (nm.a1 * q + nm.a4 * v + nm.a5 * a);
+                }
             }
         }
         for (p, par) in self.params.iter().enumerate() {
+            if !self.active[p] {
+                continue;
+            }
             for &(i, kf, cf) in &par.terms {
                 r[i * m + p] += kf * st.rail_q[i] + cf * st.rail_v[i];
             }
         }
         // s_free = K_hat^{-1} R
-        self.k_hat.solve_many_in_place(r, m);
+        self.k_hat.solve_many_in_place_cols(r, m, &cols);
         // 2. vehicle free response
         let hm = &self.tz * nm.a0 + &self.tv * nm.a2 + &self.ta * nm.a3;
         let hc = &self.tz * nm.a1 + &self.tv * nm.a4 + &self.ta * nm.a5;
@@ -480,7 +618,7 @@ impl Sensitivities {
         let jac = Matrix4::identity() + a * Matrix4::from_diagonal(&kc);
         let lu = jac.lu();
         let s_free = &self.work2;
-        for p in 0..m {
+        for p in cols.iter().flat_map(|c| c.clone()) {
             let dd = Vector4::from_fn(|j, _| {
                 z_free[(wheel_dof(j), p)] - interpolate_col(&self.points[j], s_free, m, p)
             });
@@ -499,8 +637,10 @@ impl Sensitivities {
             for j in 0..4 {
                 let wij = self.wheel_response[j][i];
                 if wij != 0.0 {
-                    for (o, d) in row.iter_mut().zip(&self.df[j]) {
-                        *o += wij * d;
+                    for cr in &cols {
+                        for (o, d) in row[cr.clone()].iter_mut().zip(&self.df[j][cr.clone()]) {
+                            *o += wij * d;
+                        }
                     }
                 }
             }
@@ -516,18 +656,23 @@ impl Sensitivities {
             }
         }
         // Newmark updates: a1 = a0 (s1 - s) - a2 v - a3 a ; v1 = v + a6 a + a7 a1
-        for (((q, v), a), q1) in self
-            .sq
-            .iter_mut()
-            .zip(self.sv.iter_mut())
-            .zip(self.sa.iter_mut())
-            .zip(s1.iter())
-        {
-            let a_new = nm.a0 * (q1 - *q) - nm.a2 * *v - nm.a3 * *a;
-            *v += nm.a6 * *a + nm.a7 * a_new;
-            *a = a_new;
-            *q = *q1;
+        for i in 0..n {
+            for cr in &cols {
+                let row = i * m + cr.start..i * m + cr.end;
+                for (((q, v), a), q1) in self.sq[row.clone()]
+                    .iter_mut()
+                    .zip(self.sv[row.clone()].iter_mut())
+                    .zip(self.sa[row.clone()].iter_mut())
+                    .zip(s1[row].iter())
+                {
+                    let a_new = nm.a0 * (q1 - *q) - nm.a2 * *v - nm.a3 * *a;
+                    *v += nm.a6 * *a + nm.a7 * a_new;
+                    *a = a_new;
+                    *q = *q1;
+                }
+            }
         }
+        self.ranges = cols;
         let a_new = (&z1 - &self.tz) * nm.a0 - &self.tv * nm.a2 - &self.ta * nm.a3;
         self.tv += &self.ta * nm.a6 + &a_new * nm.a7;
         self.ta = a_new;

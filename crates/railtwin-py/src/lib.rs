@@ -385,6 +385,8 @@ fn simulate_table<'py>(
 fn synth_args() -> SynthArgs {
     SynthArgs {
         scenario: None,
+        line_m: None,
+        spectrum: None,
         failed: Vec::new(),
         wayside_every: None,
         from: synth::STRETCH_FROM_M,

@@ -1,0 +1,386 @@
+//! `railtwin identify-line`: the fastener map of a whole line from one long on-board record,
+//! in segments of constant cost fitted on the local cores.
+
+use std::collections::HashMap;
+use std::io::IsTerminal;
+use std::path::{Path, PathBuf};
+use std::sync::{Arc, Mutex};
+use std::time::{Duration, Instant};
+
+use indicatif::{MultiProgress, ProgressBar, ProgressStyle};
+use railtwin_identify::line::{
+    self, LineObserver, LineResult, LineSettings, SegmentOutcome, SegmentPlan,
+};
+use railtwin_identify::{ExperimentSet, Method, Options};
+
+use crate::cmd_identify::cli_error;
+use crate::plots::{self, Chart, Curve};
+use crate::CliError;
+
+/// Map every fastener of a line from one on-board pass (wheelset signals over kilometres):
+/// the record is cut into overlapping segments whose cost does not depend on the line's
+/// length, the pass's nuisances are estimated on a few pilot segments and shared, every
+/// segment is fitted with the field method on the local cores, and the map is stitched.
+#[derive(Debug, clap::Args)]
+#[command(after_long_help = LINE_HELP)]
+pub struct IdentifyLineArgs {
+    /// Experiment file (TOML) of one on-board pass over the line, as for `railtwin
+    /// identify` (its [search] range is the line's fasteners; `method` is taken as "field").
+    #[arg(long, value_name = "FILE.toml")]
+    pub experiment: PathBuf,
+    /// Output directory: fasteners.csv, segments.csv, summary.json, map.png and a zoom
+    /// on each detection (detection_K_XXm.png).
+    #[arg(long, value_name = "DIR", default_value = "line")]
+    pub out: PathBuf,
+    /// Length of a segment's core (the fasteners it reports), m.
+    #[arg(long, value_name = "M", default_value_t = LineSettings::default().segment_m)]
+    pub segment_m: f64,
+    /// Fasteners fitted beyond each end of a core (shared with the neighbour), m.
+    #[arg(long, value_name = "M", default_value_t = LineSettings::default().overlap_m)]
+    pub overlap_m: f64,
+    /// Vehicle travel before a segment's first fastener whose data are not fitted (the
+    /// model's static start settles), m.
+    #[arg(long, value_name = "M", default_value_t = LineSettings::default().lead_in_m)]
+    pub lead_in_m: f64,
+    /// Segments on which the pass's nuisances (speed, car body mass, gains, offsets, nominal
+    /// fastener stiffness and damping) are estimated; 0 keeps the stated values.
+    #[arg(long, value_name = "N", default_value_t = LineSettings::default().pilot_segments)]
+    pub pilot_segments: usize,
+    /// Segments fitted at once (default: the number of cores).
+    #[arg(long, value_name = "N")]
+    pub jobs: Option<usize>,
+    /// Skip the plots.
+    #[arg(long)]
+    pub no_plots: bool,
+}
+
+const LINE_HELP: &str = "\
+The experiment file is that of `railtwin identify` with on-board sensors only (wheelset =
+1..4: contact_force, wheelset_acceleration, rail_deflection_under_wheel) and one pass; the
+record's time is the model's (0 when the front wheelset is at run.x_front_start_m). A
+rail profile ([irregularity] in the scenario) is given to every segment.
+
+Outputs (DIR):
+  fasteners.csv   x_m, segment, support (1 = nominal), support_std, gamma, gamma_std, z,
+                  p_fail, detected: one row per fastener (pandas.read_csv reads it)
+  segments.csv    per segment: its core, detections, healthy spread, runs, wall time, and
+                  the error of a segment that failed (its fasteners are then missing)
+  summary.json    detections, detections per 100 m, the pass's nuisances with their
+                  standard deviations, totals, warnings
+  map.png         support along the line (km) with its +-2 std band and the detections
+  detection_*.png support within 15 m of each detection
+
+A healthy line gives a false detection with probability false_alarm_rate ([search],
+default 0.01): each segment tests its fasteners at that rate times its share of them.
+
+Example (a 200 m line, two failures):
+  railtwin synth --line-m 200 --failed 80.2:1 --failed 150.2:0.6 \\
+    --data-elements-per-spacing 4 --scatter-cov 0.1 --spectrum german-low --out line200
+  railtwin identify-line --experiment line200/experiment.toml --out line200/map";
+
+/// Progress: a bar over the segments and a line per running segment.
+struct Bars {
+    multi: MultiProgress,
+    all: ProgressBar,
+    /// The spinner of each running segment, by (pilot, index).
+    running: Mutex<HashMap<(bool, usize), ProgressBar>>,
+    t0: Instant,
+    visible: bool,
+}
+
+impl Bars {
+    fn new(n: usize) -> Self {
+        let visible = std::io::stderr().is_terminal();
+        let multi = MultiProgress::new();
+        let all = if visible {
+            multi.add(ProgressBar::new(n as u64))
+        } else {
+            ProgressBar::hidden()
+        };
+        all.set_style(
+            ProgressStyle::with_template("{elapsed:>4} [{bar:30}] {pos}/{len} segments {msg}")
+                .expect("valid template")
+                .progress_chars("=> "),
+        );
+        Self {
+            multi,
+            all,
+            running: Mutex::new(HashMap::new()),
+            t0: Instant::now(),
+            visible,
+        }
+    }
+}
+
+impl LineObserver for Bars {
+    fn started(&self, plan: &SegmentPlan, pilot: bool, opts: &mut Options) {
+        let name = format!(
+            "{} {} ({:.0} .. {:.0} m)",
+            if pilot { "pilot" } else { "segment" },
+            plan.index,
+            plan.core_from_m,
+            plan.core_to_m
+        );
+        if !self.visible {
+            eprintln!("{:7.1} s  {name} started", self.t0.elapsed().as_secs_f64());
+            return;
+        }
+        let pb = self.multi.add(ProgressBar::new_spinner());
+        pb.set_style(
+            ProgressStyle::with_template("  {spinner} {elapsed:>4} {prefix}: {wide_msg}")
+                .expect("valid template"),
+        );
+        pb.set_prefix(name);
+        pb.enable_steady_tick(Duration::from_millis(200));
+        let pb2 = pb.clone();
+        opts.progress = Some(Arc::new(move |m: &str| pb2.set_message(m.to_string())));
+        if let Ok(mut r) = self.running.lock() {
+            r.insert((pilot, plan.index), pb);
+        }
+    }
+
+    fn done(&self, o: &SegmentOutcome, pilot: bool) {
+        if let Some(pb) = self
+            .running
+            .lock()
+            .ok()
+            .and_then(|mut r| r.remove(&(pilot, o.plan.index)))
+        {
+            pb.finish_and_clear();
+            self.multi.remove(&pb);
+        }
+        let what = if pilot { "pilot" } else { "segment" };
+        let line = match &o.error {
+            Some(e) => format!("{what} {} FAILED: {e}", o.plan.index),
+            None => format!(
+                "{what} {} ({:.1} .. {:.1} m): {} detection(s), {} runs, {} columns, {:.1} s",
+                o.plan.index,
+                o.plan.core_from_m,
+                o.plan.core_to_m,
+                o.detections.len(),
+                o.forward_runs,
+                o.sensitivity_columns,
+                o.wall_s
+            ),
+        };
+        if self.visible {
+            self.multi.suspend(|| eprintln!("{line}"));
+        } else {
+            eprintln!("{:7.1} s  {line}", self.t0.elapsed().as_secs_f64());
+        }
+        if !pilot {
+            self.all.inc(1);
+        }
+    }
+}
+
+pub fn run(args: IdentifyLineArgs) -> Result<(), CliError> {
+    let mut set = ExperimentSet::load(&args.experiment).map_err(cli_error)?;
+    set.search.method = Method::Field;
+    let settings = LineSettings {
+        segment_m: args.segment_m,
+        overlap_m: args.overlap_m,
+        lead_in_m: args.lead_in_m,
+        pilot_segments: args.pilot_segments,
+    };
+    let plans = line::plan(&set, &settings).map_err(cli_error)?;
+    if args.jobs == Some(0) {
+        return Err(CliError::BadFile {
+            path: PathBuf::from("command line"),
+            message: "--jobs: 0: allowed an integer >= 1".into(),
+        });
+    }
+    eprintln!(
+        "{}: {} fasteners from {} to {} m in {} segments of {:.1} m{}",
+        args.experiment.display(),
+        set.candidates.len(),
+        set.search.x_min_m,
+        set.search.x_max_m,
+        plans.len(),
+        plans.first().map_or(0.0, |p| p.core_to_m - p.core_from_m),
+        if line::needs_pilots(&set, &settings) {
+            format!(
+                "; the pass's nuisances from {} pilot segment(s)",
+                settings.pilot_segments.min(plans.len())
+            )
+        } else {
+            String::new()
+        }
+    );
+    let bars = Bars::new(plans.len());
+    let opts = Options::from_set(&set);
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(args.jobs.unwrap_or(0))
+        .build()
+        .map_err(|e| CliError::Other(format!("cannot start the worker threads: {e}")))?;
+    let r = pool.install(|| line::identify_line(&set, &opts, &settings, &bars));
+    bars.all.finish_and_clear();
+    let r = r.map_err(cli_error)?;
+    r.write(&args.out).map_err(cli_error)?;
+    print_summary(&r);
+    if !args.no_plots {
+        let n = draw_map(&args.out, &r)?;
+        println!("plots: {n} files in {}", args.out.display());
+    }
+    println!(
+        "results: {}/fasteners.csv, segments.csv, summary.json",
+        args.out.display()
+    );
+    if !r.warnings.is_empty() {
+        return Err(CliError::Other(format!(
+            "{} segment(s) failed (see segments.csv); the others are in the map",
+            r.segments.iter().filter(|s| s.error.is_some()).count()
+        )));
+    }
+    Ok(())
+}
+
+fn print_summary(r: &LineResult) {
+    for w in &r.warnings {
+        eprintln!("warning: {w}");
+    }
+    println!(
+        "{} detection(s) on {:.1} m ({:.2} per 100 m; a healthy line gives a false alarm with probability {}):",
+        r.detections.len(),
+        r.length_m,
+        r.detections_per_100m,
+        r.false_alarm_rate
+    );
+    for d in &r.detections {
+        let f = r.fasteners.iter().find(|f| f.x_m == d.x_m);
+        println!(
+            "  x = {:10.3} m   gamma = {:.3} +- {:.3}   z = {:.1}   P(failed) = {:.3}",
+            d.x_m,
+            d.gamma,
+            d.gamma_std,
+            f.map_or(f64::NAN, |f| f.z),
+            f.map_or(f64::NAN, |f| f.p_fail)
+        );
+    }
+    if !r.nuisances.is_empty() {
+        println!(
+            "the pass's nuisances (pilot segments {:?}):",
+            r.pilot_segments
+        );
+        for n in r.nuisances.iter().filter(|n| !n.name.starts_with("offset")) {
+            println!(
+                "  {:<44} {:>14.6} +- {:<12.3e} {} (stated {})",
+                n.name, n.value, n.std, n.unit, n.nominal
+            );
+        }
+    }
+    let times: Vec<f64> = r.segments.iter().map(|s| s.wall_s).collect();
+    let mean = times.iter().sum::<f64>() / times.len().max(1) as f64;
+    println!(
+        "{} segments ({:.1} s each on average), {} forward runs, {} sensitivity columns, {:.1} s in all",
+        r.segments.len(),
+        mean,
+        r.forward_runs,
+        r.sensitivity_columns,
+        r.wall_s
+    );
+}
+
+type Band = (
+    Vec<(f64, f64)>,
+    Vec<(f64, f64)>,
+    Vec<(f64, f64)>,
+    Vec<(f64, f64)>,
+);
+
+/// The support of the fasteners in `from .. to` (m) with its +-2 std band and the detected
+/// ones, x scaled by `scale`.
+fn band(r: &LineResult, from: f64, to: f64, scale: f64) -> Band {
+    let f: Vec<_> = r
+        .fasteners
+        .iter()
+        .filter(|f| f.x_m >= from && f.x_m <= to)
+        .collect();
+    (
+        f.iter().map(|f| (f.x_m * scale, f.support)).collect(),
+        f.iter()
+            .map(|f| (f.x_m * scale, (f.support + 2.0 * f.support_std).min(2.0)))
+            .collect(),
+        f.iter()
+            .map(|f| (f.x_m * scale, (f.support - 2.0 * f.support_std).max(-0.5)))
+            .collect(),
+        f.iter()
+            .filter(|f| f.detected)
+            .map(|f| (f.x_m * scale, f.support))
+            .collect(),
+    )
+}
+
+fn band_curves(b: &Band) -> Vec<Curve<'_>> {
+    vec![
+        Curve {
+            label: "support (1 = nominal)".into(),
+            points: &b.0,
+        },
+        Curve {
+            label: "+2 std".into(),
+            points: &b.1,
+        },
+        Curve {
+            label: "-2 std".into(),
+            points: &b.2,
+        },
+    ]
+}
+
+/// map.png (the whole line, km, each detection a stroke from 1 to 0) and a zoom within
+/// 15 m of each detection; returns the number of files written.
+fn draw_map(dir: &Path, r: &LineResult) -> Result<usize, CliError> {
+    let (x0, x1) = (
+        r.fasteners.first().map_or(0.0, |f| f.x_m),
+        r.fasteners.last().map_or(1.0, |f| f.x_m),
+    );
+    let whole = band(r, x0, x1, 1e-3);
+    let strokes: Vec<[(f64, f64); 2]> =
+        whole.3.iter().map(|&(x, _)| [(x, 1.0), (x, 0.0)]).collect();
+    let mut curves = band_curves(&whole);
+    for (k, s) in strokes.iter().enumerate() {
+        curves.push(Curve {
+            label: if k == 0 {
+                "detections".into()
+            } else {
+                String::new()
+            },
+            points: s,
+        });
+    }
+    plots::draw(
+        &dir.join("map.png"),
+        &Chart {
+            title: format!(
+                "Fastener support along the line: {} detection(s) in {:.2} km",
+                r.detections.len(),
+                r.length_m * 1e-3
+            ),
+            x_label: "x (km)",
+            y_label: "support (-)",
+            curves,
+        },
+    )?;
+    let mut written = 1;
+    for (k, d) in r.detections.iter().enumerate() {
+        let zoom = band(r, d.x_m - 15.0, d.x_m + 15.0, 1.0);
+        let stroke = [(d.x_m, 1.0), (d.x_m, 0.0)];
+        let mut curves = band_curves(&zoom);
+        curves.push(Curve {
+            label: format!("detection: gamma {:.3} +- {:.3}", d.gamma, d.gamma_std),
+            points: &stroke,
+        });
+        plots::draw(
+            &dir.join(format!("detection_{}_{:.1}m.png", k + 1, d.x_m)),
+            &Chart {
+                title: format!("Detection {} at {:.3} m", k + 1, d.x_m),
+                x_label: "x (m)",
+                y_label: "support (-)",
+                curves,
+            },
+        )?;
+        written += 1;
+    }
+    Ok(written)
+}

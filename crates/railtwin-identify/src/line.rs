@@ -1,0 +1,850 @@
+//! Line scale: the fastener map of a long on-board record, at a cost linear in its length.
+//!
+//! A pass over a whole line is split into segments. Segment `j` reports the fasteners of its
+//! **core** (consecutive cores tile the search range) and fits those of its core widened by
+//! `overlap_m` on each side (plus the field method's guards beyond). Its model is a short
+//! rail around the stretch the vehicle travels while its fasteners influence the data: the
+//! vehicle starts `lead_in_m` before the segment's first fitted fastener (its static start
+//! is not the moving vehicle's state: the data of the lead-in are not fitted, the start
+//! transient of the overdamped car body has decayed by then) and stops once the rear
+//! wheelset has passed the last one. The rail reaches 25 m behind the rear wheelset at the
+//! start and 20 m ahead of the front one at the end, as the paper's rail does. The cost of a
+//! segment does not depend on the line's length, so the line costs segments x segment, and
+//! the segments are independent (any order, any machine).
+//!
+//! **Shared nuisances.** The nuisances of a pass (speed, car body mass, sensor gains and
+//! offsets, the nominal fastener stiffness and damping) are the same along the line. They
+//! are estimated once, by the field method on `pilot_segments` segments spread along the
+//! line, combined (inverse-variance weighted means), and applied to every segment, which
+//! then fits its fasteners only. The record's time axis maps to positions through the
+//! pass's speed, which is first taken from the whole record (the sleeper-passing
+//! frequency, refined by the front-to-rear wheelset delay) and then from the pilots.
+//!
+//! **The test over the line.** Each segment tests its fasteners at the false-alarm rate
+//! `rate x n_segment / n_line` (Bonferroni over the line's fasteners), so that a healthy line
+//! gives a false detection with probability at most the stated rate.
+
+use std::time::Instant;
+
+use railtwin_model::rail::RailBeam;
+use railtwin_model::Scenario;
+use serde::{Deserialize, Serialize};
+
+use crate::error::IdentifyError;
+use crate::experiment::{Candidate, Experiment, ExperimentSet, Place};
+use crate::field::{identify_field, NuisanceEstimate};
+use crate::identify::{Detection, FastenerEstimate, Options};
+use crate::nuisance::{self, NuisanceSwitches};
+
+/// How a line is split.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct LineSettings {
+    /// Length of a segment's core (the fasteners it reports), m.
+    pub segment_m: f64,
+    /// Fasteners fitted beyond each end of the core (shared with the neighbour), m.
+    pub overlap_m: f64,
+    /// Vehicle travel before a segment's first fitted fastener whose data are not fitted, m.
+    pub lead_in_m: f64,
+    /// Segments on which the pass's nuisances are estimated (0: none, the stated values).
+    pub pilot_segments: usize,
+}
+
+impl Default for LineSettings {
+    fn default() -> Self {
+        Self {
+            segment_m: 50.0,
+            overlap_m: 2.5,
+            lead_in_m: 15.0,
+            pilot_segments: 2,
+        }
+    }
+}
+
+impl LineSettings {
+    /// Checks the settings; errors name the setting, its value and the allowed range.
+    pub fn validate(&self) -> Result<(), IdentifyError> {
+        let bad = |key: &str, v: f64, allowed: &str| {
+            Err(IdentifyError::bad(
+                "line settings",
+                key,
+                format!("{v} is not allowed: {allowed}"),
+            ))
+        };
+        if !(self.segment_m.is_finite() && self.segment_m >= 5.0) {
+            return bad("segment_m", self.segment_m, "segment_m >= 5 m");
+        }
+        if !(self.overlap_m.is_finite() && self.overlap_m >= 0.0) {
+            return bad("overlap_m", self.overlap_m, "overlap_m >= 0 m");
+        }
+        if !(self.lead_in_m.is_finite() && self.lead_in_m >= 0.0) {
+            return bad("lead_in_m", self.lead_in_m, "lead_in_m >= 0 m");
+        }
+        Ok(())
+    }
+}
+
+/// The pass's nuisances as applied to every segment.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SharedNuisances {
+    /// The pass's speed, km/h.
+    pub speed_kmh: f64,
+    /// Factor on the stated car body mass and pitch inertia.
+    pub carbody_mass_factor: f64,
+    /// Factors on the stated fastener stiffness and damping.
+    pub stiffness_factor: f64,
+    pub damping_factor: f64,
+    /// Per sensor (the experiment's order): gain and offset (quantity's unit).
+    pub gains: Vec<f64>,
+    pub offsets: Vec<f64>,
+    /// The combined estimates with their standard deviations (empty: the stated values).
+    pub estimates: Vec<NuisanceEstimate>,
+}
+
+/// One segment of the line.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SegmentPlan {
+    pub index: usize,
+    /// The fasteners this segment reports: `core_from_m <= x < core_to_m` (the last
+    /// segment includes its end), m.
+    pub core_from_m: f64,
+    pub core_to_m: f64,
+    /// The fasteners it fits, m.
+    pub search_from_m: f64,
+    pub search_to_m: f64,
+    /// Fasteners in the core.
+    pub core_fasteners: usize,
+    /// The last segment (its core includes its end).
+    pub last: bool,
+}
+
+/// What a segment gives (or why it failed).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SegmentOutcome {
+    pub plan: SegmentPlan,
+    /// The estimates of the core's fasteners (index into the line's rail).
+    pub fasteners: Vec<FastenerEstimate>,
+    pub detections: Vec<Detection>,
+    /// Estimated spread of healthy support in this segment.
+    pub healthy_scatter: f64,
+    pub z_threshold: f64,
+    /// The segment's nuisance estimates (pilots only).
+    pub nuisances: Vec<NuisanceEstimate>,
+    pub warnings: Vec<String>,
+    pub forward_runs: u64,
+    pub sensitivity_columns: u64,
+    pub wall_s: f64,
+    /// The error of a failed segment (its fasteners are missing from the map).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub error: Option<String>,
+}
+
+/// A fastener of the line's map.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct LineFastener {
+    /// Position, m.
+    pub x_m: f64,
+    /// Support (stiffness relative to the fitted nominal) and its standard deviation.
+    pub support: f64,
+    pub support_std: f64,
+    pub gamma: f64,
+    pub gamma_std: f64,
+    /// Test statistic against the segment's healthy population, and its threshold.
+    pub z: f64,
+    pub p_fail: f64,
+    pub detected: bool,
+    pub segment: usize,
+}
+
+/// The line's result (summary.json; the fasteners go to fasteners.csv).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct LineResult {
+    pub fasteners: Vec<LineFastener>,
+    pub detections: Vec<Detection>,
+    /// Length of the search range, m, and the detections per 100 m of it.
+    pub length_m: f64,
+    pub detections_per_100m: f64,
+    /// The pass's nuisances (shared by the segments) with their standard deviations.
+    pub nuisances: Vec<NuisanceEstimate>,
+    pub pilot_segments: Vec<usize>,
+    pub segments: Vec<SegmentOutcome>,
+    pub false_alarm_rate: f64,
+    pub forward_runs: u64,
+    pub sensitivity_columns: u64,
+    /// Wall-clock time of the whole line, s.
+    pub wall_s: f64,
+    pub warnings: Vec<String>,
+}
+
+/// Distance from the front to the rear wheelset, m.
+fn vehicle_length_m(sc: &Scenario) -> f64 {
+    -sc.vehicle.wheelset_offsets_m()[3]
+}
+
+/// Checks that `set` is a line: one pass, on-board sensors only.
+fn check_line(set: &ExperimentSet) -> Result<&Experiment, IdentifyError> {
+    if set.experiments.len() != 1 {
+        return Err(IdentifyError::bad(
+            &set.path,
+            "experiments",
+            format!(
+                "a line is identified from one pass: the file has {} (identify each pass as its own line)",
+                set.experiments.len()
+            ),
+        ));
+    }
+    let e = &set.experiments[0];
+    if let Some(s) = e
+        .sensors
+        .iter()
+        .find(|s| matches!(s.place, Place::Rail { .. }))
+    {
+        return Err(IdentifyError::bad(
+            &set.path,
+            format!("sensor {}", s.column),
+            "a line is identified from on-board signals (wheelset = N); a wayside sensor (x_m) belongs to a stretch: use `railtwin identify`",
+        ));
+    }
+    Ok(e)
+}
+
+/// The segments of `set`'s search range.
+pub fn plan(
+    set: &ExperimentSet,
+    settings: &LineSettings,
+) -> Result<Vec<SegmentPlan>, IdentifyError> {
+    settings.validate()?;
+    check_line(set)?;
+    let cands = &set.candidates;
+    let (first, last) = match (cands.first(), cands.last()) {
+        (Some(a), Some(b)) => (a.x_m, b.x_m),
+        _ => {
+            return Err(IdentifyError::bad(
+                &set.path,
+                "search",
+                "no fastener to identify",
+            ))
+        }
+    };
+    let ls = set.experiments[0].scenario.track.fastener_spacing_m;
+    let len = last - first + ls;
+    let n = ((len / settings.segment_m).round() as usize).max(1);
+    let core = len / n as f64;
+    let tol = 1e-6 * ls;
+    Ok((0..n)
+        .map(|j| {
+            let from = first - 0.5 * ls + j as f64 * core;
+            let to = if j + 1 == n {
+                last + 0.5 * ls
+            } else {
+                from + core
+            };
+            let in_core = |c: &&Candidate| c.x_m >= from - tol && c.x_m < to - tol;
+            SegmentPlan {
+                index: j,
+                core_from_m: from,
+                core_to_m: to,
+                search_from_m: (from - settings.overlap_m).max(first - tol),
+                search_to_m: (to + settings.overlap_m).min(last + tol),
+                core_fasteners: cands
+                    .iter()
+                    .filter(|c| in_core(c) || (j + 1 == n && (c.x_m - to).abs() <= tol))
+                    .count(),
+                last: j + 1 == n,
+            }
+        })
+        .collect())
+}
+
+/// The pass's stated nuisances (nothing estimated).
+pub fn stated(set: &ExperimentSet) -> SharedNuisances {
+    let e = &set.experiments[0];
+    SharedNuisances {
+        speed_kmh: e.scenario.run.speed_kmh,
+        carbody_mass_factor: 1.0,
+        stiffness_factor: 1.0,
+        damping_factor: 1.0,
+        gains: vec![1.0; e.sensors.len()],
+        offsets: vec![0.0; e.sensors.len()],
+        estimates: Vec::new(),
+    }
+}
+
+/// The pass's speed from the whole record (the start of the pilots' fits), km/h.
+/// At most the middle [`SPEED_RECORD_S`] of the record are used (the speed is constant).
+pub fn record_speed_kmh(set: &ExperimentSet) -> f64 {
+    let e = &set.experiments[0];
+    let (Some(&a), Some(&b)) = (e.times_s.first(), e.times_s.last()) else {
+        return e.scenario.run.speed_kmh;
+    };
+    let mid = 0.5 * (a + b);
+    let (lo, hi) = (mid - 0.5 * SPEED_RECORD_S, mid + 0.5 * SPEED_RECORD_S);
+    let keep: Vec<usize> = (0..e.times_s.len())
+        .filter(|&i| e.times_s[i] >= lo && e.times_s[i] <= hi)
+        .collect();
+    let part = Experiment {
+        times_s: keep.iter().map(|&i| e.times_s[i]).collect(),
+        values: e
+            .values
+            .iter()
+            .map(|v| keep.iter().map(|&i| v[i]).collect())
+            .collect(),
+        lines: Vec::new(),
+        ..e.clone()
+    };
+    crate::field::on_board_speed_m_s(&part).map_or(e.scenario.run.speed_kmh, |v| v * 3.6)
+}
+
+/// Length of record from which the pass's speed is first estimated, s.
+pub const SPEED_RECORD_S: f64 = 6.0;
+
+/// Snaps `x` onto the rail's node grid, downwards or upwards.
+fn snap(sc: &Scenario, x: f64, up: bool) -> f64 {
+    let le = sc.element_length_m();
+    let x0 = sc.track.first_fastener_x_m;
+    let k = (x - x0) / le;
+    x0 + le * if up { k.ceil() } else { k.floor() }
+}
+
+/// The experiment set of segment `plan` with the nuisances `shared` applied; `pilot`
+/// keeps the file's nuisance switches (the speed starts from `shared`'s), otherwise every
+/// nuisance is fixed at `shared` and the fasteners alone are fitted.
+pub fn segment_set(
+    set: &ExperimentSet,
+    plan: &SegmentPlan,
+    shared: &SharedNuisances,
+    settings: &LineSettings,
+    pilot: bool,
+) -> Result<ExperimentSet, IdentifyError> {
+    let e = check_line(set)?;
+    let full = &e.scenario;
+    let v = shared.speed_kmh / 3.6;
+    let ls = full.track.fastener_spacing_m;
+    let guard = crate::field::guard_length_m(full);
+    let lv = vehicle_length_m(full);
+    let reach = guard + ls;
+    // front wheelset positions whose data are fitted
+    let fit_from = plan.search_from_m - guard - reach;
+    let fit_to = plan.search_to_m + guard + reach + lv;
+    let x0 = full.run.x_front_start_m;
+    let x_end_full = x0 + full.run.distance_m;
+    let start = (fit_from - settings.lead_in_m).max(x0);
+    let start = if start > x0 {
+        snap(full, start, false).max(x0)
+    } else {
+        x0
+    };
+    let end = fit_to.min(x_end_full);
+    if end <= start {
+        return Err(IdentifyError::bad(
+            &set.path,
+            format!("segment {}", plan.index),
+            format!(
+                "the record does not cover the segment's fasteners {:.3} .. {:.3} m",
+                plan.search_from_m, plan.search_to_m
+            ),
+        ));
+    }
+    let mut sc = full.clone();
+    sc.run.speed_kmh = shared.speed_kmh;
+    sc.run.x_front_start_m = start;
+    sc.run.distance_m = end - start;
+    sc.run.moving_window = false;
+    sc.track.x_start_m = snap(full, start - lv - 25.0, false).max(full.track.x_start_m);
+    sc.track.x_end_m = snap(full, end + 20.0, true).min(full.track.x_end_m);
+    let (r0, r1) = (sc.track.x_start_m, sc.track.x_end_m);
+    sc.track
+        .fastener_stiffness
+        .retain(|f| f.x_m > r0 && f.x_m < r1);
+    sc.track.failed_fasteners.clear();
+    sc.output.rail_sensors_x_m.clear();
+    if let Some(irr) = sc.irregularity.as_mut() {
+        if !clip_profile(irr, r0, r1) {
+            sc.irregularity = None;
+        }
+    }
+    if !pilot {
+        nuisance::scale_carbody(&mut sc, shared.carbody_mass_factor);
+        sc.track.fastener_stiffness_n_per_m *= shared.stiffness_factor;
+        sc.track.fastener_damping_n_s_per_m *= shared.damping_factor;
+    }
+    sc.validate().map_err(|source| IdentifyError::BadScenario {
+        path: set.path.clone(),
+        context: format!(
+            "segment {} ({:.3} .. {:.3} m)",
+            plan.index, plan.core_from_m, plan.core_to_m
+        ),
+        source,
+    })?;
+    // the record's samples while the front wheelset is in fit_from .. end
+    let t_start = (start - x0) / v;
+    let (t_a, t_b) = ((fit_from.max(start) - x0) / v, (end - x0) / v);
+    let keep: Vec<usize> = (0..e.times_s.len())
+        .filter(|&i| e.times_s[i] >= t_a && e.times_s[i] <= t_b)
+        .collect();
+    let values = e
+        .values
+        .iter()
+        .enumerate()
+        .map(|(s, col)| {
+            keep.iter()
+                .map(|&i| {
+                    if pilot {
+                        col[i]
+                    } else {
+                        (col[i] - shared.offsets[s]) / shared.gains[s]
+                    }
+                })
+                .collect()
+        })
+        .collect();
+    let rail = RailBeam::new(&sc);
+    let tol = 1e-6 * ls;
+    let candidates: Vec<Candidate> = rail
+        .fasteners
+        .iter()
+        .enumerate()
+        .filter(|(_, f)| {
+            f.x_m >= plan.search_from_m - tol
+                && f.x_m <= plan.search_to_m + tol
+                && rail.u_dof(f.node).is_some()
+        })
+        .map(|(index, f)| Candidate { index, x_m: f.x_m })
+        .collect();
+    let mut search = set.search.clone();
+    search.x_min_m = plan.search_from_m;
+    search.x_max_m = plan.search_to_m;
+    search.field.false_alarm_rate =
+        set.search.field.false_alarm_rate * candidates.len() as f64 / set.candidates.len() as f64;
+    if !pilot {
+        search.field.switches = NuisanceSwitches::all(false);
+    }
+    Ok(ExperimentSet {
+        path: set.path.clone(),
+        experiments: vec![Experiment {
+            scenario: sc,
+            sensors: e.sensors.clone(),
+            times_s: keep.iter().map(|&i| e.times_s[i] - t_start).collect(),
+            values,
+            file: e.file.clone(),
+            lines: keep
+                .iter()
+                .filter_map(|&i| e.lines.get(i).copied())
+                .collect(),
+            time_column: e.time_column.clone(),
+        }],
+        search,
+        candidates,
+    })
+}
+
+/// The profile of the segment's rail `r0 .. r1` as points: a generated one is evaluated
+/// once here (not at every run of the segment), given points are cut to the rail (with one
+/// point beyond each end, so that the interpolation on the rail is unchanged). False if no
+/// two points remain (the profile is zero on this rail).
+fn clip_profile(
+    irr: &mut railtwin_model::irregularity::IrregularityParams,
+    r0: f64,
+    r1: f64,
+) -> bool {
+    let p = irr.profile(r0, r1);
+    let lo = p.x_m.partition_point(|&x| x < r0).saturating_sub(1);
+    let hi = (p.x_m.partition_point(|&x| x <= r1) + 1).min(p.x_m.len());
+    irr.points = (lo..hi).map(|i| [p.x_m[i], p.z_m[i]]).collect();
+    irr.spectrum = None;
+    irr.file = None;
+    irr.amplitude_scale = 1.0;
+    irr.points.len() >= 2
+}
+
+/// Fits segment `plan` (a pilot with the file's nuisances, otherwise its fasteners alone)
+/// and keeps what its core reports. A failed fit is an outcome with its error, not an
+/// error: the other segments go on.
+pub fn fit_segment(
+    set: &ExperimentSet,
+    plan: &SegmentPlan,
+    shared: &SharedNuisances,
+    settings: &LineSettings,
+    opts: &Options,
+    pilot: bool,
+) -> SegmentOutcome {
+    let t0 = Instant::now();
+    let mut out = SegmentOutcome {
+        plan: plan.clone(),
+        fasteners: Vec::new(),
+        detections: Vec::new(),
+        healthy_scatter: f64::NAN,
+        z_threshold: f64::NAN,
+        nuisances: Vec::new(),
+        warnings: Vec::new(),
+        forward_runs: 0,
+        sensitivity_columns: 0,
+        wall_s: 0.0,
+        error: None,
+    };
+    let fitted = segment_set(set, plan, shared, settings, pilot).and_then(|seg| {
+        let mut o = opts.clone();
+        o.field = seg.search.field.clone();
+        identify_field(&seg, &o, &seg.search.field, None).map(|r| (seg, r))
+    });
+    match fitted {
+        Ok((seg, (id, report))) => {
+            let r = id.result;
+            let tol = 1e-6 * set.experiments[0].scenario.track.fastener_spacing_m;
+            let last = plan.last;
+            let in_core = |x: f64| {
+                x >= plan.core_from_m - tol
+                    && (x < plan.core_to_m - tol || (last && x <= plan.core_to_m + tol))
+            };
+            // the segment's fastener indices refer to its own rail: map them to the line's
+            let line_index = |x: f64| {
+                set.candidates
+                    .iter()
+                    .find(|c| (c.x_m - x).abs() <= tol)
+                    .map_or(usize::MAX, |c| c.index)
+            };
+            out.fasteners = r
+                .fasteners
+                .into_iter()
+                .filter(|f| in_core(f.x_m))
+                .map(|mut f| {
+                    f.index = line_index(f.x_m);
+                    f
+                })
+                .collect();
+            out.detections = r
+                .detections
+                .into_iter()
+                .filter(|d| in_core(d.x_m))
+                .collect();
+            out.healthy_scatter = report.healthy_scatter;
+            out.z_threshold = report.z_threshold;
+            out.nuisances = if pilot { report.nuisances } else { Vec::new() };
+            out.warnings = report.warnings;
+            out.forward_runs = r.forward_runs;
+            out.sensitivity_columns = r.sensitivity_columns;
+            let _ = seg;
+        }
+        Err(e) => out.error = Some(e.to_string()),
+    }
+    out.wall_s = t0.elapsed().as_secs_f64();
+    out
+}
+
+/// The pilots: `n` segments spread evenly along the line (their indices).
+pub fn pilot_indices(n_segments: usize, n: usize) -> Vec<usize> {
+    let n = n.min(n_segments);
+    (0..n)
+        .map(|i| ((i as f64 + 0.5) * n_segments as f64 / n as f64).floor() as usize)
+        .map(|i| i.min(n_segments - 1))
+        .collect()
+}
+
+/// The pass's nuisances from the pilots' estimates: for each nuisance, the
+/// inverse-variance weighted mean of the pilots that estimated it, its standard deviation
+/// `1 / sqrt(sum 1/std^2)`; what no pilot estimated keeps its value in `start`.
+pub fn combine_pilots(
+    set: &ExperimentSet,
+    start: &SharedNuisances,
+    pilots: &[SegmentOutcome],
+) -> SharedNuisances {
+    let e = &set.experiments[0];
+    let mut out = start.clone();
+    let mut names: Vec<String> = Vec::new();
+    for p in pilots {
+        for n in &p.nuisances {
+            if !names.contains(&n.name) {
+                names.push(n.name.clone());
+            }
+        }
+    }
+    for name in names {
+        let (mut sw, mut swx) = (0.0, 0.0);
+        let mut proto = None;
+        for n in pilots
+            .iter()
+            .flat_map(|p| &p.nuisances)
+            .filter(|n| n.name == name)
+        {
+            let w = if n.std > 0.0 && n.std.is_finite() {
+                1.0 / (n.std * n.std)
+            } else {
+                1.0
+            };
+            sw += w;
+            swx += w * n.value;
+            proto.get_or_insert_with(|| n.clone());
+        }
+        let Some(mut est) = proto else { continue };
+        est.value = swx / sw;
+        est.std = 1.0 / sw.sqrt();
+        est.experiment = None;
+        let sc = &e.scenario;
+        match name.as_str() {
+            "speed_kmh" => out.speed_kmh = est.value,
+            "carbody_mass_kg" => out.carbody_mass_factor = est.value / sc.vehicle.carbody_mass_kg,
+            "fastener_stiffness_n_per_m" => {
+                out.stiffness_factor = est.value / sc.track.fastener_stiffness_n_per_m
+            }
+            "fastener_damping_n_s_per_m" => {
+                out.damping_factor = est.value / sc.track.fastener_damping_n_s_per_m
+            }
+            other => {
+                let col = |prefix: &str| {
+                    other
+                        .strip_prefix(prefix)
+                        .and_then(|r| r.strip_suffix(']'))
+                        .and_then(|c| e.sensors.iter().position(|s| s.column == c))
+                };
+                if let Some(s) = col("gain[") {
+                    out.gains[s] = est.value;
+                } else if let Some(s) = col("offset[") {
+                    out.offsets[s] = est.value;
+                }
+            }
+        }
+        out.estimates.push(est);
+    }
+    out
+}
+
+/// Stitches the segments' outcomes into the line's map.
+pub fn stitch(
+    set: &ExperimentSet,
+    shared: &SharedNuisances,
+    pilots: Vec<usize>,
+    mut segments: Vec<SegmentOutcome>,
+    wall_s: f64,
+) -> LineResult {
+    segments.sort_by_key(|s| s.plan.index);
+    let mut fasteners = Vec::new();
+    let mut detections = Vec::new();
+    let mut warnings = Vec::new();
+    for s in &segments {
+        if let Some(err) = &s.error {
+            warnings.push(format!(
+                "segment {} ({:.3} .. {:.3} m) failed, its {} fasteners are missing: {err}",
+                s.plan.index, s.plan.core_from_m, s.plan.core_to_m, s.plan.core_fasteners
+            ));
+            continue;
+        }
+        for f in &s.fasteners {
+            let z = f.z.unwrap_or(f64::NAN);
+            fasteners.push(LineFastener {
+                x_m: f.x_m,
+                support: f.support.unwrap_or(1.0 - f.gamma),
+                support_std: f.support_std.unwrap_or(f.gamma_std),
+                gamma: f.gamma,
+                gamma_std: f.gamma_std,
+                z,
+                p_fail: f.p_fail.unwrap_or(f64::NAN),
+                detected: s.detections.iter().any(|d| (d.x_m - f.x_m).abs() < 1e-9),
+                segment: s.plan.index,
+            });
+        }
+        detections.extend(s.detections.iter().cloned());
+    }
+    let ls = set.experiments[0].scenario.track.fastener_spacing_m;
+    let length_m = match (set.candidates.first(), set.candidates.last()) {
+        (Some(a), Some(b)) => b.x_m - a.x_m + ls,
+        _ => 0.0,
+    };
+    LineResult {
+        detections_per_100m: detections.len() as f64 / length_m.max(f64::MIN_POSITIVE) * 100.0,
+        fasteners,
+        detections,
+        length_m,
+        nuisances: shared.estimates.clone(),
+        pilot_segments: pilots,
+        forward_runs: segments.iter().map(|s| s.forward_runs).sum(),
+        sensitivity_columns: segments.iter().map(|s| s.sensitivity_columns).sum(),
+        segments,
+        false_alarm_rate: set.search.field.false_alarm_rate,
+        wall_s,
+        warnings,
+    }
+}
+
+/// Whether the file asks for any nuisance that the pilots estimate.
+pub fn needs_pilots(set: &ExperimentSet, settings: &LineSettings) -> bool {
+    let s = set.search.field.switches;
+    settings.pilot_segments > 0
+        && (s.speed
+            || s.carbody_mass
+            || s.gains
+            || s.offsets
+            || s.fastener_stiffness
+            || s.fastener_damping)
+}
+
+/// What the caller sees of a line's work (progress bars, logs).
+pub trait LineObserver: Sync {
+    /// A segment starts; the options it is fitted with may carry its own progress.
+    fn started(&self, _plan: &SegmentPlan, _pilot: bool, _opts: &mut Options) {}
+    /// A segment has ended (fitted or failed).
+    fn done(&self, _outcome: &SegmentOutcome, _pilot: bool) {}
+}
+
+/// Observes nothing.
+pub struct Quiet;
+impl LineObserver for Quiet {}
+
+/// Identifies the line of `set` on this machine's cores (rayon): the pilots, then every
+/// segment, then the map.
+pub fn identify_line(
+    set: &ExperimentSet,
+    opts: &Options,
+    settings: &LineSettings,
+    observer: &dyn LineObserver,
+) -> Result<LineResult, IdentifyError> {
+    use rayon::prelude::*;
+    let t0 = Instant::now();
+    let plans = plan(set, settings)?;
+    let fit = |p: &SegmentPlan, shared: &SharedNuisances, pilot: bool| {
+        let mut o = opts.clone();
+        observer.started(p, pilot, &mut o);
+        let out = fit_segment(set, p, shared, settings, &o, pilot);
+        observer.done(&out, pilot);
+        out
+    };
+    let mut shared = stated(set);
+    let mut pilots = Vec::new();
+    if needs_pilots(set, settings) {
+        if set.search.field.switches.speed {
+            shared.speed_kmh = record_speed_kmh(set);
+        }
+        pilots = pilot_indices(plans.len(), settings.pilot_segments);
+        let outcomes: Vec<SegmentOutcome> = pilots
+            .par_iter()
+            .map(|&j| fit(&plans[j], &shared, true))
+            .collect();
+        shared = combine_pilots_checked(set, &shared, &outcomes)?;
+    }
+    let segments: Vec<SegmentOutcome> = plans.par_iter().map(|p| fit(p, &shared, false)).collect();
+    Ok(stitch(
+        set,
+        &shared,
+        pilots,
+        segments,
+        t0.elapsed().as_secs_f64(),
+    ))
+}
+
+/// [`combine_pilots`], or the error of a pilot that failed (without the pass's nuisances
+/// no segment can be fitted).
+pub fn combine_pilots_checked(
+    set: &ExperimentSet,
+    start: &SharedNuisances,
+    pilots: &[SegmentOutcome],
+) -> Result<SharedNuisances, IdentifyError> {
+    if let Some(bad) = pilots.iter().find(|o| o.error.is_some()) {
+        return Err(IdentifyError::Solver(format!(
+            "the pilot segment {} ({:.3} .. {:.3} m), which estimates the pass's nuisances, failed: {}",
+            bad.plan.index,
+            bad.plan.core_from_m,
+            bad.plan.core_to_m,
+            bad.error.as_deref().unwrap_or("")
+        )));
+    }
+    Ok(combine_pilots(set, start, pilots))
+}
+
+/// The summary of a line (summary.json): everything but the fastener rows.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct LineSummary {
+    pub length_m: f64,
+    pub fasteners: usize,
+    pub detections: Vec<Detection>,
+    pub detections_per_100m: f64,
+    pub false_alarm_rate: f64,
+    pub nuisances: Vec<NuisanceEstimate>,
+    pub pilot_segments: Vec<usize>,
+    pub segments: usize,
+    pub failed_segments: usize,
+    pub forward_runs: u64,
+    pub sensitivity_columns: u64,
+    pub wall_s: f64,
+    pub warnings: Vec<String>,
+}
+
+impl LineResult {
+    /// The summary.
+    pub fn summary(&self) -> LineSummary {
+        LineSummary {
+            length_m: self.length_m,
+            fasteners: self.fasteners.len(),
+            detections: self.detections.clone(),
+            detections_per_100m: self.detections_per_100m,
+            false_alarm_rate: self.false_alarm_rate,
+            nuisances: self.nuisances.clone(),
+            pilot_segments: self.pilot_segments.clone(),
+            segments: self.segments.len(),
+            failed_segments: self.segments.iter().filter(|s| s.error.is_some()).count(),
+            forward_runs: self.forward_runs,
+            sensitivity_columns: self.sensitivity_columns,
+            wall_s: self.wall_s,
+            warnings: self.warnings.clone(),
+        }
+    }
+
+    /// fasteners.csv: one row per fastener of the line.
+    pub fn fasteners_csv(&self) -> String {
+        let mut out =
+            String::from("x_m,segment,support,support_std,gamma,gamma_std,z,p_fail,detected\n");
+        for f in &self.fasteners {
+            out += &format!(
+                "{},{},{},{},{},{},{},{},{}\n",
+                f.x_m,
+                f.segment,
+                f.support,
+                f.support_std,
+                f.gamma,
+                f.gamma_std,
+                f.z,
+                f.p_fail,
+                f.detected
+            );
+        }
+        out
+    }
+
+    /// segments.csv: one row per segment (the error of a failed one in its last column).
+    pub fn segments_csv(&self) -> String {
+        let mut out = String::from(
+            "segment,core_from_m,core_to_m,fasteners,detections,healthy_scatter,z_threshold,forward_runs,sensitivity_columns,wall_s,pilot,error\n",
+        );
+        for s in &self.segments {
+            let err = s.error.as_deref().unwrap_or("").replace('"', "'");
+            out += &format!(
+                "{},{},{},{},{},{},{},{},{},{},{},\"{}\"\n",
+                s.plan.index,
+                s.plan.core_from_m,
+                s.plan.core_to_m,
+                s.plan.core_fasteners,
+                s.detections.len(),
+                s.healthy_scatter,
+                s.z_threshold,
+                s.forward_runs,
+                s.sensitivity_columns,
+                s.wall_s,
+                self.pilot_segments.contains(&s.plan.index),
+                err
+            );
+        }
+        out
+    }
+
+    /// Writes fasteners.csv, segments.csv and summary.json to `dir` (each through a
+    /// temporary file: none is left half-written).
+    pub fn write(&self, dir: &std::path::Path) -> Result<(), IdentifyError> {
+        std::fs::create_dir_all(dir).map_err(|source| IdentifyError::Io {
+            path: dir.to_path_buf(),
+            source,
+        })?;
+        let summary = serde_json::to_string_pretty(&self.summary())
+            .map_err(|e| IdentifyError::Solver(format!("cannot encode the summary: {e}")))?;
+        crate::synth::write_atomic(&dir.join("fasteners.csv"), self.fasteners_csv().as_bytes())?;
+        crate::synth::write_atomic(&dir.join("segments.csv"), self.segments_csv().as_bytes())?;
+        crate::synth::write_atomic(&dir.join("summary.json"), summary.as_bytes())
+    }
+}

@@ -1,0 +1,165 @@
+//! Line scale: a long on-board record identified in segments ([`railtwin_identify::line`]).
+//!
+//! The data come from a model that differs from the fit: 4 beam elements per fastener
+//! spacing (the fit's rail has 2 on board), healthy stiffness scatter CoV 10 %, a moving
+//! window of rail instead of the whole rail, a generated rail profile (German low
+//! disturbance) that the fit is given, 2 % noise. Expected: the true failures (truth.json).
+
+use std::path::Path;
+use std::sync::Arc;
+
+use railtwin_identify::line::{self, LineResult, LineSettings};
+use railtwin_identify::synth::{self, FieldEffects, SynthData, SynthSpec};
+use railtwin_identify::{ExperimentSet, Options};
+use railtwin_model::{FailedFastener, IrregularityParams, Spectrum};
+
+fn fastener_x(k: usize) -> f64 {
+    synth::STRETCH_FROM_M + k as f64 * 0.625
+}
+
+/// Synthesises an on-board pass over a line of `length_m` into `dir`.
+fn make_line(
+    dir: &Path,
+    length_m: f64,
+    failed: &[(f64, f64)],
+    seed: u64,
+) -> (ExperimentSet, SynthData) {
+    let mut sc = synth::line_scenario(length_m);
+    sc.track.failed_fasteners = failed
+        .iter()
+        .map(|&(x_m, gamma)| FailedFastener { x_m, gamma })
+        .collect();
+    if std::env::var("LINE_NO_IRR").is_err() {
+        sc.irregularity = Some(IrregularityParams {
+            spectrum: Some(Spectrum::GermanLow),
+            seed,
+            ..IrregularityParams::default()
+        });
+    }
+    sc.run.moving_window = std::env::var("LINE_WHOLE_RAIL").is_err();
+    let spec = SynthSpec {
+        scenario: sc,
+        sensors: synth::on_board_sensors(&[0, 3]),
+        rate_hz: 1000.0,
+        noise_fraction: 0.02,
+        seed,
+        search_x_m: synth::line_search_m(length_m),
+        declare_noise: false,
+        field: FieldEffects {
+            elements_per_spacing: Some(4),
+            scatter_cov: 0.10,
+            ..FieldEffects::default()
+        },
+    };
+    let data = synth::synthesize(&spec).unwrap();
+    synth::write(dir, &spec, &data).unwrap();
+    let mut set = ExperimentSet::load(&dir.join("experiment.toml")).unwrap();
+    set.search.method = railtwin_identify::Method::Field;
+    if std::env::var("LINE_NO_NUISANCE").is_ok() {
+        set.search.field.switches = railtwin_identify::NuisanceSwitches::all(false);
+    }
+    (set, data)
+}
+
+fn opts(set: &ExperimentSet) -> Options {
+    let mut o = Options::from_set(set);
+    o.method = railtwin_identify::Method::Field;
+    if std::env::var("LINE_VERBOSE").is_ok() {
+        let t0 = std::time::Instant::now();
+        o.progress = Some(Arc::new(move |m: &str| {
+            eprintln!("    {:7.2} s {m}", t0.elapsed().as_secs_f64())
+        }));
+    }
+    o
+}
+
+fn report(r: &LineResult) {
+    for s in &r.segments {
+        eprintln!(
+            "  segment {} ({:.2} .. {:.2} m, {} fasteners): {} detections, spread {:.3}, {} runs, {} columns, {:.1} s{}",
+            s.plan.index, s.plan.core_from_m, s.plan.core_to_m, s.plan.core_fasteners,
+            s.detections.len(), s.healthy_scatter, s.forward_runs, s.sensitivity_columns, s.wall_s,
+            s.error.as_deref().map(|e| format!(" FAILED: {e}")).unwrap_or_default()
+        );
+    }
+    for n in &r.nuisances {
+        eprintln!("  {} = {:.6} +- {:.6} {}", n.name, n.value, n.std, n.unit);
+    }
+    for d in &r.detections {
+        eprintln!(
+            "  detection at {:.3} m, gamma {:.3} +- {:.3}",
+            d.x_m, d.gamma, d.gamma_std
+        );
+    }
+    eprintln!(
+        "  {} fasteners, {:.1} s in all",
+        r.fasteners.len(),
+        r.wall_s
+    );
+}
+
+/// Every failure found within 0.1 in gamma, nothing else detected, every fastener mapped.
+///
+/// The gamma a failure is compared with is the fastener's true stiffness relative to the
+/// nominal, `1 - support` (truth.json): a failed fastener scatters like the others (its
+/// stiffness is `factor x (1 - gamma)`, the factor CoV 10 %), and the model's gamma of
+/// that fastener is `1 - factor (1 - gamma)`; the gamma given to the data is printed
+/// beside it.
+fn check(r: &LineResult, failed: &[(f64, f64)], data: &SynthData) {
+    let truth = &data.truth.support;
+    let n_fasteners = truth.len();
+    assert_eq!(
+        r.fasteners.len(),
+        n_fasteners,
+        "every fastener of the line is mapped once"
+    );
+    for w in r.fasteners.windows(2) {
+        assert!(w[1].x_m > w[0].x_m, "the map is ordered along the line");
+    }
+    for &(x, g) in failed {
+        let d = r
+            .detections
+            .iter()
+            .find(|d| (d.x_m - x).abs() < 1e-6)
+            .unwrap_or_else(|| panic!("the failure at {x} m (gamma {g}) is not detected"));
+        let s = truth.iter().find(|t| (t.0 - x).abs() < 1e-6).unwrap().1;
+        eprintln!(
+            "  failure at {x:.3} m: gamma {:.3} +- {:.3}, true 1 - support {:.3} (gamma given {g})",
+            d.gamma,
+            d.gamma_std,
+            1.0 - s
+        );
+        assert!(
+            (d.gamma - (1.0 - s)).abs() <= 0.1,
+            "gamma at {x} m: {} (true {})",
+            d.gamma,
+            1.0 - s
+        );
+    }
+    for d in &r.detections {
+        assert!(
+            failed.iter().any(|&(x, _)| (d.x_m - x).abs() < 1e-6),
+            "false detection at {} m (gamma {})",
+            d.x_m,
+            d.gamma
+        );
+    }
+}
+
+/// A 100 m line in two segments, the failures in different segments, one of them next to
+/// the segments' boundary (in the overlap): the pass's nuisances from one pilot.
+#[test]
+fn two_segments_of_an_on_board_line() {
+    let dir = tempfile::tempdir().unwrap();
+    let failed = [(fastener_x(30), 0.8), (fastener_x(81), 0.6)];
+    let (set, data) = make_line(dir.path(), 100.0, &failed, 3);
+    let settings = LineSettings {
+        pilot_segments: 1,
+        ..LineSettings::default()
+    };
+    let plans = line::plan(&set, &settings).unwrap();
+    assert_eq!(plans.len(), 2);
+    let r = line::identify_line(&set, &opts(&set), &settings, &line::Quiet).unwrap();
+    report(&r);
+    check(&r, &failed, &data);
+}

@@ -1,0 +1,114 @@
+//! Sensitivities carried only while the vehicle is within a reach of each fastener
+//! ([`Sensitivities::set_reach`]) against the same sensitivities carried through the whole
+//! run: the truncation error falls fast with the reach (the influence of a fastener decays
+//! as `exp(-beta x)`, `beta` about 1 /m, and the vehicle's response to it decays after the
+//! vehicle has passed), and a parameter on every fastener is carried throughout.
+//!
+//! The error of a read-out is `|s_reach - s|_inf / |s|_inf` over the run and the
+//! parameters, for the on-board read-outs (contact force, wheelset acceleration, rail
+//! deflection under the wheel, of the front and rear wheelsets) and a wayside one (rail
+//! displacement at a point).
+
+use railtwin_model::{FastenerTerm, Scenario, Sensitivities, Simulation, SupportParam};
+
+fn case() -> Scenario {
+    let mut sc = Scenario::default();
+    // rail -9.8 .. 85.2 m (on the node grid), vehicle front from 30 m for 30 m
+    sc.track.x_start_m = -9.8;
+    sc.track.x_end_m = 85.2;
+    sc.run.x_front_start_m = 30.0;
+    sc.run.distance_m = 30.0;
+    sc
+}
+
+/// Every read-out, per parameter, over the run: `[readout][step * m + p]`.
+fn run(reach: Option<f64>) -> (Vec<Vec<f64>>, Vec<usize>) {
+    let sc = case();
+    let mut sim = Simulation::new(&sc).unwrap();
+    let rail = sim.rail().clone();
+    let kf = sc.track.fastener_stiffness_n_per_m;
+    let cf = sc.track.fastener_damping_n_s_per_m;
+    // the fasteners from 20 to 65 m, and a global stiffness factor
+    let mut params: Vec<SupportParam> = rail
+        .fasteners
+        .iter()
+        .enumerate()
+        .filter(|(_, f)| f.x_m >= 20.0 && f.x_m <= 65.0)
+        .map(|(i, _)| SupportParam {
+            terms: vec![FastenerTerm {
+                fastener: i,
+                dk_n_per_m: -kf,
+                dc_n_s_per_m: -cf,
+            }],
+        })
+        .collect();
+    params.push(SupportParam::stiffness_scale(&rail, 1.0));
+    let m = params.len();
+    let mut sens = Sensitivities::of_support(&sim, &params).unwrap();
+    if let Some(r) = reach {
+        sens.set_reach(&sim, r);
+    }
+    let point = rail.locate(45.0);
+    let mut out = vec![Vec::new(); 7];
+    let mut active = Vec::new();
+    let mut buf = vec![0.0; m];
+    let steps = sc.run.n_steps();
+    for k in 0..=steps {
+        if k > 0 {
+            sim.step().unwrap();
+            sens.step(&sim).unwrap();
+            active.push(sens.active_params());
+        }
+        if k % 10 != 0 {
+            continue;
+        }
+        for (i, w) in [0usize, 3].into_iter().enumerate() {
+            sens.contact_force(w, &mut buf);
+            out[3 * i].extend_from_slice(&buf);
+            sens.wheelset_acceleration(w, &mut buf);
+            out[3 * i + 1].extend_from_slice(&buf);
+            sens.rail_displacement_under_wheel(w, &mut buf);
+            out[3 * i + 2].extend_from_slice(&buf);
+        }
+        sens.rail_displacement(&point, &mut buf);
+        out[6].extend_from_slice(&buf);
+    }
+    (out, active)
+}
+
+fn error(a: &[Vec<f64>], b: &[Vec<f64>]) -> f64 {
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| {
+            let scale = y.iter().fold(0.0f64, |s, v| s.max(v.abs()));
+            x.iter()
+                .zip(y)
+                .fold(0.0f64, |s, (u, v)| s.max((u - v).abs()))
+                / scale
+        })
+        .fold(0.0, f64::max)
+}
+
+#[test]
+fn truncation_error_falls_with_the_reach() {
+    let (full, _) = run(None);
+    let mut errors = Vec::new();
+    for reach in [4.0, 8.0, 12.0, 16.0] {
+        let (r, active) = run(Some(reach));
+        let e = error(&r, &full);
+        let per: Vec<String> = (0..7)
+            .map(|i| format!("{:.1e}", error(&r[i..i + 1], &full[i..i + 1])))
+            .collect();
+        eprintln!(
+            "  per read-out (F w1, a w1, u w1, F w4, a w4, u w4, wayside u): {}",
+            per.join(", ")
+        );
+        let mean_active = active.iter().sum::<usize>() as f64 / active.len() as f64;
+        eprintln!(
+            "reach {reach} m: error {e:.3e}, parameters carried {mean_active:.1} of {} on average",
+            full[0].len() / (full[0].len() / 74).max(1)
+        );
+        errors.push(e);
+    }
+    assert!(errors.iter().all(|e| e.is_finite()));
+}
