@@ -57,7 +57,9 @@ use std::sync::atomic::{AtomicU64, Ordering};
 
 use crate::error::IdentifyError;
 use crate::experiment::{Candidate, ExperimentSet, Place, Quantity};
-use crate::forward::{contributions, sample_run, sample_run_reach, Columns, ScenarioRunner};
+use crate::forward::{
+    contributions, sample_run, sample_run_reach, Columns, ScenarioRunner, Truncation,
+};
 use crate::identify::{
     Detection, FastenerEstimate, Identification, IdentifyResult, Options, SensorFit,
 };
@@ -91,6 +93,19 @@ pub struct FieldSettings {
     /// (the car body's response after the vehicle has passed) and carries about 40 % of
     /// the columns of a stretch at a time.
     pub sensitivity_reach_m: Option<f64>,
+    /// Rail rows of the sensitivities carried only within this distance of the outer
+    /// wheelsets, m (`None`: the whole rail; [`railtwin_model::Sensitivities::set_row_window`]).
+    /// 20 m leaves 2e-2 of the contact force's and wheelset acceleration's columns (waves
+    /// reflected at the window's edges) and carries a fixed length of rail whatever the
+    /// rail's length: the segments of a line use it; a stretch carries the whole rail.
+    pub sensitivity_row_margin_m: Option<f64>,
+    /// Estimate the clock offset of a pass with on-board signals alone (if `clock` is
+    /// switched on). On board a clock offset is a shift of the vehicle along the rail: the
+    /// sleeper ripple fixes it modulo a fastener spacing, failures and a given rail profile
+    /// absolutely, so a small offset (within a few tenths of a spacing) can be fitted. Off
+    /// for a stretch (give position-referenced times); the segments of a line use it to
+    /// absorb what the pass's speed leaves of their position.
+    pub on_board_clock: bool,
     /// Whether a fastener's support parameter scales its damping with its stiffness (as
     /// gamma does) or its stiffness only (as the scatter of pads does).
     pub support_damping: bool,
@@ -107,6 +122,8 @@ impl Default for FieldSettings {
             mesh_refine: 2,
             on_board_elements_per_spacing: 2,
             sensitivity_reach_m: Some(12.0),
+            sensitivity_row_margin_m: None,
+            on_board_clock: false,
             support_damping: true,
         }
     }
@@ -222,7 +239,14 @@ fn helmert(n: usize) -> DMatrix<f64> {
 }
 
 impl Layout {
-    fn new(cands: &[Candidate], n_test: usize, passes: &[PassData], sw: &NuisanceSwitches) -> Self {
+    /// `on_board_clock`: a pass's clock is estimated without wayside sensors too.
+    fn new(
+        cands: &[Candidate],
+        n_test: usize,
+        passes: &[PassData],
+        sw: &NuisanceSwitches,
+        on_board_clock: bool,
+    ) -> Self {
         let nc = cands.len();
         let mut bounds = vec![(-1.0, 1.0); nc];
         let mut names: Vec<String> = cands
@@ -263,7 +287,7 @@ impl Layout {
                 sw.speed
                     .then(|| push(nuisance::SPEED_FACTOR_RANGE, format!("speed factor [{p}]"))),
             );
-            clock.push((sw.clock && wayside > 0).then(|| {
+            clock.push((sw.clock && (wayside > 0 || on_board_clock)).then(|| {
                 push(
                     nuisance::CLOCK_OFFSET_RANGE_S,
                     format!("clock offset [{p}]"),
@@ -347,7 +371,6 @@ fn pass_scenario(
     with_damping: bool,
 ) -> Scenario {
     let mut sc = nuisance::apply(base, ph);
-    sc.run.moving_window = false;
     sc.track.failed_fasteners.clear();
     let tol = 1e-6 * sc.track.fastener_spacing_m;
     for (c, &gk) in cands.iter().zip(g) {
@@ -435,9 +458,9 @@ struct FieldModel<'a> {
     row_sensor: Vec<(usize, usize)>,
     /// Factor on the rail mesh (1: the experiment's mesh; 2: the mesh-error check).
     refine: u32,
-    /// Reach of the sensitivities beyond the vehicle, m (see
-    /// [`FieldSettings::sensitivity_reach_m`]).
-    reach_m: Option<f64>,
+    /// How the sensitivities are truncated ([`FieldSettings::sensitivity_reach_m`] and
+    /// [`FieldSettings::sensitivity_row_margin_m`]).
+    trunc: Truncation,
     runs: AtomicU64,
     columns: AtomicU64,
 }
@@ -540,7 +563,7 @@ impl FieldModel<'_> {
                             3 * nu,
                             &contrib,
                             Columns::Support(cols),
-                            self.reach_m,
+                            self.trunc,
                             ti == 0,
                         )
                         .map_err(err)
@@ -1279,7 +1302,8 @@ pub fn identify_field(
     let mut init_runs = 0u64;
     for (p, e) in set.experiments.iter().enumerate() {
         let mut sc = e.scenario.clone();
-        sc.run.moving_window = false;
+        // the runs solve a moving window of rail only if the sensitivities do too
+        sc.run.moving_window &= settings.sensitivity_row_margin_m.is_some();
         sc.track.failed_fasteners.clear();
         let present: Vec<Vec<bool>> = e
             .values
@@ -1411,7 +1435,7 @@ pub fn identify_field(
                 tau
             ));
         } else if lags.is_empty() {
-            if sw.clock {
+            if sw.clock && !settings.on_board_clock {
                 warnings.push(format!(
                     "experiment {p}: clock offset not estimated: on-board signals alone cannot tell it from the position of the vehicle (0 s assumed: give position-referenced times)"
                 ));
@@ -1540,7 +1564,7 @@ pub fn identify_field(
     }
     cands.extend(guards);
     let n_test = set.candidates.len();
-    let mut lay = Layout::new(&cands, n_test, &passes, &sw);
+    let mut lay = Layout::new(&cands, n_test, &passes, &sw, settings.on_board_clock);
     // a black box scales a fastener's stiffness only
     lay.support_damping = settings.support_damping && runner.is_none();
     let lay = lay;
@@ -1572,7 +1596,10 @@ pub fn identify_field(
         n_rows,
         row_sensor: Vec::new(),
         refine: 1,
-        reach_m: settings.sensitivity_reach_m,
+        trunc: Truncation {
+            reach_m: settings.sensitivity_reach_m,
+            row_margin_m: settings.sensitivity_row_margin_m,
+        },
         runs: AtomicU64::new(init_runs),
         columns: AtomicU64::new(0),
     };

@@ -195,19 +195,37 @@ pub(crate) fn sample_run(
     contributions: &[Contribution],
     columns: Columns,
 ) -> Result<(Vec<f64>, Vec<f64>), ModelError> {
-    sample_run_reach(sc, sensors, n_samples, contributions, columns, None, true)
+    sample_run_reach(
+        sc,
+        sensors,
+        n_samples,
+        contributions,
+        columns,
+        Truncation::default(),
+        true,
+    )
 }
 
-/// [`sample_run`] with the sensitivities carried only within `reach_m` of the vehicle
-/// ([`Sensitivities::set_reach`]); without `need_pred` the run stops once every column is
-/// retired (the predictions are then incomplete, the Jacobian is not).
+/// How the sensitivities of a run are truncated (nothing by default: exact).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub(crate) struct Truncation {
+    /// Columns carried only within this distance of the vehicle, m
+    /// ([`Sensitivities::set_reach`]).
+    pub reach_m: Option<f64>,
+    /// Rail rows carried only within this distance of the outer wheelsets, m
+    /// ([`Sensitivities::set_row_window`]).
+    pub row_margin_m: Option<f64>,
+}
+
+/// [`sample_run`] with truncated sensitivities; without `need_pred` the run stops once every
+/// column is retired (the predictions are then incomplete, the Jacobian is not).
 pub(crate) fn sample_run_reach(
     sc: &Scenario,
     sensors: &[Sensor],
     n_samples: usize,
     contributions: &[Contribution],
     columns: Columns,
-    reach_m: Option<f64>,
+    trunc: Truncation,
     need_pred: bool,
 ) -> Result<(Vec<f64>, Vec<f64>), ModelError> {
     let mut sim = Simulation::new(sc)?;
@@ -217,8 +235,13 @@ pub(crate) fn sample_run_reach(
         Columns::Gamma(idx) => Some(Sensitivities::new(&sim, idx)?),
         Columns::Support(sp) => Some(Sensitivities::of_support(&sim, sp)?),
     };
-    if let (Some(s), Some(r)) = (sens.as_mut(), reach_m) {
-        s.set_reach(&sim, r);
+    if let Some(s) = sens.as_mut() {
+        if let Some(r) = trunc.reach_m {
+            s.set_reach(&sim, r);
+        }
+        if let Some(w) = trunc.row_margin_m {
+            s.set_row_window(&sim, w)?;
+        }
     }
     let points: Vec<Option<RailPoint>> = sensors
         .iter()

@@ -8,17 +8,22 @@
 //! is not the moving vehicle's state: the data of the lead-in are not fitted, the start
 //! transient of the overdamped car body has decayed by then) and stops once the rear
 //! wheelset has passed the last one. The rail reaches 25 m behind the rear wheelset at the
-//! start and 20 m ahead of the front one at the end, as the paper's rail does. The cost of a
-//! segment does not depend on the line's length, so the line costs segments x segment, and
-//! the segments are independent (any order, any machine).
+//! start and 20 m ahead of the front one at the end, as the paper's rail does. Its runs solve
+//! a moving window of that rail, its sensitivities carry the rows within
+//! [`SEGMENT_ROW_MARGIN_M`] of the vehicle and the fasteners within the field method's reach
+//! of it. The cost of a segment does not depend on the line's length, so the line costs
+//! segments x segment, and the segments are independent (any order, any machine).
 //!
 //! **Shared nuisances.** The nuisances of a pass (speed, car body mass, sensor gains and
 //! offsets, the nominal fastener stiffness and damping) are the same along the line. They
 //! are estimated once, by the field method on `pilot_segments` segments spread along the
 //! line, combined (inverse-variance weighted means), and applied to every segment, which
-//! then fits its fasteners only. The record's time axis maps to positions through the
-//! pass's speed, which is first taken from the whole record (the sleeper-passing
-//! frequency, refined by the front-to-rear wheelset delay) and then from the pilots.
+//! then fits its fasteners and its own clock offset. The record's time axis maps to
+//! positions through the pass's speed, first taken from the whole record (the
+//! sleeper-passing frequency, refined by the front-to-rear wheelset delay) and then from the
+//! pilots; a speed error of 1e-4 moves a segment 1 km down the line by 0.1 m, and the
+//! segment's clock (a shift along the rail on board: the sleeper ripple and the profile fix
+//! it) absorbs what is left.
 //!
 //! **The test over the line.** Each segment tests its fasteners at the false-alarm rate
 //! `rate x n_segment / n_line` (Bonferroni over the line's fasteners), so that a healthy line
@@ -295,6 +300,10 @@ pub fn record_speed_kmh(set: &ExperimentSet) -> f64 {
     crate::field::on_board_speed_m_s(&part).map_or(e.scenario.run.speed_kmh, |v| v * 3.6)
 }
 
+/// Rail carried by a segment's sensitivities beyond the outer wheelsets, m (see
+/// [`crate::FieldSettings::sensitivity_row_margin_m`]).
+pub const SEGMENT_ROW_MARGIN_M: f64 = 20.0;
+
 /// Length of record from which the pass's speed is first estimated, s.
 pub const SPEED_RECORD_S: f64 = 6.0;
 
@@ -349,7 +358,9 @@ pub fn segment_set(
     sc.run.speed_kmh = shared.speed_kmh;
     sc.run.x_front_start_m = start;
     sc.run.distance_m = end - start;
-    sc.run.moving_window = false;
+    // the runs solve a window of rail around the vehicle, the sensitivities a narrower one
+    sc.run.moving_window = true;
+    sc.run.window_margin_m = sc.run.window_margin_m.max(SEGMENT_ROW_MARGIN_M);
     sc.track.x_start_m = snap(full, start - lv - 25.0, false).max(full.track.x_start_m);
     sc.track.x_end_m = snap(full, end + 20.0, true).min(full.track.x_end_m);
     let (r0, r1) = (sc.track.x_start_m, sc.track.x_end_m);
@@ -419,6 +430,15 @@ pub fn segment_set(
     if !pilot {
         search.field.switches = NuisanceSwitches::all(false);
     }
+    // the segment's own clock offset: what the pass's speed leaves of its position along
+    // the line (a speed error of 1e-4 moves a segment 1 km on by 0.1 m)
+    search.field.switches.clock = set.search.field.switches.clock;
+    search.field.on_board_clock = true;
+    // a segment carries its sensitivities on a window of rail around the vehicle
+    search.field.sensitivity_row_margin_m = search
+        .field
+        .sensitivity_row_margin_m
+        .or(Some(SEGMENT_ROW_MARGIN_M));
     Ok(ExperimentSet {
         path: set.path.clone(),
         experiments: vec![Experiment {

@@ -54,6 +54,40 @@ pub fn line_search_m(length_m: f64) -> (f64, f64) {
     (STRETCH_FROM_M, STRETCH_FROM_M + (n - 1.0) * ls)
 }
 
+/// The line case of the line-scale tests and benchmark: an on-board pass (wheelsets 1 and 4:
+/// contact force, wheelset acceleration, rail deflection under the wheel; 1 kHz, 2 % noise)
+/// over [`line_scenario`]`(length_m)` with the failures `(x_m, gamma)`, on data made
+/// differently from the fit: a rail of 4 elements per spacing solved on a moving window,
+/// healthy stiffness scatter CoV 10 %, and a rail profile generated from the German
+/// low-disturbance spectrum (phases from `seed`) that the experiment file gives the fit.
+pub fn line_spec(length_m: f64, failed: &[(f64, f64)], seed: u64) -> SynthSpec {
+    let mut sc = line_scenario(length_m);
+    sc.track.failed_fasteners = failed
+        .iter()
+        .map(|&(x_m, gamma)| railtwin_model::FailedFastener { x_m, gamma })
+        .collect();
+    sc.irregularity = Some(railtwin_model::IrregularityParams {
+        spectrum: Some(railtwin_model::Spectrum::GermanLow),
+        seed,
+        ..Default::default()
+    });
+    sc.run.moving_window = true;
+    SynthSpec {
+        scenario: sc,
+        sensors: on_board_sensors(&[0, 3]),
+        rate_hz: 1000.0,
+        noise_fraction: 0.02,
+        seed,
+        search_x_m: line_search_m(length_m),
+        declare_noise: false,
+        field: FieldEffects {
+            elements_per_spacing: Some(4),
+            scatter_cov: 0.10,
+            ..FieldEffects::default()
+        },
+    }
+}
+
 /// What to synthesise.
 #[derive(Debug, Clone)]
 pub struct SynthSpec {

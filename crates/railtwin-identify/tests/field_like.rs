@@ -292,8 +292,7 @@ fn probe() {
 /// The issue's case, seed 1: a failure at a sensor (gamma 1) and one between sensors (0.5).
 /// Checked here: the failures (gamma within 0.1), no false detection, the speed within
 /// 0.1 %, the clock within 1 ms, the car body mass within 5 %. The coverage (90 %) is
-/// checked on three seeds by `issue_acceptance_all_points`, which does not pass yet: seed 5
-/// covers 88.9 % (see the README).
+/// checked on three seeds by `issue_acceptance_all_points`.
 #[test]
 fn field_like_failure_at_a_sensor_and_one_between_sensors() {
     check(
@@ -323,6 +322,76 @@ const NO_DETECTION: Expect = Expect {
     coverage: None,
 };
 
+/// On board only (wheelsets 1 and 4: contact force, wheelset acceleration, rail deflection
+/// under the wheel), the same field-like data but position-referenced (the record's times
+/// from the vehicle's position, so no clock offset: on-board signals cannot tell one from
+/// the vehicle's position). The fit's rail gets 2 elements per spacing (on-board signals are
+/// read between the nodes). Measured: both failures (0.997, 0.526), speed -0.005 %, mass
+/// -1.95 %, 81 of 81 within 2 std, 44 s.
+#[test]
+fn on_board_field_like_failures_found() {
+    check(
+        &Case {
+            name: "on board, field-like seed 1: k=10 gamma 1, k=47 gamma 0.5",
+            failed: &[(common::fastener_x(10), 1.0), (common::fastener_x(47), 0.5)],
+            seed: 1,
+            field: on_board_effects(),
+            search_x_m: STRETCH,
+            on_board: true,
+        },
+        &Expect {
+            clock_tol_s: None,
+            coverage: None,
+            ..ISSUE
+        },
+    );
+}
+
+/// The field-like effects of a position-referenced on-board record (no clock offset).
+fn on_board_effects() -> FieldEffects {
+    FieldEffects {
+        clock_offset_s: 0.0,
+        ..FieldEffects::field_like()
+    }
+}
+
+/// On board, three seeds and positions, every point but the clock (not identifiable on
+/// board). Measured: seeds 1/3/5 gammas 0.997/0.526, 0.669/0.870, 0.575/0.997, speed within
+/// 0.007 %, mass -1.95 %, +4.7 %, +0.3 %, 81 of 81 within 2 std in each.
+#[test]
+#[ignore]
+fn on_board_acceptance_three_seeds() {
+    for (seed, failed) in [
+        (
+            1,
+            vec![(common::fastener_x(10), 1.0), (common::fastener_x(47), 0.5)],
+        ),
+        (
+            3,
+            vec![(common::fastener_x(22), 0.7), (common::fastener_x(63), 0.9)],
+        ),
+        (
+            5,
+            vec![(common::fastener_x(30), 0.6), (common::fastener_x(71), 1.0)],
+        ),
+    ] {
+        check(
+            &Case {
+                name: &format!("on board, field-like seed {seed}"),
+                failed: &failed,
+                seed,
+                field: on_board_effects(),
+                search_x_m: STRETCH,
+                on_board: true,
+            },
+            &Expect {
+                clock_tol_s: None,
+                ..ISSUE
+            },
+        );
+    }
+}
+
 /// A healthy track with the same scatter and nuisances: no detection at all.
 #[test]
 fn field_like_healthy_track_has_no_detection() {
@@ -339,8 +408,10 @@ fn field_like_healthy_track_has_no_detection() {
     );
 }
 
-/// Every point of the issue on three seeds and positions (about 8 min): fails on the
-/// coverage of seed 5 (72 of 81, 88.9 %), every other point holds.
+/// Every point of the issue on three seeds and positions (about 4 min on one core).
+/// Measured with the sensitivities' 12 m reach: coverage 74, 73, 73 of 81 (the least is
+/// 90.1 %: one fastener from failing; 72 before the reach, whose 1.6e-3 truncation moves
+/// the standard deviations slightly), gammas 0.999/0.499, 0.657/0.839, 0.573/1.000.
 #[test]
 #[ignore]
 fn issue_acceptance_all_points() {

@@ -9,48 +9,29 @@ use std::path::Path;
 use std::sync::Arc;
 
 use railtwin_identify::line::{self, LineResult, LineSettings};
-use railtwin_identify::synth::{self, FieldEffects, SynthData, SynthSpec};
+use railtwin_identify::synth::{self, SynthData};
 use railtwin_identify::{ExperimentSet, Options};
-use railtwin_model::{FailedFastener, IrregularityParams, Spectrum};
 
 fn fastener_x(k: usize) -> f64 {
     synth::STRETCH_FROM_M + k as f64 * 0.625
 }
 
-/// Synthesises an on-board pass over a line of `length_m` into `dir`.
+/// Synthesises the line case ([`synth::line_spec`]) into `dir` (env `LINE_NO_IRR`: no
+/// rail profile; `LINE_WHOLE_RAIL`: the data on the whole rail; `LINE_NO_NUISANCE`: the fit
+/// estimates no nuisance).
 fn make_line(
     dir: &Path,
     length_m: f64,
     failed: &[(f64, f64)],
     seed: u64,
 ) -> (ExperimentSet, SynthData) {
-    let mut sc = synth::line_scenario(length_m);
-    sc.track.failed_fasteners = failed
-        .iter()
-        .map(|&(x_m, gamma)| FailedFastener { x_m, gamma })
-        .collect();
-    if std::env::var("LINE_NO_IRR").is_err() {
-        sc.irregularity = Some(IrregularityParams {
-            spectrum: Some(Spectrum::GermanLow),
-            seed,
-            ..IrregularityParams::default()
-        });
+    let mut spec = synth::line_spec(length_m, failed, seed);
+    if std::env::var("LINE_NO_IRR").is_ok() {
+        spec.scenario.irregularity = None;
     }
-    sc.run.moving_window = std::env::var("LINE_WHOLE_RAIL").is_err();
-    let spec = SynthSpec {
-        scenario: sc,
-        sensors: synth::on_board_sensors(&[0, 3]),
-        rate_hz: 1000.0,
-        noise_fraction: 0.02,
-        seed,
-        search_x_m: synth::line_search_m(length_m),
-        declare_noise: false,
-        field: FieldEffects {
-            elements_per_spacing: Some(4),
-            scatter_cov: 0.10,
-            ..FieldEffects::default()
-        },
-    };
+    if std::env::var("LINE_WHOLE_RAIL").is_ok() {
+        spec.scenario.run.moving_window = false;
+    }
     let data = synth::synthesize(&spec).unwrap();
     synth::write(dir, &spec, &data).unwrap();
     let mut set = ExperimentSet::load(&dir.join("experiment.toml")).unwrap();
@@ -162,4 +143,77 @@ fn two_segments_of_an_on_board_line() {
     let r = line::identify_line(&set, &opts(&set), &settings, &line::Quiet).unwrap();
     report(&r);
     check(&r, &failed, &data);
+}
+
+/// Segmented against unsegmented on a 200 m on-board line (four segments of 50 m against
+/// one field fit of all 320 fasteners on the whole rail): the same detections, gamma within
+/// 0.01. Both fit the fasteners with the nuisances fixed at their stated values (the data
+/// have none), so that what differs is the segmentation alone: each segment's short rail,
+/// its lead-in, its rows and its test. (About 10 min on 2 cores.)
+#[test]
+#[ignore]
+fn segmented_matches_unsegmented_on_200_m() {
+    let dir = tempfile::tempdir().unwrap();
+    let failed = [
+        (fastener_x(60), 0.9),
+        (fastener_x(79), 0.6),
+        (fastener_x(80), 0.7),
+        (fastener_x(250), 0.5),
+    ];
+    let (mut set, data) = make_line(dir.path(), 200.0, &failed, 11);
+    set.search.field.switches = railtwin_identify::NuisanceSwitches::all(false);
+    let o = opts(&set);
+    let settings = LineSettings::default();
+    let seg = line::identify_line(&set, &o, &settings, &line::Quiet).unwrap();
+    report(&seg);
+    check(&seg, &failed, &data);
+    let t = std::time::Instant::now();
+    let (whole, _) = railtwin_identify::identify_field(&set, &o, &set.search.field, None).unwrap();
+    eprintln!(
+        "  unsegmented: {} detections, {} runs, {} columns, {:.1} s",
+        whole.result.detections.len(),
+        whole.result.forward_runs,
+        whole.result.sensitivity_columns,
+        t.elapsed().as_secs_f64()
+    );
+    let det = |ds: &[railtwin_identify::identify::Detection]| {
+        let mut x: Vec<i64> = ds.iter().map(|d| (d.x_m * 1000.0).round() as i64).collect();
+        x.sort();
+        x
+    };
+    assert_eq!(
+        det(&seg.detections),
+        det(&whole.result.detections),
+        "the same detections"
+    );
+    let mut worst: f64 = 0.0;
+    for f in &seg.fasteners {
+        let w = whole
+            .result
+            .fasteners
+            .iter()
+            .find(|e| (e.x_m - f.x_m).abs() < 1e-6)
+            .unwrap();
+        worst = worst.max((w.gamma - f.gamma).abs());
+    }
+    for d in &seg.detections {
+        let w = whole
+            .result
+            .detections
+            .iter()
+            .find(|e| (e.x_m - d.x_m).abs() < 1e-6)
+            .unwrap();
+        eprintln!(
+            "  at {:.3} m: segmented gamma {:.4}, unsegmented {:.4}",
+            d.x_m, d.gamma, w.gamma
+        );
+        assert!(
+            (w.gamma - d.gamma).abs() <= 0.01,
+            "gamma at {} m: {} vs {}",
+            d.x_m,
+            d.gamma,
+            w.gamma
+        );
+    }
+    eprintln!("  largest gamma difference over all fasteners: {worst:.4}");
 }

@@ -28,8 +28,9 @@
 //! All parameters are carried at once: every rail field is an `n x m` matrix stored row by
 //! row (`x[i * m + p]`), so each row operation is a contiguous loop over the parameters.
 //!
-//! Only full steps ([`Simulation::step`]) on the whole rail (`run.moving_window = false`) are
-//! differentiated; call [`Sensitivities::step`] after each of them.
+//! Only full steps ([`Simulation::step`]) are differentiated; call [`Sensitivities::step`]
+//! after each of them. A run on a moving window of rail (`run.moving_window`) is followed
+//! only by sensitivities with a row window within it ([`Sensitivities::set_row_window`]).
 
 use nalgebra::{Dyn, Matrix4, OMatrix, Vector4, U10};
 
@@ -100,6 +101,9 @@ impl SupportParam {
     }
 }
 
+/// How far beyond the margin a moved row window reaches ahead, m (it moves in jumps).
+const ROW_SLACK_M: f64 = 2.0;
+
 /// One parameter as the recursion uses it: free displacement DOF and `-dk`, `-dc` (a term at
 /// a clamped end has no effect and is dropped).
 #[derive(Debug, Clone, PartialEq)]
@@ -119,7 +123,17 @@ pub struct Sensitivities {
     n: usize,
     steps: u64,
     nm: Newmark,
+    /// LDL^T of `K_hat` on the rows carried (`rows`; the whole rail by default).
     k_hat: BandedLdl,
+    /// `K_hat` itself, for the factors of moved row windows.
+    k_hat_matrix: SymBanded,
+    /// The rail DOFs carried: `rows.0 .. rows.1`; the others are zero.
+    rows: (usize, usize),
+    /// How far the carried rows reach beyond the outer wheelsets, m (`None`: every row).
+    row_margin_m: Option<f64>,
+    rail_x_start_m: f64,
+    element_length_m: f64,
+    n_nodes: usize,
     mass_rows: Vec<[f64; 2 * BAND + 1]>,
     damping_diag: Vec<f64>,
     vehicle_mass: Mat10,
@@ -178,23 +192,24 @@ fn band_rows(a: &SymBanded) -> Vec<[f64; 2 * BAND + 1]> {
 }
 
 /// `Y = A X` for a banded `A` given by [`band_rows`] and `n x m` row-major `X`, `Y`, in the
-/// columns `cols` (the others of `Y` are left as they are).
+/// columns `cols` and the rows `lo .. hi` (the others of `Y` are left as they are; `X`
+/// counts as zero outside the rows).
 fn band_mul_many(
     rows: &[[f64; 2 * BAND + 1]],
     x: &[f64],
     y: &mut [f64],
     m: usize,
     cols: &[std::ops::Range<usize>],
+    (lo, n): (usize, usize),
 ) {
-    let n = rows.len();
-    for (i, row) in rows.iter().enumerate() {
+    for (i, row) in rows.iter().enumerate().take(n).skip(lo) {
         let out = &mut y[i * m..(i + 1) * m];
         for cr in cols {
             out[cr.clone()].iter_mut().for_each(|v| *v = 0.0);
         }
         for (c, &a) in row.iter().enumerate() {
             let j = i as i64 - BAND as i64 + c as i64;
-            if a == 0.0 || j < 0 || j as usize >= n {
+            if a == 0.0 || j < lo as i64 || j as usize >= n {
                 continue;
             }
             let xj = &x[j as usize * m..(j as usize + 1) * m];
@@ -284,13 +299,6 @@ impl Sensitivities {
         }
         let rail = sim.rail();
         let sc = sim.scenario();
-        if sc.run.moving_window {
-            return Err(ModelError::InvalidParameter {
-                key: "run.moving_window".into(),
-                value: "true".into(),
-                allowed: "false: the sensitivities differentiate the step on the whole rail".into(),
-            });
-        }
         let n = rail.n_dofs();
         let m = support.len();
         let mut params = Vec::with_capacity(m);
@@ -323,7 +331,8 @@ impl Sensitivities {
         for (i, c) in rail.damping_diag.iter().enumerate() {
             k_hat.lower[i][0] += nm.a1 * c;
         }
-        let k_hat = k_hat
+        let k_hat_matrix = k_hat;
+        let k_hat = k_hat_matrix
             .factor()
             .ok_or_else(|| not_pd("effective stiffness"))?;
         let veh = sim.vehicle();
@@ -347,6 +356,12 @@ impl Sensitivities {
             steps: 0,
             nm,
             k_hat,
+            k_hat_matrix,
+            rows: (0, n),
+            row_margin_m: None,
+            rail_x_start_m: rail.x_start_m,
+            element_length_m: rail.element_length_m,
+            n_nodes: rail.n_nodes(),
             mass_rows: band_rows(&rail.mass),
             damping_diag: rail.damping_diag.clone(),
             vehicle_mass: veh.mass,
@@ -400,6 +415,7 @@ impl Sensitivities {
             &mut self.work,
             m,
             std::slice::from_ref(&(0..m)),
+            (0, n),
         );
         for (a, (f, ks)) in self.sa.iter_mut().zip(forcing.iter().zip(&self.work)) {
             *a = f - ks;
@@ -457,6 +473,76 @@ impl Sensitivities {
     pub fn set_reach(&mut self, sim: &Simulation, reach_m: f64) {
         self.reach_m = Some(reach_m);
         self.update_activity(sim.wheelset_x_m());
+    }
+
+    /// Carries only the rail DOFs within `margin_m` of the outer wheelsets (a window that
+    /// moves with the vehicle, solved with the factor of its own block of `K_hat`); the
+    /// others are taken as zero. `K_hat = K + a0 M + a1 C` is dominated by the mass term
+    /// (`a0 = 4 / dt^2`), so one step's response to a load decays within a fraction of a
+    /// metre; what reaches further is the rail's waves, damped by the fasteners. The
+    /// truncation error falls with the margin (measured in the tests). Call at the static
+    /// start, before any step.
+    ///
+    /// With a row window the simulation may solve a moving window of rail too
+    /// (`run.moving_window`), if that reaches at least as far (`run.window_margin_m >=
+    /// margin_m`): the sensitivities then read its state only where it is solved.
+    pub fn set_row_window(&mut self, sim: &Simulation, margin_m: f64) -> Result<(), ModelError> {
+        let run = &sim.scenario().run;
+        if run.moving_window && run.window_margin_m < margin_m {
+            return Err(ModelError::InvalidParameter {
+                key: "run.window_margin_m".into(),
+                value: format!("{}", run.window_margin_m),
+                allowed: format!(
+                    ">= the sensitivities' row margin {margin_m} m (the rows they carry must be solved)"
+                ),
+            });
+        }
+        self.row_margin_m = Some(margin_m);
+        self.update_rows(sim.wheelset_x_m())
+    }
+
+    /// The rows the vehicle at `wheels_x` needs (see [`Self::set_row_window`]); moves the
+    /// window (zeroing the rows it leaves, refactoring its block) if they are not covered.
+    fn update_rows(&mut self, wheels_x: [f64; 4]) -> Result<(), ModelError> {
+        let Some(margin) = self.row_margin_m else {
+            return Ok(());
+        };
+        let front = wheels_x.iter().fold(f64::NEG_INFINITY, |a, &x| a.max(x));
+        let rear = wheels_x.iter().fold(f64::INFINITY, |a, &x| a.min(x));
+        let last = self.n_nodes - 2; // last interior node
+        let node_at = |x: f64| (x - self.rail_x_start_m) / self.element_length_m;
+        let clamp = |node: f64| (node.max(1.0) as usize).clamp(1, last);
+        let need_lo = clamp(node_at(rear - margin).floor());
+        let need_hi = clamp(node_at(front + margin).ceil());
+        let (lo, hi) = self.rows;
+        let (lo_node, hi_node) = (lo / 2 + 1, (hi.max(2) - 2) / 2 + 1);
+        let whole = (lo, hi) == (0, self.n);
+        if !whole && lo_node <= need_lo && hi_node >= need_hi {
+            return Ok(());
+        }
+        // a new window reaching a slack further ahead, so that it moves in jumps
+        let slack = clamp(node_at(front + margin + ROW_SLACK_M).ceil());
+        let (new_lo, new_hi) = (2 * (need_lo - 1), 2 * (slack - 1) + 2);
+        let m = self.m;
+        for i in (lo..hi).filter(|&i| i < new_lo || i >= new_hi) {
+            for f in [&mut self.sq, &mut self.sv, &mut self.sa] {
+                f[i * m..(i + 1) * m].iter_mut().for_each(|v| *v = 0.0);
+            }
+        }
+        for r in &mut self.wheel_response {
+            r.iter_mut().for_each(|v| *v = 0.0);
+        }
+        if !self
+            .k_hat_matrix
+            .factor_window_into(new_lo, new_hi, &mut self.k_hat)
+        {
+            return Err(mismatch(
+                "the effective stiffness of a row window is not positive definite",
+            ));
+        }
+        self.rows = (new_lo, new_hi);
+        self.cache_element = [usize::MAX; 4];
+        Ok(())
     }
 
     /// Parameters carried in the last step.
@@ -523,11 +609,15 @@ impl Sensitivities {
         if self.cache_element[w] == p.element {
             return;
         }
+        let (lo, hi) = self.rows;
         for k in 0..4 {
             let col = &mut self.columns[w][k];
             col.iter_mut().for_each(|c| *c = 0.0);
-            col[p.dofs[k]] = 1.0;
-            self.k_hat.solve_in_place(col);
+            let d = p.dofs[k];
+            if d >= lo && d < hi {
+                col[d] = 1.0;
+                self.k_hat.solve_in_place(&mut col[lo..hi]);
+            }
         }
         self.cache_element[w] = p.element;
     }
@@ -542,11 +632,18 @@ impl Sensitivities {
                 self.steps, st.steps_total, st.anchor_time_s
             )));
         }
-        let (n, m, nm) = (self.n, self.m, self.nm);
+        let (m, nm) = (self.m, self.nm);
+        if sim.scenario().run.moving_window && self.row_margin_m.is_none() {
+            return Err(mismatch(
+                "the run solves a moving window of rail: the sensitivities need a row window (set_row_window) to follow it",
+            ));
+        }
         self.update_activity(sim.wheelset_x_m());
+        self.update_rows(sim.wheelset_x_m())?;
+        let (lo, hi) = self.rows;
         let cols = std::mem::take(&mut self.ranges);
         // 1. R = M (a0 s + a2 v + a3 a) + C (a1 s + a4 v + a5 a) + e_i (k_f u1_i + c_f v1_i)
-        for i in 0..n {
+        for i in lo..hi {
             for cr in &cols {
                 let row = i * m + cr.start..i * m + cr.end;
                 for (h, ((q, v), a)) in self.work[row.clone()].iter_mut().zip(
@@ -559,9 +656,16 @@ impl Sensitivities {
                 }
             }
         }
-        band_mul_many(&self.mass_rows, &self.work, &mut self.work2, m, &cols);
+        band_mul_many(
+            &self.mass_rows,
+            &self.work,
+            &mut self.work2,
+            m,
+            &cols,
+            (lo, hi),
+        );
         let r = &mut self.work2;
-        for (i, &c) in self.damping_diag.iter().enumerate() {
+        for (i, &c) in self.damping_diag.iter().enumerate().take(hi).skip(lo) {
             if c == 0.0 {
                 continue;
             }
@@ -582,11 +686,14 @@ impl Sensitivities {
                 continue;
             }
             for &(i, kf, cf) in &par.terms {
-                r[i * m + p] += kf * st.rail_q[i] + cf * st.rail_v[i];
+                if i >= lo && i < hi {
+                    r[i * m + p] += kf * st.rail_q[i] + cf * st.rail_v[i];
+                }
             }
         }
         // s_free = K_hat^{-1} R
-        self.k_hat.solve_many_in_place_cols(r, m, &cols);
+        self.k_hat
+            .solve_many_in_place_cols(&mut r[lo * m..hi * m], m, &cols);
         // 2. vehicle free response
         let hm = &self.tz * nm.a0 + &self.tv * nm.a2 + &self.ta * nm.a3;
         let hc = &self.tz * nm.a1 + &self.tv * nm.a4 + &self.ta * nm.a5;
@@ -597,12 +704,12 @@ impl Sensitivities {
         for w in 0..4 {
             self.ensure_columns(w);
             let pt = self.points[w];
-            let resp = &mut self.wheel_response[w];
+            let resp = &mut self.wheel_response[w][lo..hi];
             resp.iter_mut().for_each(|v| *v = 0.0);
             for b in 0..4 {
                 let wb = pt.weights[b];
                 if wb != 0.0 {
-                    for (o, c) in resp.iter_mut().zip(&self.columns[w][b]) {
+                    for (o, c) in resp.iter_mut().zip(&self.columns[w][b][lo..hi]) {
                         *o += wb * c;
                     }
                 }
@@ -632,7 +739,7 @@ impl Sensitivities {
         }
         // 4. s1 = s_free + sum_j (K_hat^{-1} N_j) df_j ; z1 = z_free - K_hat_V^{-1} P^T df
         let s1 = &mut self.work2;
-        for i in 0..n {
+        for i in lo..hi {
             let row = &mut s1[i * m..(i + 1) * m];
             for j in 0..4 {
                 let wij = self.wheel_response[j][i];
@@ -656,7 +763,7 @@ impl Sensitivities {
             }
         }
         // Newmark updates: a1 = a0 (s1 - s) - a2 v - a3 a ; v1 = v + a6 a + a7 a1
-        for i in 0..n {
+        for i in lo..hi {
             for cr in &cols {
                 let row = i * m + cr.start..i * m + cr.end;
                 for (((q, v), a), q1) in self.sq[row.clone()]
@@ -677,7 +784,7 @@ impl Sensitivities {
         self.tv += &self.ta * nm.a6 + &a_new * nm.a7;
         self.ta = a_new;
         self.tz = z1;
-        if !self.sq.iter().all(|v| v.is_finite()) {
+        if !self.sq[lo * m..hi * m].iter().all(|v| v.is_finite()) {
             return Err(ModelError::NonFinite {
                 time_s: sim.time_s(),
                 what: "the rail sensitivities".into(),

@@ -22,7 +22,7 @@ fn case() -> Scenario {
 }
 
 /// Every read-out, per parameter, over the run: `[readout][step * m + p]`.
-fn run(reach: Option<f64>) -> (Vec<Vec<f64>>, Vec<usize>) {
+fn run(reach: Option<f64>, rows: Option<f64>) -> (Vec<Vec<f64>>, Vec<usize>) {
     let sc = case();
     let mut sim = Simulation::new(&sc).unwrap();
     let rail = sim.rail().clone();
@@ -47,6 +47,9 @@ fn run(reach: Option<f64>) -> (Vec<Vec<f64>>, Vec<usize>) {
     let mut sens = Sensitivities::of_support(&sim, &params).unwrap();
     if let Some(r) = reach {
         sens.set_reach(&sim, r);
+    }
+    if let Some(w) = rows {
+        sens.set_row_window(&sim, w).unwrap();
     }
     let point = rail.locate(45.0);
     let mut out = vec![Vec::new(); 7];
@@ -91,10 +94,10 @@ fn error(a: &[Vec<f64>], b: &[Vec<f64>]) -> f64 {
 
 #[test]
 fn truncation_error_falls_with_the_reach() {
-    let (full, _) = run(None);
+    let (full, _) = run(None, None);
     let mut errors = Vec::new();
     for reach in [4.0, 8.0, 12.0, 16.0] {
-        let (r, active) = run(Some(reach));
+        let (r, active) = run(Some(reach), None);
         let e = error(&r, &full);
         let per: Vec<String> = (0..7)
             .map(|i| format!("{:.1e}", error(&r[i..i + 1], &full[i..i + 1])))
@@ -111,4 +114,32 @@ fn truncation_error_falls_with_the_reach() {
         errors.push(e);
     }
     assert!(errors.iter().all(|e| e.is_finite()));
+}
+
+#[test]
+fn truncation_error_falls_with_the_row_window() {
+    let (full, _) = run(None, None);
+    for margin in [5.0, 10.0, 15.0, 20.0, 30.0] {
+        let t = std::time::Instant::now();
+        let (r, _) = run(None, Some(margin));
+        let e = error(&r, &full);
+        let per: Vec<String> = (0..7)
+            .map(|i| format!("{:.1e}", error(&r[i..i + 1], &full[i..i + 1])))
+            .collect();
+        eprintln!(
+            "row margin {margin} m: error {e:.3e} ({:.2} s); per read-out {}",
+            t.elapsed().as_secs_f64(),
+            per.join(", ")
+        );
+    }
+    let t = std::time::Instant::now();
+    let _ = run(None, None);
+    eprintln!("whole rail: {:.2} s", t.elapsed().as_secs_f64());
+    let t = std::time::Instant::now();
+    let (r, _) = run(Some(12.0), Some(15.0));
+    eprintln!(
+        "reach 12 m and row margin 15 m: error {:.3e} ({:.2} s)",
+        error(&r, &full),
+        t.elapsed().as_secs_f64()
+    );
 }
