@@ -202,6 +202,10 @@ fn packaged_fmu_runs_the_field_method() {
     set.search.method = railtwin_identify::Method::Field;
     let mut opts = Options::from_set(&set);
     opts.field.support_damping = false;
+    // the same rail in both: the FMU runs the file's mesh (1 element per spacing), so the
+    // in-process fit does not refine it for its on-board signal (the contact force); with
+    // the refinement it fits 0.999 at 18.95 m and the mass to -1.4 % (the FMU: 0.958, -9.9 %)
+    opts.field.on_board_elements_per_spacing = 1;
     let fmu = FmuModel::new(&fmu_path(), &set).unwrap();
     let a = identify(&set, &InProcessModel::new(&set), &opts)
         .unwrap()

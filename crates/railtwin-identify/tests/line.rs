@@ -32,6 +32,9 @@ fn make_line(
     if std::env::var("LINE_WHOLE_RAIL").is_ok() {
         spec.scenario.run.moving_window = false;
     }
+    if let Ok(n) = std::env::var("LINE_DATA_MESH") {
+        spec.field.elements_per_spacing = Some(n.parse().unwrap());
+    }
     let data = synth::synthesize(&spec).unwrap();
     synth::write(dir, &spec, &data).unwrap();
     let mut set = ExperimentSet::load(&dir.join("experiment.toml")).unwrap();
@@ -216,4 +219,42 @@ fn segmented_matches_unsegmented_on_200_m() {
         );
     }
     eprintln!("  largest gamma difference over all fasteners: {worst:.4}");
+}
+
+/// Probe: the pass's speed as one pilot segment fits it (speed and clock only), on the line
+/// data (env `LINE_NO_IRR`, `LINE_WHOLE_RAIL` change the data; `LINE_LENGTH` the line).
+#[test]
+#[ignore]
+fn probe_pilot_speed() {
+    let dir = tempfile::tempdir().unwrap();
+    let length: f64 = std::env::var("LINE_LENGTH").map_or(100.0, |v| v.parse().unwrap());
+    let (mut set, data) = make_line(dir.path(), length, &[(fastener_x(30), 0.8)], 3);
+    set.search.field.switches = railtwin_identify::NuisanceSwitches {
+        speed: true,
+        clock: true,
+        ..railtwin_identify::NuisanceSwitches::all(false)
+    };
+    let settings = LineSettings::default();
+    let plans = line::plan(&set, &settings).unwrap();
+    let mut start = line::stated(&set);
+    start.speed_kmh = line::record_speed_kmh(&set);
+    eprintln!(
+        "record speed {:.4} km/h, truth {}",
+        start.speed_kmh, data.truth.speed_kmh
+    );
+    let o = line::fit_segment(
+        &set,
+        &plans[plans.len() - 1],
+        &start,
+        &settings,
+        &opts(&set),
+        true,
+    );
+    for n in &o.nuisances {
+        eprintln!("  {} = {:.6} +- {:.3e} {}", n.name, n.value, n.std, n.unit);
+    }
+    eprintln!(
+        "  {:?}, {} runs, {:.1} s",
+        o.error, o.forward_runs, o.wall_s
+    );
 }

@@ -92,54 +92,59 @@ fn error(a: &[Vec<f64>], b: &[Vec<f64>]) -> f64 {
         .fold(0.0, f64::max)
 }
 
+/// The reach: a convergence argument (the error falls as the reach grows, and is small at
+/// the 12 m the identification uses) and fewer columns carried.
 #[test]
 fn truncation_error_falls_with_the_reach() {
     let (full, _) = run(None, None);
     let mut errors = Vec::new();
-    for reach in [4.0, 8.0, 12.0, 16.0] {
+    for reach in [4.0, 8.0, 12.0] {
         let (r, active) = run(Some(reach), None);
         let e = error(&r, &full);
+        let mean_active = active.iter().sum::<usize>() as f64 / active.len() as f64;
         let per: Vec<String> = (0..7)
             .map(|i| format!("{:.1e}", error(&r[i..i + 1], &full[i..i + 1])))
             .collect();
         eprintln!(
-            "  per read-out (F w1, a w1, u w1, F w4, a w4, u w4, wayside u): {}",
+            "reach {reach} m: error {e:.3e}, {mean_active:.1} of 74 parameters carried on average; per read-out (F w1, a w1, u w1, F w4, a w4, u w4, wayside u): {}",
             per.join(", ")
         );
-        let mean_active = active.iter().sum::<usize>() as f64 / active.len() as f64;
-        eprintln!(
-            "reach {reach} m: error {e:.3e}, parameters carried {mean_active:.1} of {} on average",
-            full[0].len() / (full[0].len() / 74).max(1)
-        );
+        assert!(mean_active < 74.0, "the reach carries fewer parameters");
         errors.push(e);
     }
-    assert!(errors.iter().all(|e| e.is_finite()));
+    assert!(
+        errors.windows(2).all(|w| w[1] < w[0]),
+        "the error falls with the reach: {errors:?}"
+    );
+    assert!(errors[2] < 5e-3, "12 m leaves {:.2e}", errors[2]);
 }
 
+/// The row window: the error falls as the margin grows, and is a few per cent at the 20 m a
+/// line's segments use (waves reflected at the window's edges).
 #[test]
 fn truncation_error_falls_with_the_row_window() {
     let (full, _) = run(None, None);
-    for margin in [5.0, 10.0, 15.0, 20.0, 30.0] {
-        let t = std::time::Instant::now();
+    let mut errors = Vec::new();
+    for margin in [10.0, 20.0, 30.0] {
         let (r, _) = run(None, Some(margin));
         let e = error(&r, &full);
         let per: Vec<String> = (0..7)
             .map(|i| format!("{:.1e}", error(&r[i..i + 1], &full[i..i + 1])))
             .collect();
         eprintln!(
-            "row margin {margin} m: error {e:.3e} ({:.2} s); per read-out {}",
-            t.elapsed().as_secs_f64(),
+            "row margin {margin} m: error {e:.3e}; per read-out {}",
             per.join(", ")
         );
+        errors.push(e);
     }
-    let t = std::time::Instant::now();
-    let _ = run(None, None);
-    eprintln!("whole rail: {:.2} s", t.elapsed().as_secs_f64());
-    let t = std::time::Instant::now();
-    let (r, _) = run(Some(12.0), Some(15.0));
-    eprintln!(
-        "reach 12 m and row margin 15 m: error {:.3e} ({:.2} s)",
-        error(&r, &full),
-        t.elapsed().as_secs_f64()
+    assert!(
+        errors.windows(2).all(|w| w[1] < w[0]),
+        "the error falls with the margin: {errors:?}"
     );
+    assert!(errors[1] < 5e-2, "20 m leaves {:.2e}", errors[1]);
+    // both truncations at once: no worse than the larger of the two alone
+    let (r, _) = run(Some(12.0), Some(20.0));
+    let both = error(&r, &full);
+    eprintln!("reach 12 m and row margin 20 m: error {both:.3e}");
+    assert!(both < 5e-2);
 }
