@@ -139,6 +139,25 @@ pub struct SegmentOutcome {
     pub error: Option<String>,
 }
 
+impl SegmentOutcome {
+    /// The outcome of `plan` before its fit: nothing fitted, no error.
+    pub fn empty(plan: &SegmentPlan) -> Self {
+        Self {
+            plan: plan.clone(),
+            fasteners: Vec::new(),
+            detections: Vec::new(),
+            healthy_scatter: f64::NAN,
+            z_threshold: f64::NAN,
+            nuisances: Vec::new(),
+            warnings: Vec::new(),
+            forward_runs: 0,
+            sensitivity_columns: 0,
+            wall_s: 0.0,
+            error: None,
+        }
+    }
+}
+
 /// A fastener of the line's map.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct LineFastener {
@@ -469,19 +488,7 @@ pub fn fit_segment(
     pilot: bool,
 ) -> SegmentOutcome {
     let t0 = Instant::now();
-    let mut out = SegmentOutcome {
-        plan: plan.clone(),
-        fasteners: Vec::new(),
-        detections: Vec::new(),
-        healthy_scatter: f64::NAN,
-        z_threshold: f64::NAN,
-        nuisances: Vec::new(),
-        warnings: Vec::new(),
-        forward_runs: 0,
-        sensitivity_columns: 0,
-        wall_s: 0.0,
-        error: None,
-    };
+    let mut out = SegmentOutcome::empty(plan);
     let fitted = segment_set(set, plan, shared, settings, pilot).and_then(|seg| {
         let mut o = opts.clone();
         o.field = seg.search.field.clone();
@@ -677,6 +684,24 @@ pub fn needs_pilots(set: &ExperimentSet, settings: &LineSettings) -> bool {
             || s.fastener_damping)
 }
 
+/// The pilot segments of a line of `n_segments` (their indices; none when the file
+/// estimates no nuisance or `pilot_segments` is 0) and the nuisances they start from: the
+/// stated ones, with the speed from the whole record when the speed is estimated.
+pub fn pilots_start(
+    set: &ExperimentSet,
+    settings: &LineSettings,
+    n_segments: usize,
+) -> (Vec<usize>, SharedNuisances) {
+    let mut shared = stated(set);
+    if !needs_pilots(set, settings) || n_segments == 0 {
+        return (Vec::new(), shared);
+    }
+    if set.search.field.switches.speed {
+        shared.speed_kmh = record_speed_kmh(set);
+    }
+    (pilot_indices(n_segments, settings.pilot_segments), shared)
+}
+
 /// What the caller sees of a line's work (progress bars, logs).
 pub trait LineObserver: Sync {
     /// A segment starts; the options it is fitted with may carry its own progress.
@@ -707,13 +732,8 @@ pub fn identify_line(
         observer.done(&out, pilot);
         out
     };
-    let mut shared = stated(set);
-    let mut pilots = Vec::new();
-    if needs_pilots(set, settings) {
-        if set.search.field.switches.speed {
-            shared.speed_kmh = record_speed_kmh(set);
-        }
-        pilots = pilot_indices(plans.len(), settings.pilot_segments);
+    let (pilots, mut shared) = pilots_start(set, settings, plans.len());
+    if !pilots.is_empty() {
         let outcomes: Vec<SegmentOutcome> = pilots
             .par_iter()
             .map(|&j| fit(&plans[j], &shared, true))

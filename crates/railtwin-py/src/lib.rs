@@ -12,6 +12,8 @@
 
 use std::path::{Path, PathBuf};
 
+mod line;
+
 use numpy::{PyArray1, PyArrayMethods, PyReadonlyArray1};
 use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
@@ -762,5 +764,6 @@ fn _railtwin(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(simulate_table, m)?)?;
     m.add_function(wrap_pyfunction!(synthesize, m)?)?;
     m.add_function(wrap_pyfunction!(identify, m)?)?;
+    line::register(m)?;
     Ok(())
 }
