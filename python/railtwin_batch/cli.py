@@ -176,7 +176,66 @@ def build_parser() -> argparse.ArgumentParser:
                         "per run, faster) or through the FMU (FMI 2.0 co-simulation in fmpy); "
                         "default: fmu when --fmu is given or the bindings are not installed, "
                         "else bindings")
+    d = _line_defaults()
+    li = sub.add_parser(
+        "identify-line",
+        help="map every fastener of a line from one on-board pass, segments on Dask",
+        formatter_class=_Fmt,
+        description=_wrap("The fastener map of a whole line from one long on-board record, "
+                    "as `railtwin identify-line` makes it, with the segments fitted on Dask "
+                    "(an in-process LocalCluster of --workers processes x 1 thread by "
+                    "default, or --scheduler tcp://HOST:PORT) through the Python bindings: "
+                    "the pilot segments first (the pass's nuisances), then every segment as "
+                    "a task, gathered as they complete. Writes the CLI's files into --out "
+                    "(fasteners.csv, segments.csv, summary.json, by the same code) and "
+                    "map.png (support along the line in km, the detections, a zoom on each). "
+                    "A segment that fails is reported with its message and listed in "
+                    "segments.csv (its fasteners are missing from the map); the others go "
+                    "on, and the exit code is 1. The workers read EXPERIMENT and its "
+                    "measurement file themselves: on a cluster they must be at the same "
+                    "path on every worker (a shared file system), and the workers need the "
+                    "bindings (pip install ./crates/railtwin-py)."),
+        epilog="Example (a 200 m line, two failures):\n"
+               "  railtwin synth --line-m 200 --failed 80.2:1 --failed 150.2:0.6 \\\n"
+               "    --data-elements-per-spacing 4 --scatter-cov 0.1 --spectrum german-low --out line200\n"
+               "  railtwin-batch identify-line line200/experiment.toml --out line200/dask\n"
+               "  railtwin-batch identify-line line200/experiment.toml --scheduler tcp://10.0.0.5:8786",
+    )
+    li.add_argument("experiment", metavar="EXPERIMENT",
+                    help="experiment file (TOML) of one on-board pass, as for `railtwin "
+                         "identify-line`; read by every worker (same path on each)")
+    li.add_argument("--out", default="line", metavar="DIR", help="output directory")
+    li.add_argument("--segment-m", type=float, default=d["segment_m"], metavar="M",
+                    help="length of a segment's core (the fasteners it reports), m")
+    li.add_argument("--overlap-m", type=float, default=d["overlap_m"], metavar="M",
+                    help="fasteners fitted beyond each end of a core, m")
+    li.add_argument("--lead-in-m", type=float, default=d["lead_in_m"], metavar="M",
+                    help="vehicle travel before a segment's first fastener whose data are "
+                         "not fitted, m")
+    li.add_argument("--pilot-segments", type=int, default=d["pilot_segments"], metavar="N",
+                    help="segments on which the pass's nuisances are estimated; 0 keeps the "
+                         "stated values")
+    li.add_argument("--scheduler", default=None, metavar="tcp://HOST:PORT",
+                    help="Dask scheduler of a running cluster (default: an in-process LocalCluster)")
+    li.add_argument("--workers", type=int, default=2,
+                    help="LocalCluster worker processes (1 thread each; the model's own "
+                         "threads run inside)")
+    li.add_argument("--no-plots", action="store_true", help="skip map.png")
+    li.add_argument("--no-progress", action="store_true",
+                    help="no progress bars (none either when stderr is not a terminal: a line "
+                         "per finished segment)")
     return ap
+
+
+def _line_defaults() -> dict:
+    """identify-line's defaults: the bindings' (Rust's ``LineSettings::default()``, the
+    CLI's); None when the bindings are missing (the command then says so)."""
+    try:
+        import railtwin
+
+        return railtwin.line_defaults()
+    except ImportError:
+        return dict.fromkeys(("segment_m", "overlap_m", "lead_in_m", "pilot_segments"))
 
 
 def _check_fmu(path: str) -> Path:
@@ -386,6 +445,82 @@ def cmd_sweep(args) -> int:
     return 1 if (n_bad and args.fail_on_error) else 0
 
 
+def cmd_identify_line(args) -> int:
+    from . import bindings_runner
+    from .line import check_experiment, run_line
+    from .track import BadInput
+
+    if not bindings_runner.available():
+        raise BadInput("identify-line needs the Python bindings (pip install ./crates/railtwin-py)")
+    import railtwin
+
+    check_experiment(args.experiment)
+    if args.workers < 1:
+        raise BadInput(f"--workers {args.workers}: allowed an integer >= 1")
+    if args.pilot_segments < 0:
+        raise BadInput(f"--pilot-segments {args.pilot_segments}: allowed an integer >= 0")
+    settings = {"segment_m": args.segment_m, "overlap_m": args.overlap_m,
+                "lead_in_m": args.lead_in_m, "pilot_segments": args.pilot_segments}
+    plan = railtwin.line_plan(args.experiment, **settings)  # bad input: exit 2 before Dask
+    n = len(plan["segments"])
+    first = plan["segments"][0]
+    print(f"{args.experiment}: {plan['fasteners']} fasteners in {n} segments of "
+          f"{first['core_to_m'] - first['core_from_m']:.1f} m"
+          + (f"; the pass's nuisances from {len(plan['pilots'])} pilot segment(s)"
+             if plan["pilots"] else "")
+          + (f", on {args.scheduler}" if args.scheduler else f", on {args.workers} Dask workers"),
+          file=sys.stderr)
+    out = Path(args.out)
+    try:
+        run = run_line(args.experiment, out, settings, scheduler=args.scheduler,
+                       n_workers=args.workers,
+                       progress=not args.no_progress and sys.stderr.isatty(),
+                       log=lambda s: print(s, file=sys.stderr))
+    except (OSError, TimeoutError) as e:
+        if not args.scheduler:
+            raise
+        raise BadInput(f"--scheduler {args.scheduler}: cannot reach the Dask scheduler: {e}") from None
+    r = run.result
+    for w in r["warnings"]:
+        print(f"warning: {w}", file=sys.stderr)
+    print_line_summary(r)
+    if not args.no_plots:
+        from . import plots
+
+        print(f"wrote {plots.line_map(r, out / 'map.png')}")
+    print(f"results: {out}/fasteners.csv, segments.csv, summary.json "
+          f"(Dask: start {run.startup_s:.1f} s, pilots {run.pilots_s:.1f} s, "
+          f"segments {run.segments_s:.1f} s)")
+    failed = sum(1 for s in r["segments"] if s.get("error"))
+    if failed:
+        print(f"railtwin-batch identify-line: error: {failed} segment(s) failed (see "
+              "segments.csv); the others are in the map", file=sys.stderr)
+        return 1
+    return 0
+
+
+def print_line_summary(r: dict) -> None:
+    """The detections, the pass's nuisances and the totals (as `railtwin identify-line`)."""
+    by_x = {f["x_m"]: f for f in r["fasteners"]}
+    print(f"{len(r['detections'])} detection(s) on {r['length_m']:.1f} m "
+          f"({r['detections_per_100m']:.2f} per 100 m; a healthy line gives a false alarm "
+          f"with probability {r['false_alarm_rate']}):")
+    for d in r["detections"]:
+        f = by_x.get(d["x_m"], {})
+        print(f"  x = {d['x_m']:10.3f} m   gamma = {d['gamma']:.3f} +- {d['gamma_std']:.3f}   "
+              f"z = {f.get('z', float('nan')):.1f}   P(failed) = {f.get('p_fail', float('nan')):.3f}")
+    if r["nuisances"]:
+        print(f"the pass's nuisances (pilot segments {r['pilot_segments']}):")
+        for n in r["nuisances"]:
+            if not n["name"].startswith("offset"):
+                print(f"  {n['name']:<44} {n['value']:>14.6f} +- {n['std']:<12.3e} {n['unit']} "
+                      f"(stated {n['nominal']})")
+    segs = r["segments"]
+    mean = sum(s["wall_s"] for s in segs) / max(len(segs), 1)
+    print(f"{len(segs)} segments ({mean:.1f} s each on average), {r['forward_runs']} forward "
+          f"runs, {r['sensitivity_columns']} sensitivity columns, {r['wall_s']:.1f} s in all")
+
+
 def main(argv: Optional[List[str]] = None) -> int:
     from .track import BadInput
 
@@ -393,6 +528,8 @@ def main(argv: Optional[List[str]] = None) -> int:
     try:
         if args.command == "validate-paper":
             return cmd_validate(args)
+        if args.command == "identify-line":
+            return cmd_identify_line(args)
         return cmd_sweep(args)
     except BadInput as e:
         print(f"railtwin-batch {args.command}: error: {e}", file=sys.stderr)
@@ -400,8 +537,25 @@ def main(argv: Optional[List[str]] = None) -> int:
     except KeyboardInterrupt:
         raise
     except Exception as e:  # a failure of the run: exit 1 with the message, not a traceback
-        print(f"railtwin-batch {args.command}: error: {type(e).__name__}: {e}", file=sys.stderr)
+        kind = _railtwin_error(e)
+        if kind == "BadInputError":  # the bindings' bad input (the Rust message): exit 2
+            print(f"railtwin-batch {args.command}: error: {e}", file=sys.stderr)
+            return 2
+        name = "" if kind == "RunError" else f"{type(e).__name__}: "
+        print(f"railtwin-batch {args.command}: error: {name}{e}", file=sys.stderr)
         return 1
+
+
+def _railtwin_error(e: BaseException) -> Optional[str]:
+    """"BadInputError" or "RunError" for the bindings' exceptions, else None."""
+    try:
+        import railtwin
+    except ImportError:
+        return None
+    for name in ("BadInputError", "RunError"):
+        if isinstance(e, getattr(railtwin, name)):
+            return name
+    return None
 
 
 if __name__ == "__main__":

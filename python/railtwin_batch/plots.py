@@ -130,3 +130,59 @@ def histograms(df: pd.DataFrame, path: Path, title: str = "") -> Path:
         fig.suptitle(title)
     fig.tight_layout()
     return _save(fig, path)
+
+
+def line_map(result: dict, path: Path, zoom_m: float = 15.0, max_zooms: int = 12) -> Path:
+    """The fastener map of a line (``railtwin.line_stitch``'s result): the support of every
+    fastener along the line (km) with its +-2 std band, the detections marked and the cores
+    of failed segments shaded; below, a zoom of +-``zoom_m`` around each detection (m; the
+    first ``max_zooms``)."""
+    f = pd.DataFrame(result["fasteners"])
+    dets = result["detections"][:max_zooms]
+    n_z = len(dets)
+    cols = min(n_z, 4)
+    rows = 1 + (n_z + cols - 1) // cols if n_z else 1
+    fig = plt.figure(figsize=(12, 3.6 + 2.8 * (rows - 1)))
+    grid = fig.add_gridspec(rows, max(cols, 1), height_ratios=[1.3] + [1.0] * (rows - 1))
+    ax = fig.add_subplot(grid[0, :])
+
+    def band(a, part, scale):
+        if part.empty:
+            return
+        x = part["x_m"].to_numpy() * scale
+        s, sd = part["support"].to_numpy(), part["support_std"].to_numpy()
+        a.fill_between(x, s - 2 * sd, s + 2 * sd, color="tab:blue", alpha=0.25, lw=0,
+                       label="+-2 std")
+        a.plot(x, s, color="tab:blue", lw=0.7, label="support (1 = nominal)")
+        hit = part[part["detected"]]
+        a.plot(hit["x_m"].to_numpy() * scale, hit["support"].to_numpy(), "v", color="tab:red",
+               ms=6, label="detected")
+        a.axhline(1.0, color="k", lw=0.4, ls=":")
+        a.grid(alpha=0.3)
+
+    band(ax, f, 1e-3)
+    for s in result["segments"]:
+        if s.get("error"):
+            p = s["plan"]
+            ax.axvspan(p["core_from_m"] * 1e-3, p["core_to_m"] * 1e-3, color="0.8", lw=0,
+                       label="failed segment")
+    handles, labels = ax.get_legend_handles_labels()
+    seen = dict(zip(labels, handles))
+    ax.legend(seen.values(), seen.keys(), loc="lower right", bbox_to_anchor=(1.0, 1.0),
+              fontsize=8, ncol=4, frameon=False)
+    failed = sum(1 for s in result["segments"] if s.get("error"))
+    ax.set_title(f"Fastener support along the line: {len(result['detections'])} detection(s) in "
+                 f"{result['length_m'] * 1e-3:.3f} km"
+                 + (f", {failed} segment(s) failed" if failed else "")
+                 + (f" (zooms: the first {max_zooms})" if len(result["detections"]) > max_zooms else ""),
+                 loc="left", fontsize=10)
+    ax.set(xlabel="x [km]", ylabel="support [-]")
+    for k, d in enumerate(dets):
+        az = fig.add_subplot(grid[1 + k // cols, k % cols])
+        band(az, f[(f["x_m"] >= d["x_m"] - zoom_m) & (f["x_m"] <= d["x_m"] + zoom_m)], 1.0)
+        az.axvline(d["x_m"], color="tab:red", lw=0.5, ls="--")
+        az.set(xlabel="x [m]", ylabel="support [-]",
+               title=f"{d['x_m']:.3f} m: gamma {d['gamma']:.3f} +- {d['gamma_std']:.3f}")
+        az.title.set_fontsize(9)
+    fig.tight_layout()
+    return _save(fig, path)

@@ -305,7 +305,7 @@ def run_dask(
     existing ``client``. Workers need this package installed (``pip install railtwin-batch``
     or ``pip install -e python/``) but not the FMU file; with ``backend="bindings"`` they need
     the bindings (``pip install ./crates/railtwin-py``) and no FMU at all."""
-    from distributed import Client, LocalCluster, as_completed
+    from distributed import as_completed
 
     t0 = time.perf_counter()
     blob = None
@@ -314,20 +314,7 @@ def run_dask(
         blob = (hashlib.sha256(data).hexdigest(), data)
     with contextlib.ExitStack() as stack:
         if client is None:
-            if scheduler:
-                client = stack.enter_context(Client(scheduler))
-                _upload_package(client)
-            else:
-                cluster = stack.enter_context(
-                    LocalCluster(
-                        n_workers=n_workers,
-                        threads_per_worker=threads_per_worker,
-                        processes=True,
-                        dashboard_address=None,
-                        silence_logs=logging.ERROR,
-                    )
-                )
-                client = stack.enter_context(Client(cluster))
+            client = dask_client(stack, scheduler, n_workers, threads_per_worker)
         blob_f = None if blob is None else client.scatter(blob, broadcast=True, hash=False)
         t1 = time.perf_counter()
         batch = uuid.uuid4().hex[:8]
@@ -351,6 +338,29 @@ def run_dask(
     if timing is not None:
         timing.startup_s, timing.runs_s = t1 - t0, t2 - t1
     return _frame(rows)
+
+
+def dask_client(stack: contextlib.ExitStack, scheduler: Optional[str], n_workers: int,
+                threads_per_worker: int):
+    """A Dask client entered into ``stack``: of the running cluster at ``scheduler``
+    (tcp://HOST:PORT; this package is shipped to its workers), or of an in-process
+    LocalCluster of ``n_workers`` processes with ``threads_per_worker`` threads each."""
+    from distributed import Client, LocalCluster
+
+    if scheduler:
+        client = stack.enter_context(Client(scheduler))
+        _upload_package(client)
+        return client
+    cluster = stack.enter_context(
+        LocalCluster(
+            n_workers=n_workers,
+            threads_per_worker=threads_per_worker,
+            processes=True,
+            dashboard_address=None,
+            silence_logs=logging.ERROR,
+        )
+    )
+    return stack.enter_context(Client(cluster))
 
 
 def _upload_package(client) -> None:

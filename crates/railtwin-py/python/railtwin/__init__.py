@@ -8,14 +8,29 @@ vertical vehicle/track model of Wang, Mao & Hu 2015), from Python.
 
 Scenarios are read by the command line's own parser, runs go through its run loop: a run
 through the bindings equals `railtwin simulate` and an error has the CLI's message. The
-long calls (`simulate`, `synthesize`, `identify`) release the GIL, so threads run them in
-parallel. Units: m, s, N, rad; displacements positive downward.
+long calls (`simulate`, `synthesize`, `identify`, `line_segment`) release the GIL, so
+threads run them in parallel. A whole line is identified segment by segment with `line_plan`,
+`line_segment`, `line_combine` and `line_stitch` (`railtwin-batch identify-line` places the
+segments on Dask). Units: m, s, N, rad; displacements positive downward.
 """
 
 from typing import TYPE_CHECKING
 
 from ._errors import BadInputError, RailtwinError, RunError
-from ._railtwin import Detection, Identification, Scenario, identify, simulate_table, synthesize
+from ._railtwin import (
+    Detection,
+    Identification,
+    Scenario,
+    identify,
+    line_combine,
+    line_defaults,
+    line_failed_segment,
+    line_plan,
+    line_segment,
+    line_stitch,
+    simulate_table,
+    synthesize,
+)
 
 if TYPE_CHECKING:  # for the annotations only
     import numpy
@@ -29,6 +44,12 @@ __all__ = [
     "RunError",
     "Scenario",
     "identify",
+    "line_combine",
+    "line_defaults",
+    "line_failed_segment",
+    "line_plan",
+    "line_segment",
+    "line_stitch",
     "simulate",
     "simulate_dataframe",
     "synthesize",

@@ -126,3 +126,63 @@ def identify(
 ) -> Identification:
     """Identifies the failed fasteners of an experiment file or dict; with `data`, each
     `measurements.file` names a table of `data` (column name -> 1-D array)."""
+
+# A whole line segment by segment (railtwin_identify::line; `railtwin identify-line` does the
+# same on the local cores, `railtwin-batch identify-line` on Dask). Values cross as plain
+# dicts (the Rust types' serde form; NaN stays NaN). A setting left None takes the value of
+# `line_defaults()` (Rust's LineSettings::default(), the CLI's defaults).
+
+def line_defaults() -> dict[str, Any]:
+    """The default settings: `segment_m`, `overlap_m`, `lead_in_m` (m), `pilot_segments`."""
+
+def line_plan(
+    experiment: PathLike,
+    *,
+    segment_m: Optional[float] = None,
+    overlap_m: Optional[float] = None,
+    lead_in_m: Optional[float] = None,
+    pilot_segments: Optional[int] = None,
+) -> dict[str, Any]:
+    """The plan of the line of an experiment file: `settings` (those used), `segments`
+    (each: `index`, `core_from_m`, `core_to_m`, `search_from_m`, `search_to_m`,
+    `core_fasteners`, `last`), `pilots` (indices; empty when no nuisance is estimated),
+    `start` (the pass's nuisances to start from), `fasteners`, `sensors`. Raises
+    `BadInputError` for a bad file or setting."""
+
+def line_segment(
+    experiment: PathLike,
+    index: int,
+    shared: Mapping[str, Any],
+    *,
+    pilot: bool = False,
+    segment_m: Optional[float] = None,
+    overlap_m: Optional[float] = None,
+    lead_in_m: Optional[float] = None,
+    pilot_segments: Optional[int] = None,
+) -> dict[str, Any]:
+    """Fits segment `index` with the pass's nuisances `shared` (a pilot estimates them from
+    there) and returns its outcome; a failed fit is an outcome with `error` set, not an
+    exception. The settings must be those of the plan. Releases the GIL while it fits."""
+
+def line_failed_segment(
+    plan: Mapping[str, Any], error: str, wall_s: float = 0.0
+) -> dict[str, Any]:
+    """The outcome of a segment that could not be fitted (e.g. its task was lost)."""
+
+def line_combine(
+    experiment: PathLike,
+    start: Mapping[str, Any],
+    pilot_outcomes: Sequence[Mapping[str, Any]],
+) -> dict[str, Any]:
+    """The pass's nuisances from the pilots' outcomes; a failed pilot raises `RunError`."""
+
+def line_stitch(
+    experiment: PathLike,
+    shared: Mapping[str, Any],
+    pilots: Sequence[int],
+    outcomes: Sequence[Mapping[str, Any]],
+    wall_s: float,
+    out_dir: Optional[PathLike] = None,
+) -> dict[str, Any]:
+    """The line's map (`railtwin identify-line`'s result) from every segment's outcome;
+    with `out_dir`, also writes fasteners.csv, segments.csv and summary.json there."""

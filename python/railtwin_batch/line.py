@@ -1,0 +1,169 @@
+"""A whole line's fastener map on Dask (``railtwin-batch identify-line``).
+
+The work is ``railtwin identify-line``'s, placed on Dask instead of the local cores: the
+Python bindings plan the line (``railtwin.line_plan``), each pilot segment and then each
+segment is a Dask task (``railtwin.line_segment``, one call into Rust that releases the GIL),
+the pilots' nuisances are combined (``railtwin.line_combine``) and the outcomes stitched and
+written by the same Rust code as the CLI's (``railtwin.line_stitch``: fasteners.csv,
+segments.csv, summary.json). A segment whose fit fails, whose task raises or whose worker is
+lost is an outcome with its message (its fasteners are missing from the map, it is listed in
+segments.csv and as a warning); the others go on. Workers read the experiment file (and its
+measurement CSV) themselves: it must be at the same path on every worker.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import os
+import socket
+import time
+import uuid
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Callable, Dict, List, Optional, Tuple
+
+from .track import BadInput
+
+
+@dataclass
+class LineRun:
+    """What ``run_line`` did: the stitched result (``railtwin.line_stitch``'s dict), the
+    outcomes by segment index with the worker that ran each, and wall times (s)."""
+
+    result: dict
+    workers: Dict[int, str] = field(default_factory=dict)
+    startup_s: float = 0.0
+    pilots_s: float = 0.0
+    segments_s: float = 0.0
+    wall_s: float = 0.0
+
+
+def segment_task(experiment: str, index: int, shared: dict, pilot: bool,
+                 settings: dict) -> Tuple[dict, str]:
+    """Dask task: segment ``index`` fitted on this worker (``railtwin.line_segment``), and
+    the worker's name. Raises only when the bindings cannot run here at all."""
+    import railtwin
+
+    out = railtwin.line_segment(experiment, index, shared, pilot=pilot, **settings)
+    return out, f"{socket.gethostname()}:{os.getpid()}"
+
+
+def _settings_kwargs(settings: dict) -> dict:
+    return {k: settings[k] for k in ("segment_m", "overlap_m", "lead_in_m", "pilot_segments")}
+
+
+def describe(outcome: dict, pilot: bool) -> str:
+    """One line on a finished segment (as the CLI prints it)."""
+    p = outcome["plan"]
+    what = "pilot" if pilot else "segment"
+    if outcome.get("error"):
+        return f"{what} {p['index']} FAILED: {outcome['error']}"
+    return (f"{what} {p['index']} ({p['core_from_m']:.1f} .. {p['core_to_m']:.1f} m): "
+            f"{len(outcome['detections'])} detection(s), {outcome['forward_runs']} runs, "
+            f"{outcome['sensitivity_columns']} columns, {outcome['wall_s']:.1f} s")
+
+
+def _gather(client, experiment: str, plans: List[dict], indices: List[int], shared: dict,
+            pilot: bool, settings: dict, bar, log: Callable[[str], None],
+            workers: Dict[int, str], fastener_bar=None) -> List[dict]:
+    """Submits the segments ``indices`` and collects their outcomes as they complete; a
+    task that raises or is lost becomes a failed outcome with its message."""
+    import railtwin
+    from distributed import as_completed
+
+    batch = uuid.uuid4().hex[:8]
+    kind = "pilot" if pilot else "segment"
+    futures = {}
+    t_submit = time.perf_counter()
+    for j in indices:
+        f = client.submit(segment_task, experiment, j, shared, pilot, settings,
+                          key=f"railtwin-line-{kind}-{batch}-{j}", pure=False, retries=0)
+        futures[f.key] = (f, j)
+    outcomes = []
+    for f in as_completed([f for f, _ in futures.values()]):
+        j = futures[f.key][1]
+        try:
+            out, worker = f.result()
+        except Exception as e:  # noqa: BLE001 - the task raised, or its worker was lost
+            out = railtwin.line_failed_segment(plans[j], f"{kind} task on Dask: "
+                                               f"{type(e).__name__}: {e}",
+                                               time.perf_counter() - t_submit)
+            worker = ""
+        workers[j] = worker
+        outcomes.append(out)
+        log(describe(out, pilot) + (f" [{worker}]" if worker else ""))
+        bar.update()
+        if fastener_bar is not None:
+            fastener_bar.update(plans[j]["core_fasteners"])
+    return outcomes
+
+
+def run_line(experiment: str, out_dir: Optional[Path], settings: Optional[dict] = None,
+             scheduler: Optional[str] = None, n_workers: int = 2, threads_per_worker: int = 1,
+             progress: bool = False, log: Callable[[str], None] = print,
+             client=None) -> LineRun:
+    """Identifies the line of ``experiment`` on Dask (an in-process LocalCluster of
+    ``n_workers`` processes x ``threads_per_worker`` threads, the cluster at ``scheduler``,
+    or ``client``): the pilots, the pass's nuisances, every segment, the stitched map
+    (written to ``out_dir`` when given). ``settings``: ``segment_m``, ``overlap_m``,
+    ``lead_in_m``, ``pilot_segments`` (missing ones: ``railtwin.line_defaults()``). Raises
+    ``railtwin.BadInputError`` for a bad experiment or setting, ``railtwin.RunError`` when
+    a pilot fails (no segment can be fitted without the pass's nuisances)."""
+    import railtwin
+    from tqdm import tqdm
+
+    from .sweep import dask_client
+
+    t0 = time.perf_counter()
+    experiment = str(Path(experiment).resolve())
+    plan = railtwin.line_plan(experiment, **(settings or {}))
+    kw = _settings_kwargs(plan["settings"])
+    plans = plan["segments"]
+    pilots = plan["pilots"]
+    workers: Dict[int, str] = {}
+    with contextlib.ExitStack() as stack:
+        if client is None:
+            client = dask_client(stack, scheduler, n_workers, threads_per_worker)
+        t1 = time.perf_counter()
+        shared = plan["start"]
+        if pilots:
+            with tqdm(total=len(pilots), desc="pilots", unit="segment",
+                      disable=not progress) as bar:
+                out = _gather(client, experiment, plans, pilots, shared, True, kw, bar,
+                              _writer(log, progress), {})
+            shared = railtwin.line_combine(experiment, shared, out)
+        t2 = time.perf_counter()
+        with contextlib.ExitStack() as bars:
+            bar = bars.enter_context(tqdm(total=len(plans), desc="segments", unit="segment",
+                                          disable=not progress, position=0))
+            fbar = bars.enter_context(tqdm(total=plan["fasteners"], desc="fasteners (all)",
+                                           unit="fastener", disable=not progress, position=1))
+            # the longest fits first: the workers end together
+            order = sorted(range(len(plans)), key=lambda j: -plans[j]["core_fasteners"])
+            outcomes = _gather(client, experiment, plans, order, shared, False, kw, bar,
+                               _writer(log, progress), workers, fbar)
+        t3 = time.perf_counter()
+    result = railtwin.line_stitch(experiment, shared, pilots, outcomes, time.perf_counter() - t0,
+                                  out_dir=None if out_dir is None else str(out_dir))
+    return LineRun(result=result, workers=workers, startup_s=t1 - t0, pilots_s=t2 - t1,
+                   segments_s=t3 - t2, wall_s=time.perf_counter() - t0)
+
+
+def _writer(log: Callable[[str], None], progress: bool) -> Callable[[str], None]:
+    """``log``, through tqdm.write while bars are shown (so that they stay whole)."""
+    if not progress or log is not print:
+        return log
+    from tqdm import tqdm
+
+    return lambda s: tqdm.write(s)
+
+
+def check_experiment(path: str) -> None:
+    """BadInput unless ``path`` is a readable file (before a cluster is started)."""
+    p = Path(path)
+    if not p.is_file():
+        raise BadInput(f"EXPERIMENT {path}: no such file (an experiment file of one on-board "
+                       "pass, e.g. from `railtwin synth --line-m L`)")
+
+
+__all__ = ["LineRun", "run_line", "segment_task", "describe", "check_experiment"]
