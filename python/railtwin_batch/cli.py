@@ -220,6 +220,13 @@ def build_parser() -> argparse.ArgumentParser:
     li.add_argument("--workers", type=int, default=2,
                     help="LocalCluster worker processes (1 thread each; the model's own "
                          "threads run inside)")
+    li.add_argument("--model-threads", type=int, default=None, metavar="N",
+                    help="threads of the model in each LocalCluster worker (default: one per "
+                         "core, as `railtwin identify-line` without --jobs). The fit's "
+                         "sensitivity columns are split among them, which moves the results "
+                         "at the 1e-10 level: with the same number the map is the CLI's with "
+                         "--jobs N to the last bit. A running cluster (--scheduler) keeps its "
+                         "workers' setting (RAYON_NUM_THREADS)")
     li.add_argument("--no-plots", action="store_true", help="skip map.png")
     li.add_argument("--no-progress", action="store_true",
                     help="no progress bars (none either when stderr is not a terminal: a line "
@@ -457,6 +464,11 @@ def cmd_identify_line(args) -> int:
     check_experiment(args.experiment)
     if args.workers < 1:
         raise BadInput(f"--workers {args.workers}: allowed an integer >= 1")
+    if args.model_threads is not None and args.model_threads < 1:
+        raise BadInput(f"--model-threads {args.model_threads}: allowed an integer >= 1")
+    if args.model_threads is not None and args.scheduler:
+        raise BadInput("--model-threads: only for the in-process LocalCluster; the workers of "
+                       "--scheduler keep their own (RAYON_NUM_THREADS where they start)")
     if args.pilot_segments < 0:
         raise BadInput(f"--pilot-segments {args.pilot_segments}: allowed an integer >= 0")
     settings = {"segment_m": args.segment_m, "overlap_m": args.overlap_m,
@@ -473,7 +485,7 @@ def cmd_identify_line(args) -> int:
     out = Path(args.out)
     try:
         run = run_line(args.experiment, out, settings, scheduler=args.scheduler,
-                       n_workers=args.workers,
+                       n_workers=args.workers, model_threads=args.model_threads,
                        progress=not args.no_progress and sys.stderr.isatty(),
                        log=lambda s: print(s, file=sys.stderr))
     except (OSError, TimeoutError) as e:

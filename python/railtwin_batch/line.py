@@ -101,11 +101,13 @@ def _gather(client, experiment: str, plans: List[dict], indices: List[int], shar
 def run_line(experiment: str, out_dir: Optional[Path], settings: Optional[dict] = None,
              scheduler: Optional[str] = None, n_workers: int = 2, threads_per_worker: int = 1,
              progress: bool = False, log: Callable[[str], None] = print,
-             client=None) -> LineRun:
+             client=None, model_threads: Optional[int] = None) -> LineRun:
     """Identifies the line of ``experiment`` on Dask (an in-process LocalCluster of
     ``n_workers`` processes x ``threads_per_worker`` threads, the cluster at ``scheduler``,
     or ``client``): the pilots, the pass's nuisances, every segment, the stitched map
-    (written to ``out_dir`` when given). ``settings``: ``segment_m``, ``overlap_m``,
+    (written to ``out_dir`` when given). ``model_threads``: the model's threads in each
+    LocalCluster worker (RAYON_NUM_THREADS; default: one per core, as the CLI's default
+    ``--jobs``). ``settings``: ``segment_m``, ``overlap_m``,
     ``lead_in_m``, ``pilot_segments`` (missing ones: ``railtwin.line_defaults()``). Raises
     ``railtwin.BadInputError`` for a bad experiment or setting, ``railtwin.RunError`` when
     a pilot fails (no segment can be fitted without the pass's nuisances)."""
@@ -123,7 +125,8 @@ def run_line(experiment: str, out_dir: Optional[Path], settings: Optional[dict] 
     workers: Dict[int, str] = {}
     with contextlib.ExitStack() as stack:
         if client is None:
-            client = dask_client(stack, scheduler, n_workers, threads_per_worker)
+            env = None if model_threads is None else {"RAYON_NUM_THREADS": str(model_threads)}
+            client = dask_client(stack, scheduler, n_workers, threads_per_worker, env)
         t1 = time.perf_counter()
         shared = plan["start"]
         if pilots:

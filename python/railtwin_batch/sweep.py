@@ -341,10 +341,11 @@ def run_dask(
 
 
 def dask_client(stack: contextlib.ExitStack, scheduler: Optional[str], n_workers: int,
-                threads_per_worker: int):
+                threads_per_worker: int, env: Optional[dict] = None):
     """A Dask client entered into ``stack``: of the running cluster at ``scheduler``
     (tcp://HOST:PORT; this package is shipped to its workers), or of an in-process
-    LocalCluster of ``n_workers`` processes with ``threads_per_worker`` threads each."""
+    LocalCluster of ``n_workers`` processes with ``threads_per_worker`` threads each and the
+    environment variables ``env`` in every worker process."""
     from distributed import Client, LocalCluster
 
     if scheduler:
@@ -358,6 +359,7 @@ def dask_client(stack: contextlib.ExitStack, scheduler: Optional[str], n_workers
             processes=True,
             dashboard_address=None,
             silence_logs=logging.ERROR,
+            **({"env": env} if env else {}),
         )
     )
     return stack.enter_context(Client(cluster))
