@@ -101,6 +101,21 @@ def test_dask_equals_the_cli(line20, railtwin_cli, tmp_path):
     assert len(workers) == 2, d.stderr
 
 
+def test_one_model_thread_per_worker_equals_the_serial_cli(line20, railtwin_cli, tmp_path):
+    """With one model thread per worker (--model-threads 1) the map is the serial CLI's
+    (--jobs 1: one thread, one segment after the other) to the last bit."""
+    cli_out, dask_out = tmp_path / "cli", tmp_path / "dask"
+    c = subprocess.run([railtwin_cli, "identify-line", "--experiment", str(line20), "--out",
+                        str(cli_out), *SEG, "--pilot-segments", "0", "--no-plots", "--jobs", "1"],
+                       capture_output=True, text=True, timeout=900)
+    assert c.returncode == 0, c.stderr
+    d = _batch(line20, "--out", dask_out, *SEG, "--pilot-segments", "0", "--no-plots",
+               "--model-threads", "1")
+    assert d.returncode == 0, d.stderr
+    assert (dask_out / "fasteners.csv").read_text() == (cli_out / "fasteners.csv").read_text()
+    assert [float(r["x_m"]) for r in _rows(dask_out / "fasteners.csv") if r["detected"] == "true"] == [50.2]
+
+
 def test_a_failed_segment_is_reported_and_the_others_go_on(railtwin_cli, tmp_path):
     """The record stops (0.45 s) before the second segment's data begin: that segment fails
     with the message of the fit; the first is fitted and in the map; exit 1, as the CLI."""
@@ -155,6 +170,7 @@ def test_a_task_that_raises_on_its_worker_is_a_failed_segment(line20):
     (["{exp}", "--overlap-m", "-1"], "overlap_m: -1 is not allowed"),
     (["{exp}", "--workers", "0"], "--workers 0: allowed an integer >= 1"),
     (["{exp}", "--pilot-segments", "-1"], "--pilot-segments -1: allowed an integer >= 0"),
+    (["{exp}", "--model-threads", "0"], "--model-threads 0: allowed an integer >= 1"),
     (["{wayside}"], "a line is identified from on-board signals"),
     (["{exp}", "--segment-m", "ten"], "invalid float value: 'ten'"),
 ])
