@@ -485,7 +485,7 @@ def cmd_identify_line(args) -> int:
     out = Path(args.out)
     try:
         run = run_line(args.experiment, out, settings, scheduler=args.scheduler,
-                       n_workers=args.workers, model_threads=args.model_threads,
+                       n_workers=args.workers, model_threads=args.model_threads, plan=plan,
                        progress=not args.no_progress and sys.stderr.isatty(),
                        log=lambda s: print(s, file=sys.stderr))
     except (OSError, TimeoutError) as e:

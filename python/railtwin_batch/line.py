@@ -15,7 +15,9 @@ from __future__ import annotations
 
 import contextlib
 import os
+import shutil
 import socket
+import threading
 import time
 import uuid
 from dataclasses import dataclass, field
@@ -38,14 +40,62 @@ class LineRun:
     wall_s: float = 0.0
 
 
-def segment_task(experiment: str, index: int, shared: dict, pilot: bool,
-                 settings: dict) -> Tuple[dict, str]:
+def segment_task(experiment: str, index: int, shared: dict, pilot: bool, settings: dict,
+                 topic: Optional[str] = None) -> Tuple[dict, str]:
     """Dask task: segment ``index`` fitted on this worker (``railtwin.line_segment``), and
-    the worker's name. Raises only when the bindings cannot run here at all."""
+    the worker's name. With ``topic``, the fit's progress messages go to the client as Dask
+    events of that topic (``{"index", "pilot", "message"}``). Raises only when the bindings
+    cannot run here at all."""
     import railtwin
 
-    out = railtwin.line_segment(experiment, index, shared, pilot=pilot, **settings)
+    progress = None
+    if topic:
+        from distributed import get_worker
+
+        worker = get_worker()
+
+        def progress(message: str) -> None:
+            worker.log_event(topic, {"index": index, "pilot": pilot, "message": message})
+
+    out = railtwin.line_segment(experiment, index, shared, pilot=pilot, progress=progress,
+                                **settings)
     return out, f"{socket.gethostname()}:{os.getpid()}"
+
+
+class _Running:
+    """A line (a tqdm bar without a bar) per running segment, showing its fit's last
+    progress message; fed by the workers' events, closed when the segment ends."""
+
+    def __init__(self, kind: str) -> None:
+        self.kind = kind
+        self.lines: Dict[int, object] = {}
+        self.ended: set = set()
+        self.lock = threading.Lock()
+
+    def event(self, event) -> None:
+        from tqdm import tqdm
+
+        msg = event[1]
+        j = msg["index"]
+        with self.lock:
+            if j in self.ended:  # a message that came after the segment's end
+                return
+            line = self.lines.get(j)
+            if line is None:
+                line = self.lines[j] = tqdm(total=0, bar_format="  {desc}", leave=False)
+            width = shutil.get_terminal_size((100, 20)).columns - 3
+            line.set_description_str(f"{self.kind} {j}: {msg['message']}"[:width])
+
+    def done(self, j: int) -> None:
+        with self.lock:
+            self.ended.add(j)
+            line = self.lines.pop(j, None)
+        if line is not None:
+            line.close()
+
+    def close(self) -> None:
+        for j in list(self.lines):
+            self.done(j)
 
 
 def _settings_kwargs(settings: dict) -> dict:
@@ -65,23 +115,41 @@ def describe(outcome: dict, pilot: bool) -> str:
 
 def _gather(client, experiment: str, plans: List[dict], indices: List[int], shared: dict,
             pilot: bool, settings: dict, bar, log: Callable[[str], None],
-            workers: Dict[int, str], fastener_bar=None) -> List[dict]:
+            workers: Dict[int, str], fastener_bar=None, live: bool = False) -> List[dict]:
     """Submits the segments ``indices`` and collects their outcomes as they complete; a
-    task that raises or is lost becomes a failed outcome with its message."""
-    import railtwin
-    from distributed import as_completed
-
+    task that raises or is lost becomes a failed outcome with its message. ``live``: a line
+    per running segment with its fit's progress."""
     batch = uuid.uuid4().hex[:8]
     kind = "pilot" if pilot else "segment"
+    topic = f"railtwin-line-{kind}-{batch}" if live else None
+    running = _Running(kind)
+    if topic:
+        client.subscribe_topic(topic, running.event)
     futures = {}
     t_submit = time.perf_counter()
     for j in indices:
-        f = client.submit(segment_task, experiment, j, shared, pilot, settings,
+        f = client.submit(segment_task, experiment, j, shared, pilot, settings, topic,
                           key=f"railtwin-line-{kind}-{batch}-{j}", pure=False, retries=0)
         futures[f.key] = (f, j)
+    try:
+        return _collect(futures, plans, kind, t_submit, bar, log, workers, fastener_bar,
+                        running)
+    finally:
+        if topic:
+            client.unsubscribe_topic(topic)
+        running.close()
+
+
+def _collect(futures, plans, kind, t_submit, bar, log, workers, fastener_bar, running):
+    """The outcomes of ``futures`` as they complete (see ``_gather``)."""
+    import railtwin
+    from distributed import as_completed
+
+    pilot = kind == "pilot"
     outcomes = []
     for f in as_completed([f for f, _ in futures.values()]):
         j = futures[f.key][1]
+        running.done(j)
         try:
             out, worker = f.result()
         except Exception as e:  # noqa: BLE001 - the task raised, or its worker was lost
@@ -101,13 +169,14 @@ def _gather(client, experiment: str, plans: List[dict], indices: List[int], shar
 def run_line(experiment: str, out_dir: Optional[Path], settings: Optional[dict] = None,
              scheduler: Optional[str] = None, n_workers: int = 2, threads_per_worker: int = 1,
              progress: bool = False, log: Callable[[str], None] = print,
-             client=None, model_threads: Optional[int] = None) -> LineRun:
+             client=None, model_threads: Optional[int] = None,
+             plan: Optional[dict] = None) -> LineRun:
     """Identifies the line of ``experiment`` on Dask (an in-process LocalCluster of
     ``n_workers`` processes x ``threads_per_worker`` threads, the cluster at ``scheduler``,
     or ``client``): the pilots, the pass's nuisances, every segment, the stitched map
     (written to ``out_dir`` when given). ``model_threads``: the model's threads in each
     LocalCluster worker (RAYON_NUM_THREADS; default: one per core, as the CLI's default
-    ``--jobs``). ``settings``: ``segment_m``, ``overlap_m``,
+    ``--jobs``). ``plan``: ``railtwin.line_plan(experiment, **settings)`` if already made. ``settings``: ``segment_m``, ``overlap_m``,
     ``lead_in_m``, ``pilot_segments`` (missing ones: ``railtwin.line_defaults()``). Raises
     ``railtwin.BadInputError`` for a bad experiment or setting, ``railtwin.RunError`` when
     a pilot fails (no segment can be fitted without the pass's nuisances)."""
@@ -118,7 +187,8 @@ def run_line(experiment: str, out_dir: Optional[Path], settings: Optional[dict] 
 
     t0 = time.perf_counter()
     experiment = str(Path(experiment).resolve())
-    plan = railtwin.line_plan(experiment, **(settings or {}))
+    if plan is None:
+        plan = railtwin.line_plan(experiment, **(settings or {}))
     kw = _settings_kwargs(plan["settings"])
     plans = plan["segments"]
     pilots = plan["pilots"]
@@ -133,7 +203,7 @@ def run_line(experiment: str, out_dir: Optional[Path], settings: Optional[dict] 
             with tqdm(total=len(pilots), desc="pilots", unit="segment",
                       disable=not progress) as bar:
                 out = _gather(client, experiment, plans, pilots, shared, True, kw, bar,
-                              _writer(log, progress), {})
+                              _writer(log, progress), {}, live=progress)
             shared = railtwin.line_combine(experiment, shared, out)
         t2 = time.perf_counter()
         with contextlib.ExitStack() as bars:
@@ -144,7 +214,7 @@ def run_line(experiment: str, out_dir: Optional[Path], settings: Optional[dict] 
             # the longest fits first: the workers end together
             order = sorted(range(len(plans)), key=lambda j: -plans[j]["core_fasteners"])
             outcomes = _gather(client, experiment, plans, order, shared, False, kw, bar,
-                               _writer(log, progress), workers, fbar)
+                               _writer(log, progress), workers, fbar, live=progress)
         t3 = time.perf_counter()
     result = railtwin.line_stitch(experiment, shared, pilots, outcomes, time.perf_counter() - t0,
                                   out_dir=None if out_dir is None else str(out_dir))
@@ -153,12 +223,17 @@ def run_line(experiment: str, out_dir: Optional[Path], settings: Optional[dict] 
 
 
 def _writer(log: Callable[[str], None], progress: bool) -> Callable[[str], None]:
-    """``log``, through tqdm.write while bars are shown (so that they stay whole)."""
-    if not progress or log is not print:
+    """``log``, with the bars cleared around each line while they are shown (so that they
+    stay whole)."""
+    if not progress:
         return log
     from tqdm import tqdm
 
-    return lambda s: tqdm.write(s)
+    def write(s: str) -> None:
+        with tqdm.external_write_mode():
+            log(s)
+
+    return write
 
 
 def check_experiment(path: str) -> None:

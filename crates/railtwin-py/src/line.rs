@@ -6,6 +6,7 @@
 //! each call (a worker reads it where it runs).
 
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 
 use pyo3::prelude::*;
 use pythonize::{depythonize, pythonize};
@@ -135,9 +136,10 @@ pub fn line_plan<'py>(
 /// there, any other segment fits its fasteners alone. Returns the segment's outcome (a
 /// dict); a fit that fails is an outcome whose `error` is the message, not an exception.
 /// Bad arguments (an index out of range, a `shared` of the wrong form) raise
-/// `BadInputError`. Releases the interpreter while it fits.
+/// `BadInputError`. `progress`, a callable, receives the fit's progress messages (from the
+/// fit's threads). Releases the interpreter while it fits.
 #[pyfunction]
-#[pyo3(signature = (experiment, index, shared, *, pilot = false, segment_m = None, overlap_m = None, lead_in_m = None, pilot_segments = None))]
+#[pyo3(signature = (experiment, index, shared, *, pilot = false, segment_m = None, overlap_m = None, lead_in_m = None, pilot_segments = None, progress = None))]
 #[allow(clippy::too_many_arguments)]
 pub fn line_segment<'py>(
     py: Python<'py>,
@@ -149,6 +151,7 @@ pub fn line_segment<'py>(
     overlap_m: Option<f64>,
     lead_in_m: Option<f64>,
     pilot_segments: Option<usize>,
+    progress: Option<Py<PyAny>>,
 ) -> PyResult<Bound<'py, PyAny>> {
     let shared: SharedNuisances = from_py(py, "shared", shared)?;
     let settings = settings(segment_m, overlap_m, lead_in_m, pilot_segments);
@@ -166,7 +169,18 @@ pub fn line_segment<'py>(
             ),
         ));
     };
-    let opts = Options::from_set(&set);
+    let mut opts = Options::from_set(&set);
+    if let Some(cb) = progress {
+        // the fit's messages, each a call of `progress(message)` (an exception it raises is
+        // printed, not passed on: it must not stop the fit)
+        opts.progress = Some(Arc::new(move |m: &str| {
+            Python::attach(|py| {
+                if let Err(e) = cb.call1(py, (m,)) {
+                    e.print(py);
+                }
+            })
+        }));
+    }
     let out = py.detach(|| line::fit_segment(&set, plan, &shared, &settings, &opts, pilot));
     to_py(py, "the outcome", &out)
 }

@@ -2,7 +2,7 @@
 Units: m, s, N, rad; displacements positive downward."""
 
 import os
-from typing import Any, Mapping, Optional, Sequence, Tuple, Union
+from typing import Any, Callable, Mapping, Optional, Sequence, Tuple, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -159,10 +159,12 @@ def line_segment(
     overlap_m: Optional[float] = None,
     lead_in_m: Optional[float] = None,
     pilot_segments: Optional[int] = None,
+    progress: Optional[Callable[[str], None]] = None,
 ) -> dict[str, Any]:
     """Fits segment `index` with the pass's nuisances `shared` (a pilot estimates them from
     there) and returns its outcome; a failed fit is an outcome with `error` set, not an
-    exception. The settings must be those of the plan. Releases the GIL while it fits."""
+    exception. The settings must be those of the plan. `progress(message)` receives the
+    fit's progress messages (called from the fit's threads). Releases the GIL while it fits."""
 
 def line_failed_segment(
     plan: Mapping[str, Any], error: str, wall_s: float = 0.0
