@@ -118,7 +118,10 @@ def test_one_model_thread_per_worker_equals_the_serial_cli(line20, railtwin_cli,
 
 def test_a_failed_segment_is_reported_and_the_others_go_on(railtwin_cli, tmp_path):
     """The record stops (0.45 s) before the second segment's data begin: that segment fails
-    with the message of the fit; the first is fitted and in the map; exit 1, as the CLI."""
+    with the message of the fit; the first is fitted and in the map; exit 1, as the CLI.
+    On a running cluster (--scheduler): the package is shipped to its workers."""
+    from distributed import LocalCluster
+
     exp = _synth(railtwin_cli, tmp_path / "cut")
     data = exp.parent / "measurements.csv"
     lines = data.read_text().splitlines()
@@ -126,8 +129,12 @@ def test_a_failed_segment_is_reported_and_the_others_go_on(railtwin_cli, tmp_pat
     assert 100 < len(kept) < len(lines) / 2
     data.write_text("\n".join(kept) + "\n")
     out = tmp_path / "map"
-    r = _batch(exp, "--out", out, *SEG, "--pilot-segments", "0", "--no-plots")
+    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
+                      dashboard_address=None) as cluster:
+        r = _batch(exp, "--out", out, *SEG, "--pilot-segments", "0", "--no-plots",
+                   "--scheduler", cluster.scheduler_address)
     assert r.returncode == 1, r.stderr
+    assert f"on {cluster.scheduler_address}" in r.stderr
     assert "segment 1 FAILED" in r.stderr and "no sample lies inside the model run" in r.stderr
     assert "1 segment(s) failed" in r.stderr
     segs = {int(s["segment"]): s for s in _rows(out / "segments.csv")}
@@ -171,6 +178,8 @@ def test_a_task_that_raises_on_its_worker_is_a_failed_segment(line20):
     (["{exp}", "--workers", "0"], "--workers 0: allowed an integer >= 1"),
     (["{exp}", "--pilot-segments", "-1"], "--pilot-segments -1: allowed an integer >= 0"),
     (["{exp}", "--model-threads", "0"], "--model-threads 0: allowed an integer >= 1"),
+    (["{exp}", "--model-threads", "1", "--scheduler", "tcp://127.0.0.1:1"],
+     "--model-threads: only for the in-process LocalCluster"),
     (["{wayside}"], "a line is identified from on-board signals"),
     (["{exp}", "--segment-m", "ten"], "invalid float value: 'ten'"),
 ])
