@@ -199,22 +199,29 @@ def run_line(experiment: str, out_dir: Optional[Path], settings: Optional[dict] 
             client = dask_client(stack, scheduler, n_workers, threads_per_worker, env)
         t1 = time.perf_counter()
         shared = plan["start"]
+        pilot_outcomes: List[dict] = []
         if pilots:
             with tqdm(total=len(pilots), desc="pilots", unit="segment",
                       disable=not progress) as bar:
-                out = _gather(client, experiment, plans, pilots, shared, True, kw, bar,
-                              _writer(log, progress), {}, live=progress)
-            shared = railtwin.line_combine(experiment, shared, out)
+                pilot_outcomes = _gather(client, experiment, plans, pilots, shared, True, kw,
+                                         bar, _writer(log, progress), workers, live=progress)
+            shared = railtwin.line_combine(experiment, shared, pilot_outcomes)
         t2 = time.perf_counter()
         with contextlib.ExitStack() as bars:
             bar = bars.enter_context(tqdm(total=len(plans), desc="segments", unit="segment",
                                           disable=not progress, position=0))
             fbar = bars.enter_context(tqdm(total=plan["fasteners"], desc="fasteners (all)",
                                            unit="fastener", disable=not progress, position=1))
+            # a pilot's fit is its segment's
+            for j in pilots:
+                bar.update()
+                fbar.update(plans[j]["core_fasteners"])
             # the longest fits first: the workers end together
-            order = sorted(range(len(plans)), key=lambda j: -plans[j]["core_fasteners"])
+            order = sorted((j for j in range(len(plans)) if j not in pilots),
+                           key=lambda j: -plans[j]["core_fasteners"])
             outcomes = _gather(client, experiment, plans, order, shared, False, kw, bar,
                                _writer(log, progress), workers, fbar, live=progress)
+            outcomes += pilot_outcomes
         t3 = time.perf_counter()
     result = railtwin.line_stitch(experiment, shared, pilots, outcomes, time.perf_counter() - t0,
                                   out_dir=None if out_dir is None else str(out_dir))

@@ -64,11 +64,10 @@ def _batch(*args, cwd=None):
 
 def test_dask_equals_the_cli(line20, railtwin_cli, tmp_path):
     """Two Dask workers fit the segments that the CLI fits on its threads, through the same
-    Rust function with the same inputs and the same number of model threads (each worker's
-    rayon pool and the CLI's have one thread per core; the sensitivity chunks depend on
-    it), so the map is the same to the last bit: fasteners.csv (every value written in
-    full, shortest round-trip form) is byte-identical, and so are the segments' rows and
-    the summary but for the wall times."""
+    Rust function with the same inputs (the pilot's outcome is its segment's in both), so
+    the map is the same to the last bit: fasteners.csv (every value written in full,
+    shortest round-trip form) is byte-identical, and so are the segments' rows and the
+    summary but for the wall times."""
     cli_out, dask_out = tmp_path / "cli", tmp_path / "dask"
     c = subprocess.run([railtwin_cli, "identify-line", "--experiment", str(line20), "--out",
                         str(cli_out), *SEG, "--pilot-segments", "1", "--no-plots"],
@@ -95,18 +94,21 @@ def test_dask_equals_the_cli(line20, railtwin_cli, tmp_path):
     assert dj["pilot_segments"] == [1]
     # the map: whole line and a zoom on the detection
     assert (dask_out / "map.png").stat().st_size > 10_000
-    # both workers were used (one line per segment names its worker)
-    workers = {line.rsplit("[", 1)[1] for line in d.stderr.splitlines()
-               if line.startswith("segment ") and "[" in line}
-    assert len(workers) == 2, d.stderr
+    # the pilot's fit is its segment's: one pilot, one other segment
+    lines = d.stderr.splitlines()
+    assert sum(line.startswith("pilot 1 ") for line in lines) == 1, d.stderr
+    assert sum(line.startswith("segment 0 ") for line in lines) == 1, d.stderr
+    assert not any(line.startswith("segment 1 ") for line in lines), d.stderr
 
 
-def test_one_model_thread_per_worker_equals_the_serial_cli(line20, railtwin_cli, tmp_path):
-    """With one model thread per worker (--model-threads 1) the map is the serial CLI's
-    (--jobs 1: one thread, one segment after the other) to the last bit."""
+def test_the_map_does_not_depend_on_the_threads(line20, railtwin_cli, tmp_path):
+    """Each segment's Jacobian is computed in one chunk, so the number of model threads
+    does not move the results: one model thread per worker (--model-threads 1) gives the
+    map of the CLI on all its cores (its default --jobs) to the last bit, the two segments
+    on the two workers."""
     cli_out, dask_out = tmp_path / "cli", tmp_path / "dask"
     c = subprocess.run([railtwin_cli, "identify-line", "--experiment", str(line20), "--out",
-                        str(cli_out), *SEG, "--pilot-segments", "0", "--no-plots", "--jobs", "1"],
+                        str(cli_out), *SEG, "--pilot-segments", "0", "--no-plots"],
                        capture_output=True, text=True, timeout=900)
     assert c.returncode == 0, c.stderr
     d = _batch(line20, "--out", dask_out, *SEG, "--pilot-segments", "0", "--no-plots",
@@ -114,6 +116,10 @@ def test_one_model_thread_per_worker_equals_the_serial_cli(line20, railtwin_cli,
     assert d.returncode == 0, d.stderr
     assert (dask_out / "fasteners.csv").read_text() == (cli_out / "fasteners.csv").read_text()
     assert [float(r["x_m"]) for r in _rows(dask_out / "fasteners.csv") if r["detected"] == "true"] == [50.2]
+    # both workers were used (one line per segment names its worker)
+    workers = {line.rsplit("[", 1)[1] for line in d.stderr.splitlines()
+               if line.startswith("segment ") and "[" in line}
+    assert len(workers) == 2, d.stderr
 
 
 def test_a_failed_segment_is_reported_and_the_others_go_on(railtwin_cli, tmp_path):

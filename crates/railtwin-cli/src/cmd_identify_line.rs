@@ -149,28 +149,14 @@ impl LineObserver for Bars {
             pb.finish_and_clear();
             self.multi.remove(&pb);
         }
-        let what = if pilot { "pilot" } else { "segment" };
-        let line = match &o.error {
-            Some(e) => format!("{what} {} FAILED: {e}", o.plan.index),
-            None => format!(
-                "{what} {} ({:.1} .. {:.1} m): {} detection(s), {} runs, {} columns, {:.1} s",
-                o.plan.index,
-                o.plan.core_from_m,
-                o.plan.core_to_m,
-                o.detections.len(),
-                o.forward_runs,
-                o.sensitivity_columns,
-                o.wall_s
-            ),
-        };
+        let line = o.summary_line(pilot);
         if self.visible {
             self.multi.suspend(|| eprintln!("{line}"));
         } else {
             eprintln!("{:7.1} s  {line}", self.t0.elapsed().as_secs_f64());
         }
-        if !pilot {
-            self.all.inc(1);
-        }
+        // a pilot's fit is its segment's
+        self.all.inc(1);
     }
 }
 

@@ -9,7 +9,9 @@
 //! ratio of their times is the linearity); `-- 1000` or `-- 2000` one of them;
 //! `-- no-profile` fits without the rail profile (the data keep it); `-- pilots N`,
 //! `-- segment M` change the line settings; `-- nuisances speed,clock` estimates only
-//! these (default: every nuisance, as an experiment file without `[nuisance]`).
+//! these (default: every nuisance, as an experiment file without `[nuisance]`); `-- write
+//! 1000 DIR` writes the line's data to DIR and stops (to time `railtwin identify-line` and
+//! `railtwin-batch identify-line` on them).
 
 use std::time::Instant;
 
@@ -17,37 +19,14 @@ use railtwin_identify::line::{self, LineObserver, LineResult, LineSettings, Segm
 use railtwin_identify::synth;
 use railtwin_identify::{ExperimentSet, Method, NuisanceSwitches, Options};
 
-/// The five failures of a line of `length_m`: `(x_m, gamma)` on fasteners at fixed
-/// fractions of the line, the third and fourth adjacent.
-fn failures(length_m: f64) -> Vec<(f64, f64)> {
-    let ls = 0.625;
-    let (x0, _) = synth::line_search_m(length_m);
-    let at = |frac: f64| x0 + (frac * length_m / ls).round() * ls;
-    vec![
-        (at(0.13), 1.0),
-        (at(0.37), 0.5),
-        (at(0.55), 0.8),
-        (at(0.55) + ls, 0.6),
-        (at(0.81), 0.7),
-    ]
-}
-
 struct Printer(Instant);
 
 impl LineObserver for Printer {
     fn done(&self, o: &SegmentOutcome, pilot: bool) {
         eprintln!(
-            "  {:7.1} s  {} {:3} ({:8.2} .. {:8.2} m): {} detection(s), {:3} runs, {:4} columns, {:5.1} s{}",
+            "  {:7.1} s  {}",
             self.0.elapsed().as_secs_f64(),
-            if pilot { "pilot  " } else { "segment" },
-            o.plan.index,
-            o.plan.core_from_m,
-            o.plan.core_to_m,
-            o.detections.len(),
-            o.forward_runs,
-            o.sensitivity_columns,
-            o.wall_s,
-            o.error.as_deref().map(|e| format!("  FAILED: {e}")).unwrap_or_default()
+            o.summary_line(pilot)
         );
         for n in o.nuisances.iter().filter(|n| !n.name.starts_with("offset")) {
             eprintln!(
@@ -76,9 +55,9 @@ fn run_line(
     profile: bool,
     switches: Option<NuisanceSwitches>,
 ) -> (f64, bool) {
-    let failed = failures(length_m);
+    let failed = synth::line_failures(length_m);
     let dir = tempfile::tempdir().unwrap();
-    let spec = synth::line_spec(length_m, &failed, 7);
+    let spec = synth::line_spec(length_m, &failed, SEED);
     let t = Instant::now();
     let data = synth::synthesize(&spec).unwrap();
     synth::write(dir.path(), &spec, &data).unwrap();
@@ -101,6 +80,11 @@ fn run_line(
         if profile { "" } else { "; the fit is NOT given the rail profile" }
     );
     let opts = Options::from_set(&set);
+    eprintln!(
+        "  the pass's speed from the record: {:.4} km/h (truth {})",
+        line::record_speed_kmh(&set),
+        data.truth.speed_kmh
+    );
     let t0 = Instant::now();
     let r: LineResult = line::identify_line(&set, &opts, settings, &Printer(t0)).unwrap();
     let wall = t0.elapsed().as_secs_f64();
@@ -123,7 +107,21 @@ fn run_line(
             }
             None => {
                 ok = false;
-                eprintln!("  failure at {x:9.3} m (gamma {g}): MISSED");
+                let seen = r.fasteners.iter().find(|f| (f.x_m - x).abs() < 1e-6);
+                let seg = seen.and_then(|f| r.segments.iter().find(|s| s.plan.index == f.segment));
+                eprintln!(
+                    "  failure at {x:9.3} m (gamma {g}, true 1 - support {:.3}): MISSED{}",
+                    1.0 - s,
+                    seen.map_or(String::new(), |f| format!(
+                        ": gamma {:.3} +- {:.3}, z {:.2} (threshold {:.2}, healthy spread {:.3}), P(failed) {:.2}",
+                        f.gamma,
+                        f.gamma_std,
+                        f.z,
+                        seg.map_or(f64::NAN, |s| s.z_threshold),
+                        seg.map_or(f64::NAN, |s| s.healthy_scatter),
+                        f.p_fail
+                    ))
+                );
             }
         }
     }
@@ -157,8 +155,25 @@ fn run_line(
     (wall, ok)
 }
 
+/// Seed of the line's noise, scatter and rail profile.
+const SEED: u64 = 7;
+
 fn main() {
     let args: Vec<String> = std::env::args().collect();
+    // `-- write L DIR`: the data of the line of L m into DIR (for the CLI and Dask runs)
+    if let Some(i) = args.iter().position(|a| a == "write") {
+        let (Some(l), Some(dir)) = (
+            args.get(i + 1).and_then(|v| v.parse::<f64>().ok()),
+            args.get(i + 2),
+        ) else {
+            panic!("usage: -- write LENGTH_M DIR");
+        };
+        let spec = synth::line_spec(l, &synth::line_failures(l), SEED);
+        let data = synth::synthesize(&spec).unwrap();
+        synth::write(std::path::Path::new(dir), &spec, &data).unwrap();
+        eprintln!("wrote the line of {l} m to {dir}");
+        return;
+    }
     let value = |key: &str| {
         args.iter()
             .position(|a| a == key)

@@ -106,6 +106,11 @@ pub struct FieldSettings {
     /// for a stretch (give position-referenced times); the segments of a line use it to
     /// absorb what the pass's speed leaves of their position.
     pub on_board_clock: bool,
+    /// How far the lag between the data and the nominal run is searched for the start of
+    /// speed and clock with `on_board_clock`, s (at least 0.45 sleeper periods, which is
+    /// what the sleeper ripple alone can tell apart; further only where a rail profile makes
+    /// the response a unique pattern along the rail: a line's pilot far down the line).
+    pub on_board_lag_search_s: f64,
     /// Whether a fastener's support parameter scales its damping with its stiffness (as
     /// gamma does) or its stiffness only (as the scatter of pads does).
     pub support_damping: bool,
@@ -124,6 +129,7 @@ impl Default for FieldSettings {
             sensitivity_reach_m: Some(12.0),
             sensitivity_row_margin_m: None,
             on_board_clock: false,
+            on_board_lag_search_s: 0.0,
             support_damping: true,
         }
     }
@@ -461,6 +467,8 @@ struct FieldModel<'a> {
     /// How the sensitivities are truncated ([`FieldSettings::sensitivity_reach_m`] and
     /// [`FieldSettings::sensitivity_row_margin_m`]).
     trunc: Truncation,
+    /// Parallel chunks of the support columns ([`Options::jacobian_chunks`]).
+    chunks: Option<usize>,
     runs: AtomicU64,
     columns: AtomicU64,
 }
@@ -529,7 +537,10 @@ impl FieldModel<'_> {
             if m == 0 {
                 tasks.push(Task::Main(Vec::new()));
             } else {
-                let threads = rayon::current_num_threads().max(1);
+                let threads = self
+                    .chunks
+                    .unwrap_or_else(rayon::current_num_threads)
+                    .max(1);
                 let chunk = m.div_ceil(threads).max(MIN_CHUNK);
                 for c in support.chunks(chunk) {
                     tasks.push(Task::Main(c.to_vec()));
@@ -990,6 +1001,63 @@ fn best_lag(a: &[f64], b: &[f64], h: f64, max_lag_s: f64) -> (f64, f64) {
     ((i - lmax as f64) * h, c)
 }
 
+/// Windows of the record over which [`windowed_lag_start`] measures the lag.
+const LAG_WINDOWS: usize = 4;
+
+/// On board with a clock that is a position along the rail: the speed factor and the clock
+/// offset (s) from the lag between the data `a` and the nominal run `b` (pairs per sensor,
+/// de-meaned, on a grid of step `h` s, `a` zero where there are no data), measured in
+/// [`LAG_WINDOWS`] windows of the recorded part within `max_lag_s` and summed over the
+/// sensors. At recorder time `t` the data read what the nominal run (speed `v0`) reads at
+/// model time `vf (t + c)`: the lag `t - vf (t + c)` is a straight line in `t`, fitted by
+/// least squares. With the least correlation of the windows; `None` if there is too little
+/// record.
+fn windowed_lag_start(
+    series: &[(Vec<f64>, Vec<f64>)],
+    h: f64,
+    max_lag_s: f64,
+) -> Option<(f64, f64, f64)> {
+    let n = series.iter().map(|(a, b)| a.len().min(b.len())).min()?;
+    let (first, last) = series.iter().fold((n, 0), |(f, l), (a, _)| {
+        let f2 = a[..n].iter().position(|v| *v != 0.0).unwrap_or(n);
+        let l2 = a[..n].iter().rposition(|v| *v != 0.0).unwrap_or(0);
+        (f.min(f2), l.max(l2))
+    });
+    let lmax = (max_lag_s / h).round() as i64;
+    let width = (last + 1).saturating_sub(first) / LAG_WINDOWS;
+    if width < 4 * lmax.max(1) as usize {
+        return None;
+    }
+    let mut pts = Vec::new();
+    let mut cmin = f64::INFINITY;
+    for w in 0..LAG_WINDOWS {
+        let r = first + w * width..first + (w + 1) * width;
+        let mut cs = vec![0.0; (2 * lmax + 1) as usize];
+        for (a, b) in series {
+            for (acc, c) in
+                cs.iter_mut()
+                    .zip(lag_correlations(&a[r.clone()], &b[r.clone()], -lmax..=lmax))
+            {
+                *acc += c / series.len() as f64;
+            }
+        }
+        let (i, c) = parabolic_peak(&cs, |v| v);
+        cmin = cmin.min(c);
+        let t_mid = (r.start + r.end) as f64 * 0.5 * h;
+        pts.push((t_mid, (i - lmax as f64) * h));
+    }
+    // lag = t - vf (t + c) = (1 - vf) t - vf c
+    let k = pts.len() as f64;
+    let tm = pts.iter().map(|p| p.0).sum::<f64>() / k;
+    let lm = pts.iter().map(|p| p.1).sum::<f64>() / k;
+    let stt: f64 = pts.iter().map(|p| (p.0 - tm).powi(2)).sum();
+    let stl: f64 = pts.iter().map(|p| (p.0 - tm) * (p.1 - lm)).sum();
+    let slope = stl / stt;
+    let vf = 1.0 - slope;
+    let c = -(lm - slope * tm) / vf;
+    Some((vf, c, cmin))
+}
+
 /// On board: the speed (m/s) from the time a rear wheelset takes to reach where a front one
 /// was. The same quantity on two wheelsets `d` apart reads the same fasteners (their healthy
 /// scatter, failures, the sleeper ripple) `d / v` later. The signals, resampled at step `h`
@@ -1075,19 +1143,34 @@ fn wheelset_lag_speed(
     (lag > 0.0).then(|| (d / lag, c))
 }
 
-/// On board: the speed (m/s) of the pass `e` from its record alone, as the field method
-/// starts from it: the sleeper-passing frequency of the sensor that shows it best, refined
-/// by the front-to-rear wheelset delay; `None` without on-board sensors.
-pub(crate) fn on_board_speed_m_s(e: &crate::experiment::Experiment) -> Option<f64> {
+/// On board: where the speed of a pass starts from, from its record alone.
+struct SpeedStart {
+    /// The sleeper-passing frequency of the sensor that shows it best, Hz, and the speed it
+    /// gives, m/s.
+    sleeper_hz: f64,
+    sleeper_m_s: f64,
+    /// The speed refined by the front-to-rear wheelset delay, m/s, and the correlation
+    /// there (if the delay gives one within 1 % of the sleeper speed).
+    delay: Option<(f64, f64)>,
+}
+
+impl SpeedStart {
+    /// The refined speed if there is one, else the sleeper speed, m/s.
+    fn best_m_s(&self) -> f64 {
+        self.delay.map_or(self.sleeper_m_s, |d| d.0)
+    }
+}
+
+/// On board: the speed start of the pass `e` from the sensors `active` (their samples
+/// `present`); `None` without an active sensor.
+fn on_board_speed_start(
+    e: &crate::experiment::Experiment,
+    active: &[bool],
+    present: &[Vec<bool>],
+) -> Option<SpeedStart> {
     let sc = &e.scenario;
     let ls = sc.track.fastener_spacing_m;
     let v0 = sc.run.speed_m_s();
-    let present: Vec<Vec<bool>> = e
-        .values
-        .iter()
-        .map(|v| v.iter().map(|x| x.is_finite()).collect())
-        .collect();
-    let active: Vec<bool> = e.sensors.iter().map(|s| !s.quantity.is_wayside()).collect();
     let (f, _) = e
         .sensors
         .iter()
@@ -1097,10 +1180,26 @@ pub(crate) fn on_board_speed_m_s(e: &crate::experiment::Experiment) -> Option<f6
         .max_by(|a, b| a.1.total_cmp(&b.1))?;
     let v = f * ls;
     let offs = sc.vehicle.wheelset_offsets_m();
-    match wheelset_lag_speed(e, &active, &present, &offs, ls, v) {
-        Some((vr, c)) if c > 0.0 && (vr / v - 1.0).abs() < 0.01 => Some(vr),
-        _ => Some(v),
-    }
+    let delay = wheelset_lag_speed(e, active, present, &offs, ls, v)
+        .filter(|&(vr, c)| c > 0.0 && (vr / v - 1.0).abs() < 0.01);
+    Some(SpeedStart {
+        sleeper_hz: f,
+        sleeper_m_s: v,
+        delay,
+    })
+}
+
+/// On board: the speed (m/s) of the pass `e` from its record alone, as the field method
+/// starts from it ([`on_board_speed_start`] over its on-board sensors); `None` without
+/// on-board sensors.
+pub(crate) fn on_board_speed_m_s(e: &crate::experiment::Experiment) -> Option<f64> {
+    let present: Vec<Vec<bool>> = e
+        .values
+        .iter()
+        .map(|v| v.iter().map(|x| x.is_finite()).collect())
+        .collect();
+    let active: Vec<bool> = e.sensors.iter().map(|s| !s.quantity.is_wayside()).collect();
+    on_board_speed_start(e, &active, &present).map(|s| s.best_m_s())
 }
 
 /// The frequency (Hz) within +-5 % of `f0` at which the de-meaned signal has the most power
@@ -1343,6 +1442,8 @@ pub fn identify_field(
         let ng = grid.len();
         let mut active = vec![true; e.sensors.len()];
         let mut lags = Vec::new();
+        // on board: the de-meaned data and model on the grid, for the windowed lags
+        let mut on_board_series: Vec<(Vec<f64>, Vec<f64>)> = Vec::new();
         for (s, sensor) in e.sensors.iter().enumerate() {
             let model: Vec<f64> = y0[s * ng..(s + 1) * ng].to_vec();
             let mut mm = model.clone();
@@ -1395,8 +1496,9 @@ pub fn identify_field(
                 ));
                 continue;
             }
-            if let Place::Rail { x_m } = sensor.place {
-                lags.push((x_m, lag, c.abs()));
+            match sensor.place {
+                Place::Rail { x_m } => lags.push((x_m, lag, c.abs())),
+                Place::Wheelset(_) => on_board_series.push((a, b)),
             }
         }
         // speed and clock from the lags: lag = (x - x_eff)(1/v - 1/v0) - clock
@@ -1441,38 +1543,52 @@ pub fn identify_field(
                 ));
             }
             // on board: the speed from the sleeper-passing frequency v / l_s
-            if sw.speed {
-                let ls = sc.track.fastener_spacing_m;
-                let f0 = v0 / ls;
-                let best = e
-                    .sensors
-                    .iter()
-                    .enumerate()
-                    .filter(|(s, _)| active[*s])
-                    .map(|(s, _)| sleeper_frequency(&e.times_s, &e.values[s], &present[s], f0))
-                    .max_by(|a, b| a.1.total_cmp(&b.1));
-                if let Some((f, _)) = best {
-                    vf = (f / f0).clamp(
-                        nuisance::SPEED_FACTOR_RANGE.0,
-                        nuisance::SPEED_FACTOR_RANGE.1,
-                    );
-                    say(&format!(
-                        "experiment {p}: start value from the sleeper-passing frequency {f:.3} Hz: speed {:.3} km/h",
-                        sc.run.speed_kmh * vf
-                    ));
-                }
+            if let Some(start) = on_board_speed_start(e, &active, &present).filter(|_| sw.speed) {
+                let range = nuisance::SPEED_FACTOR_RANGE;
+                vf = (start.sleeper_m_s / v0).clamp(range.0, range.1);
+                say(&format!(
+                    "experiment {p}: start value from the sleeper-passing frequency {:.3} Hz: speed {:.3} km/h",
+                    start.sleeper_hz,
+                    sc.run.speed_kmh * vf
+                ));
                 // refined by the time between the front and the rear wheelset
-                if let Some((v, c)) = wheelset_lag_speed(e, &active, &present, &offs, ls, v0 * vf) {
+                if let Some((v, c)) = start.delay {
                     let refined = v / v0;
-                    if c > 0.0
-                        && (refined - vf).abs() < 0.01
-                        && refined >= nuisance::SPEED_FACTOR_RANGE.0
-                        && refined <= nuisance::SPEED_FACTOR_RANGE.1
-                    {
+                    if refined >= range.0 && refined <= range.1 {
                         vf = refined;
                         say(&format!(
                             "experiment {p}: refined by the front-to-rear wheelset delay (correlation {c:.2}): speed {:.3} km/h",
                             sc.run.speed_kmh * vf
+                        ));
+                    }
+                }
+            }
+            // a clock that is a position along the rail: speed and clock from the drift of
+            // the lag between the data and the nominal run along the record
+            if settings.on_board_clock && (sw.speed || sw.clock) {
+                let max_lag =
+                    (0.45 * sc.track.fastener_spacing_m / v0).max(settings.on_board_lag_search_s);
+                if let Some((vl, cl, cmin)) = windowed_lag_start(&on_board_series, h, max_lag) {
+                    let vl = if sw.speed { vl } else { 1.0 };
+                    // accepted near the speed the record gives (a lag of another sleeper
+                    // would move the speed by a sleeper period over the record)
+                    if cmin > 0.3 && (!sw.speed || (vl - vf).abs() < 3e-3) {
+                        if sw.speed {
+                            vf = vl.clamp(
+                                nuisance::SPEED_FACTOR_RANGE.0,
+                                nuisance::SPEED_FACTOR_RANGE.1,
+                            );
+                        }
+                        if sw.clock {
+                            tau = cl.clamp(
+                                nuisance::CLOCK_OFFSET_RANGE_S.0,
+                                nuisance::CLOCK_OFFSET_RANGE_S.1,
+                            );
+                        }
+                        say(&format!(
+                            "experiment {p}: start values from the lag to the nominal run along the record (least correlation {cmin:.2}): speed {:.3} km/h, clock offset {:.5} s",
+                            sc.run.speed_kmh * vf,
+                            tau
                         ));
                     }
                 }
@@ -1600,6 +1716,7 @@ pub fn identify_field(
             reach_m: settings.sensitivity_reach_m,
             row_margin_m: settings.sensitivity_row_margin_m,
         },
+        chunks: opts.jacobian_chunks,
         runs: AtomicU64::new(init_runs),
         columns: AtomicU64::new(0),
     };
@@ -1725,7 +1842,8 @@ pub fn identify_field(
                 Ok(ie) => ie,
                 Err(e) => IdentifyError::Solver(e.to_string()),
             })?;
-        iterations += res.state().get_iter();
+        let round_iters = res.state().get_iter();
+        iterations += round_iters;
         theta =
             best_param(res.state()).ok_or_else(|| IdentifyError::Solver("no parameters".into()))?;
         if let Some(i) = theta.iter().position(|v| !v.is_finite()) {
@@ -1811,7 +1929,9 @@ pub fn identify_field(
         };
         let settled = new_failed == failed && (new_tau - tau_h).abs() <= 0.03 * tau_h;
         say(&format!(
-            "round {rounds}: {} failures at z > {z_crit:.2}, healthy spread {new_tau:.4}",
+            "round {rounds}: {round_iters} iterations, {} runs and {} sensitivity columns so far; {} failures at z > {z_crit:.2}, healthy spread {new_tau:.4}",
+            model.runs.load(Ordering::Relaxed),
+            model.columns.load(Ordering::Relaxed),
             new_failed.iter().filter(|f| **f).count()
         ));
         for (p, pd) in passes.iter().enumerate() {

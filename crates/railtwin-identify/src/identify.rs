@@ -64,6 +64,11 @@ pub struct Options {
     /// Settings of [`Method::Field`].
     pub field: FieldSettings,
     pub progress: Option<Progress>,
+    /// Parallel chunks of a field fit's Jacobian (each runs its own simulation with its
+    /// share of the sensitivity columns); `None`: one per thread of the pool. A line fits
+    /// its segments in parallel, each in one chunk (its results then do not depend on the
+    /// number of threads).
+    pub jacobian_chunks: Option<usize>,
 }
 
 impl Options {
@@ -77,6 +82,7 @@ impl Options {
             max_iterations: 30,
             field: set.search.field.clone(),
             progress: None,
+            jacobian_chunks: None,
         }
     }
 }

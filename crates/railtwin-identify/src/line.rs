@@ -104,6 +104,34 @@ pub struct SharedNuisances {
     pub offsets: Vec<f64>,
     /// The combined estimates with their standard deviations (empty: the stated values).
     pub estimates: Vec<NuisanceEstimate>,
+    /// The pilots' clock offsets at the speed above, `[recorder time s, offset s]` at the
+    /// middle of each pilot, in time order: a segment starts from the offset interpolated
+    /// (extrapolated) linearly to its own middle, so that what a speed error leaves of the
+    /// positions along the line is taken out before its fit (empty: 0 s).
+    #[serde(default)]
+    pub clock_points: Vec<[f64; 2]>,
+}
+
+impl SharedNuisances {
+    /// The clock offset at recorder time `t_s` from [`Self::clock_points`], s.
+    pub fn clock_at(&self, t_s: f64) -> f64 {
+        match self.clock_points[..] {
+            [] => 0.0,
+            [[_, c]] => c,
+            _ => {
+                let k = self
+                    .clock_points
+                    .partition_point(|p| p[0] <= t_s)
+                    .clamp(1, self.clock_points.len() - 1);
+                let ([t0, c0], [t1, c1]) = (self.clock_points[k - 1], self.clock_points[k]);
+                if t1 > t0 {
+                    c0 + (c1 - c0) * (t_s - t0) / (t1 - t0)
+                } else {
+                    0.5 * (c0 + c1)
+                }
+            }
+        }
+    }
 }
 
 /// One segment of the line.
@@ -145,6 +173,25 @@ pub struct SegmentOutcome {
 }
 
 impl SegmentOutcome {
+    /// One line on the finished segment: `pilot 3 (..): 1 detection(s), ..., 21.3 s`, or
+    /// its error.
+    pub fn summary_line(&self, pilot: bool) -> String {
+        let what = if pilot { "pilot" } else { "segment" };
+        match &self.error {
+            Some(e) => format!("{what} {} FAILED: {e}", self.plan.index),
+            None => format!(
+                "{what} {} ({:.1} .. {:.1} m): {} detection(s), {} runs, {} columns, {:.1} s",
+                self.plan.index,
+                self.plan.core_from_m,
+                self.plan.core_to_m,
+                self.detections.len(),
+                self.forward_runs,
+                self.sensitivity_columns,
+                self.wall_s
+            ),
+        }
+    }
+
     /// The outcome of `plan` before its fit: nothing fitted, no error.
     pub fn empty(plan: &SegmentPlan) -> Self {
         Self {
@@ -291,7 +338,16 @@ pub fn stated(set: &ExperimentSet) -> SharedNuisances {
         gains: vec![1.0; e.sensors.len()],
         offsets: vec![0.0; e.sensors.len()],
         estimates: Vec::new(),
+        clock_points: Vec::new(),
     }
+}
+
+/// Recorder time at which the vehicle is centred on the middle of `plan`'s core at the
+/// speed `speed_kmh`, s.
+fn core_time_s(set: &ExperimentSet, plan: &SegmentPlan, speed_kmh: f64) -> f64 {
+    let sc = &set.experiments[0].scenario;
+    let x_front = 0.5 * (plan.core_from_m + plan.core_to_m) + 0.5 * vehicle_length_m(sc);
+    (x_front - sc.run.x_front_start_m) / (speed_kmh / 3.6)
 }
 
 /// The pass's speed from the whole record (the start of the pilots' fits), km/h.
@@ -326,6 +382,10 @@ pub const SEGMENT_ROW_MARGIN_M: f64 = 20.0;
 /// Length of record from which the pass's speed is first estimated, s.
 pub const SPEED_RECORD_S: f64 = 6.0;
 
+/// Relative error of the speed from the record ([`record_speed_kmh`]) that a pilot's start
+/// allows for (measured on the benchmark's lines: +0.009 % on 1 km, +0.12 % on 2 km).
+pub const RECORD_SPEED_UNCERTAINTY: f64 = 2e-3;
+
 /// Snaps `x` onto the rail's node grid, downwards or upwards.
 fn snap(sc: &Scenario, x: f64, up: bool) -> f64 {
     let le = sc.element_length_m();
@@ -356,12 +416,7 @@ pub fn segment_set(
     let fit_to = plan.search_to_m + guard + reach + lv;
     let x0 = full.run.x_front_start_m;
     let x_end_full = x0 + full.run.distance_m;
-    let start = (fit_from - settings.lead_in_m).max(x0);
-    let start = if start > x0 {
-        snap(full, start, false).max(x0)
-    } else {
-        x0
-    };
+    let start = snap(full, (fit_from - settings.lead_in_m).max(x0), false).max(x0);
     let end = fit_to.min(x_end_full);
     if end <= start {
         return Err(IdentifyError::bad(
@@ -406,11 +461,13 @@ pub fn segment_set(
         ),
         source,
     })?;
-    // the record's samples while the front wheelset is in fit_from .. end
+    // the record's samples while the front wheelset is in fit_from .. end, on the clock
+    // the pilots predict here (the segment fits what is left of it)
+    let tau = shared.clock_at(core_time_s(set, plan, shared.speed_kmh));
     let t_start = (start - x0) / v;
     let (t_a, t_b) = ((fit_from.max(start) - x0) / v, (end - x0) / v);
     let keep: Vec<usize> = (0..e.times_s.len())
-        .filter(|&i| e.times_s[i] >= t_a && e.times_s[i] <= t_b)
+        .filter(|&i| e.times_s[i] + tau >= t_a && e.times_s[i] + tau <= t_b)
         .collect();
     let values = e
         .values
@@ -453,6 +510,12 @@ pub fn segment_set(
     // the line (a speed error of 1e-4 moves a segment 1 km on by 0.1 m)
     search.field.switches.clock = set.search.field.switches.clock;
     search.field.on_board_clock = true;
+    // a pilot's position is the record speed's: its error grows with the distance down the
+    // line, and with a rail profile the lag to the nominal run is searched that far
+    if pilot && sc.irregularity.is_some() {
+        let from_x0 = 0.5 * (plan.core_from_m + plan.core_to_m) - x0;
+        search.field.on_board_lag_search_s = from_x0.abs().max(50.0) * RECORD_SPEED_UNCERTAINTY / v;
+    }
     // a segment carries its sensitivities on a window of rail around the vehicle
     search.field.sensitivity_row_margin_m = search
         .field
@@ -463,7 +526,7 @@ pub fn segment_set(
         experiments: vec![Experiment {
             scenario: sc,
             sensors: e.sensors.clone(),
-            times_s: keep.iter().map(|&i| e.times_s[i] - t_start).collect(),
+            times_s: keep.iter().map(|&i| e.times_s[i] + tau - t_start).collect(),
             values,
             file: e.file.clone(),
             lines: keep
@@ -512,10 +575,26 @@ pub fn fit_segment(
     let fitted = segment_set(set, plan, shared, settings, pilot).and_then(|seg| {
         let mut o = opts.clone();
         o.field = seg.search.field.clone();
+        // the segments run in parallel: each one's Jacobian in one chunk
+        o.jacobian_chunks.get_or_insert(1);
         identify_field(&seg, &o, &seg.search.field, None).map(|r| (seg, r))
     });
     match fitted {
         Ok((seg, (id, report))) => {
+            // the clock offset on the line's clock at the segment's fitted speed v_p: its
+            // model puts the front wheelset at start + v_p (t + tau - (start - x0) / v_s + c)
+            // at recorder time t (v_s: the speed its times were cut with), which is
+            // x0 + v_p (t + C) with C = tau + c + (start - x0) (1 / v_p - 1 / v_s)
+            let sc = &set.experiments[0].scenario;
+            let from_x0 = seg.experiments[0].scenario.run.x_front_start_m - sc.run.x_front_start_m;
+            let v_s = shared.speed_kmh / 3.6;
+            let v_p = report
+                .nuisances
+                .iter()
+                .find(|n| n.name == "speed_kmh")
+                .map_or(v_s, |n| n.value / 3.6);
+            let tau = shared.clock_at(core_time_s(set, plan, shared.speed_kmh));
+            let clock_shift = tau + from_x0 * (1.0 / v_p - 1.0 / v_s);
             let r = id.result;
             let tol = 1e-6 * set.experiments[0].scenario.track.fastener_spacing_m;
             let last = plan.last;
@@ -546,11 +625,17 @@ pub fn fit_segment(
                 .collect();
             out.healthy_scatter = report.healthy_scatter;
             out.z_threshold = report.z_threshold;
-            out.nuisances = if pilot { report.nuisances } else { Vec::new() };
+            out.nuisances = report.nuisances;
+            for n in out
+                .nuisances
+                .iter_mut()
+                .filter(|n| n.name == "clock_offset_s")
+            {
+                n.value += clock_shift;
+            }
             out.warnings = report.warnings;
             out.forward_runs = r.forward_runs;
             out.sensitivity_columns = r.sensitivity_columns;
-            let _ = seg;
         }
         Err(e) => out.error = Some(e.to_string()),
     }
@@ -585,7 +670,7 @@ pub fn combine_pilots(
             }
         }
     }
-    for name in names {
+    for name in names.into_iter().filter(|n| n != "clock_offset_s") {
         let (mut sw, mut swx) = (0.0, 0.0);
         let mut proto = None;
         for n in pilots
@@ -632,10 +717,26 @@ pub fn combine_pilots(
         }
         out.estimates.push(est);
     }
+    // each pilot's clock on the combined speed: the same positions, x0 + v_p (t + c_p) =
+    // x0 + v (t + c), at the middle of its core
+    let value = |p: &SegmentOutcome, name: &str| {
+        p.nuisances.iter().find(|n| n.name == name).map(|n| n.value)
+    };
+    out.clock_points = pilots
+        .iter()
+        .filter_map(|p| {
+            let c_p = value(p, "clock_offset_s")?;
+            let v_p = value(p, "speed_kmh").unwrap_or(start.speed_kmh);
+            let t = core_time_s(set, &p.plan, v_p);
+            Some([t, (v_p / out.speed_kmh) * (t + c_p) - t])
+        })
+        .collect();
+    out.clock_points.sort_by(|a, b| a[0].total_cmp(&b[0]));
     out
 }
 
-/// Stitches the segments' outcomes into the line's map.
+/// Stitches the segments' outcomes into the line's map (one per segment, the pilots'
+/// among them; of two for the same segment the first is kept, with a warning).
 pub fn stitch(
     set: &ExperimentSet,
     shared: &SharedNuisances,
@@ -644,9 +745,17 @@ pub fn stitch(
     wall_s: f64,
 ) -> LineResult {
     segments.sort_by_key(|s| s.plan.index);
+    let mut warnings = Vec::new();
+    let n_given = segments.len();
+    segments.dedup_by_key(|s| s.plan.index);
+    if segments.len() < n_given {
+        warnings.push(format!(
+            "{} segment outcome(s) given twice: the first of each kept",
+            n_given - segments.len()
+        ));
+    }
     let mut fasteners = Vec::new();
     let mut detections = Vec::new();
-    let mut warnings = Vec::new();
     for s in &segments {
         if let Some(err) = &s.error {
             warnings.push(format!(
@@ -713,11 +822,11 @@ pub fn pilots_start(
     n_segments: usize,
 ) -> (Vec<usize>, SharedNuisances) {
     let mut shared = stated(set);
-    if !needs_pilots(set, settings) || n_segments == 0 {
-        return (Vec::new(), shared);
-    }
     if set.search.field.switches.speed {
         shared.speed_kmh = record_speed_kmh(set);
+    }
+    if !needs_pilots(set, settings) || n_segments == 0 {
+        return (Vec::new(), shared);
     }
     (pilot_indices(n_segments, settings.pilot_segments), shared)
 }
@@ -735,7 +844,7 @@ pub struct Quiet;
 impl LineObserver for Quiet {}
 
 /// Identifies the line of `set` on this machine's cores (rayon): the pilots, then every
-/// segment, then the map.
+/// other segment, then the map (a pilot's outcome is its segment's).
 pub fn identify_line(
     set: &ExperimentSet,
     opts: &Options,
@@ -753,14 +862,21 @@ pub fn identify_line(
         out
     };
     let (pilots, mut shared) = pilots_start(set, settings, plans.len());
+    let mut pilot_outcomes = Vec::new();
     if !pilots.is_empty() {
-        let outcomes: Vec<SegmentOutcome> = pilots
+        pilot_outcomes = pilots
             .par_iter()
             .map(|&j| fit(&plans[j], &shared, true))
             .collect();
-        shared = combine_pilots_checked(set, &shared, &outcomes)?;
+        shared = combine_pilots_checked(set, &shared, &pilot_outcomes)?;
     }
-    let segments: Vec<SegmentOutcome> = plans.par_iter().map(|p| fit(p, &shared, false)).collect();
+    // a pilot's fit is its segment's (its fasteners fitted with its own nuisances)
+    let mut segments: Vec<SegmentOutcome> = plans
+        .par_iter()
+        .filter(|p| !pilots.contains(&p.index))
+        .map(|p| fit(p, &shared, false))
+        .collect();
+    segments.extend(pilot_outcomes);
     Ok(stitch(
         set,
         &shared,

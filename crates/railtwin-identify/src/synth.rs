@@ -54,12 +54,29 @@ pub fn line_search_m(length_m: f64) -> (f64, f64) {
     (STRETCH_FROM_M, STRETCH_FROM_M + (n - 1.0) * ls)
 }
 
+/// The five failures `(x_m, gamma)` of the line benchmark on a line of `length_m`: on
+/// fasteners at 13, 37, 55 and 81 % of the line with gamma 1, 0.5, 0.8 and 0.7, and one
+/// more with gamma 0.6 next to the third (two adjacent failures).
+pub fn line_failures(length_m: f64) -> Vec<(f64, f64)> {
+    let ls = Scenario::default().track.fastener_spacing_m;
+    let (x0, _) = line_search_m(length_m);
+    let at = |frac: f64| x0 + (frac * length_m / ls).round() * ls;
+    vec![
+        (at(0.13), 1.0),
+        (at(0.37), 0.5),
+        (at(0.55), 0.8),
+        (at(0.55) + ls, 0.6),
+        (at(0.81), 0.7),
+    ]
+}
+
 /// The line case of the line-scale tests and benchmark: an on-board pass (wheelsets 1 and 4:
 /// contact force, wheelset acceleration, rail deflection under the wheel; 1 kHz, 2 % noise)
 /// over [`line_scenario`]`(length_m)` with the failures `(x_m, gamma)`, on data made
 /// differently from the fit: a rail of 4 elements per spacing solved on a moving window,
-/// healthy stiffness scatter CoV 10 %, and a rail profile generated from the German
-/// low-disturbance spectrum (phases from `seed`) that the experiment file gives the fit.
+/// healthy stiffness scatter CoV 10 % (the failed fasteners keep exactly `1 - gamma` of the
+/// nominal), and a rail profile generated from the German low-disturbance spectrum (phases
+/// from `seed`) that the experiment file gives the fit.
 pub fn line_spec(length_m: f64, failed: &[(f64, f64)], seed: u64) -> SynthSpec {
     let mut sc = line_scenario(length_m);
     sc.track.failed_fasteners = failed
@@ -83,6 +100,8 @@ pub fn line_spec(length_m: f64, failed: &[(f64, f64)], seed: u64) -> SynthSpec {
         field: FieldEffects {
             elements_per_spacing: Some(4),
             scatter_cov: 0.10,
+            // "healthy scatter": a failed fastener keeps exactly 1 - gamma of the nominal
+            scatter_failed: false,
             ..FieldEffects::default()
         },
     }
@@ -118,6 +137,10 @@ pub struct FieldEffects {
     /// Coefficient of variation of healthy fastener stiffness (every fastener of the rail:
     /// factor `1 + cov N(0, 1)`, at least 0.05).
     pub scatter_cov: f64,
+    /// Whether the failed fasteners scatter too (their stiffness: factor x `(1 - gamma)` of
+    /// the nominal); false: a failed fastener has exactly `(1 - gamma)` of it (the draws of
+    /// the others are the same either way).
+    pub scatter_failed: bool,
     /// True speed / stated speed.
     pub speed_factor: f64,
     /// Clock offset, s: model time = recorder time + offset (the record starts when the
@@ -144,6 +167,7 @@ impl Default for FieldEffects {
         Self {
             elements_per_spacing: None,
             scatter_cov: 0.0,
+            scatter_failed: true,
             speed_factor: 1.0,
             clock_offset_s: 0.0,
             gain_spread: 0.0,
@@ -249,6 +273,14 @@ pub fn true_scenario(spec: &SynthSpec, rng: &mut StdRng) -> Scenario {
                 continue;
             }
             let factor = (1.0 + fe.scatter_cov * unit.sample(rng)).max(0.05);
+            let failed = sc
+                .track
+                .failed_fasteners
+                .iter()
+                .any(|ff| (ff.x_m - f.x_m).abs() <= tol);
+            if failed && !fe.scatter_failed {
+                continue;
+            }
             sc.track
                 .fastener_stiffness
                 .push(railtwin_model::FastenerStiffness {

@@ -355,13 +355,10 @@ fn on_board_effects() -> FieldEffects {
     }
 }
 
-/// On board, three seeds and positions, every point but the clock (not identifiable on
-/// board). Measured: seeds 1/3/5 gammas 0.997/0.526, 0.669/0.870, 0.575/0.997, speed within
-/// 0.007 %, mass -1.95 %, +4.7 %, +0.3 %, 81 of 81 within 2 std in each.
-#[test]
-#[ignore]
-fn on_board_acceptance_three_seeds() {
-    for (seed, failed) in [
+/// The acceptance cases: three seeds, each with two failures `(x_m, gamma)` at other
+/// positions.
+fn acceptance_cases() -> [(u64, Vec<(f64, f64)>); 3] {
+    [
         (
             1,
             vec![(common::fastener_x(10), 1.0), (common::fastener_x(47), 0.5)],
@@ -374,7 +371,16 @@ fn on_board_acceptance_three_seeds() {
             5,
             vec![(common::fastener_x(30), 0.6), (common::fastener_x(71), 1.0)],
         ),
-    ] {
+    ]
+}
+
+/// On board, three seeds and positions, every point but the clock (not identifiable on
+/// board). Measured: seeds 1/3/5 gammas 0.997/0.526, 0.669/0.870, 0.575/0.997, speed within
+/// 0.007 %, mass -1.95 %, +4.7 %, +0.3 %, 81 of 81 within 2 std in each.
+#[test]
+#[ignore]
+fn on_board_acceptance_three_seeds() {
+    for (seed, failed) in acceptance_cases() {
         check(
             &Case {
                 name: &format!("on board, field-like seed {seed}"),
@@ -415,20 +421,7 @@ fn field_like_healthy_track_has_no_detection() {
 #[test]
 #[ignore]
 fn issue_acceptance_all_points() {
-    for (seed, failed) in [
-        (
-            1,
-            vec![(common::fastener_x(10), 1.0), (common::fastener_x(47), 0.5)],
-        ),
-        (
-            3,
-            vec![(common::fastener_x(22), 0.7), (common::fastener_x(63), 0.9)],
-        ),
-        (
-            5,
-            vec![(common::fastener_x(30), 0.6), (common::fastener_x(71), 1.0)],
-        ),
-    ] {
+    for (seed, failed) in acceptance_cases() {
         check(
             &Case {
                 name: &format!("field-like seed {seed}"),

@@ -25,7 +25,11 @@ fn make_line(
     failed: &[(f64, f64)],
     seed: u64,
 ) -> (ExperimentSet, SynthData) {
-    let mut spec = synth::line_spec(length_m, failed, seed);
+    make_line_with(dir, synth::line_spec(length_m, failed, seed))
+}
+
+/// [`make_line`] from a spec.
+fn make_line_with(dir: &Path, mut spec: synth::SynthSpec) -> (ExperimentSet, SynthData) {
     if std::env::var("LINE_NO_IRR").is_ok() {
         spec.scenario.irregularity = None;
     }
@@ -163,7 +167,10 @@ fn segmented_matches_unsegmented_on_200_m() {
         (fastener_x(80), 0.7),
         (fastener_x(250), 0.5),
     ];
-    let (mut set, data) = make_line(dir.path(), 200.0, &failed, 11);
+    // the failed fasteners scatter too, as when the figures in the README were measured
+    let mut spec = synth::line_spec(200.0, &failed, 11);
+    spec.field.scatter_failed = true;
+    let (mut set, data) = make_line_with(dir.path(), spec);
     set.search.field.switches = railtwin_identify::NuisanceSwitches::all(false);
     let o = opts(&set);
     let settings = LineSettings::default();
@@ -221,14 +228,17 @@ fn segmented_matches_unsegmented_on_200_m() {
     eprintln!("  largest gamma difference over all fasteners: {worst:.4}");
 }
 
-/// Probe: the pass's speed as one pilot segment fits it (speed and clock only), on the line
-/// data (env `LINE_NO_IRR`, `LINE_WHOLE_RAIL` change the data; `LINE_LENGTH` the line).
+/// Probe: segment `LINE_SEG` of the benchmark's line (`LINE_LENGTH` m, 1000 by default;
+/// speed and clock estimated) after its pilots, or pilot `LINE_PILOT` alone with its
+/// nuisances (env `LINE_VERBOSE`: the fit's rounds; `LINE_NO_IRR` and the other switches
+/// of [`make_line`] apply).
 #[test]
 #[ignore]
-fn probe_pilot_speed() {
+fn probe_bench_segment() {
     let dir = tempfile::tempdir().unwrap();
-    let length: f64 = std::env::var("LINE_LENGTH").map_or(100.0, |v| v.parse().unwrap());
-    let (mut set, data) = make_line(dir.path(), length, &[(fastener_x(30), 0.8)], 3);
+    let length: f64 = std::env::var("LINE_LENGTH").map_or(1000.0, |v| v.parse().unwrap());
+    let spec = synth::line_spec(length, &synth::line_failures(length), 7);
+    let (mut set, data) = make_line_with(dir.path(), spec);
     set.search.field.switches = railtwin_identify::NuisanceSwitches {
         speed: true,
         clock: true,
@@ -236,25 +246,56 @@ fn probe_pilot_speed() {
     };
     let settings = LineSettings::default();
     let plans = line::plan(&set, &settings).unwrap();
-    let mut start = line::stated(&set);
-    start.speed_kmh = line::record_speed_kmh(&set);
-    eprintln!(
-        "record speed {:.4} km/h, truth {}",
-        start.speed_kmh, data.truth.speed_kmh
-    );
-    let o = line::fit_segment(
-        &set,
-        &plans[plans.len() - 1],
-        &start,
-        &settings,
-        &opts(&set),
-        true,
-    );
-    for n in &o.nuisances {
-        eprintln!("  {} = {:.6} +- {:.3e} {}", n.name, n.value, n.std, n.unit);
+    let (pilots, start) = line::pilots_start(&set, &settings, plans.len());
+    if let Some(p) = std::env::var("LINE_PILOT")
+        .ok()
+        .and_then(|v| v.parse::<usize>().ok())
+    {
+        let o = line::fit_segment(&set, &plans[p], &start, &settings, &opts(&set), true);
+        for n in &o.nuisances {
+            eprintln!("  {} = {:.6} +- {:.3e} {}", n.name, n.value, n.std, n.unit);
+        }
+        eprintln!(
+            "  pilot {p}: {} runs, {} columns, {:.1} s",
+            o.forward_runs, o.sensitivity_columns, o.wall_s
+        );
+        return;
+    }
+    let q = Options::from_set(&set);
+    use rayon::prelude::*;
+    let outs: Vec<_> = pilots
+        .par_iter()
+        .map(|&j| line::fit_segment(&set, &plans[j], &start, &settings, &q, true))
+        .collect();
+    let shared = line::combine_pilots(&set, &start, &outs);
+    eprintln!("shared {:?}", shared.clock_points);
+    let j: usize = std::env::var("LINE_SEG").map_or(7, |v| v.parse().unwrap());
+    let o = line::fit_segment(&set, &plans[j], &shared, &settings, &opts(&set), false);
+    for f in &o.fasteners {
+        let s = data
+            .truth
+            .support
+            .iter()
+            .find(|t| (t.0 - f.x_m).abs() < 1e-6)
+            .unwrap()
+            .1;
+        if f.gamma > 0.2 || (1.0 - s) > 0.2 {
+            eprintln!(
+                "  {:.3} m: gamma {:.3} +- {:.3} (true {:.3}), z {:?}, p {:?}",
+                f.x_m,
+                f.gamma,
+                f.gamma_std,
+                1.0 - s,
+                f.z,
+                f.p_fail
+            );
+        }
     }
     eprintln!(
-        "  {:?}, {} runs, {:.1} s",
-        o.error, o.forward_runs, o.wall_s
+        "  {} detections, threshold {:.2}, spread {:.3}, {:.1} s",
+        o.detections.len(),
+        o.z_threshold,
+        o.healthy_scatter,
+        o.wall_s
     );
 }

@@ -210,6 +210,25 @@ impl RailBeam {
         self.mass.n()
     }
 
+    /// The interior node (`1 ..= n_nodes - 2`) at or before `x_m` (`up` false) or at or
+    /// after it (`up` true), the nearest interior one off the rail.
+    pub fn interior_node(&self, x_m: f64, up: bool) -> usize {
+        let k = (x_m - self.x_start_m) / self.element_length_m;
+        let k = if up { k.ceil() } else { k.floor() };
+        (k.max(1.0) as usize).clamp(1, self.n_nodes() - 2)
+    }
+
+    /// The first and last interior nodes whose free DOFs are `lo .. hi` (a window of
+    /// whole nodes, as [`Self::node_window_dofs`] gives).
+    pub fn window_nodes(lo: usize, hi: usize) -> (usize, usize) {
+        (lo / 2 + 1, (hi.max(2) - 2) / 2 + 1)
+    }
+
+    /// The free DOFs `lo .. hi` of the interior nodes `first ..= last`.
+    pub fn node_window_dofs(first: usize, last: usize) -> (usize, usize) {
+        (2 * (first - 1), 2 * (last - 1) + 2)
+    }
+
     /// Free-DOF index of the displacement of `node` (None at a clamped end).
     pub fn u_dof(&self, node: usize) -> Option<usize> {
         (node >= 1 && node + 1 < self.n_nodes()).then(|| 2 * (node - 1))

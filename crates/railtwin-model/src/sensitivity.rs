@@ -38,7 +38,7 @@ use crate::banded::{BandedLdl, SymBanded, BAND};
 use crate::contact::HertzContact;
 use crate::error::ModelError;
 use crate::newmark::Newmark;
-use crate::rail::RailPoint;
+use crate::rail::{RailBeam, RailPoint};
 use crate::simulation::Simulation;
 use crate::vehicle::{wheel_dof, Mat10, VEHICLE_DOFS};
 
@@ -131,9 +131,6 @@ pub struct Sensitivities {
     rows: (usize, usize),
     /// How far the carried rows reach beyond the outer wheelsets, m (`None`: every row).
     row_margin_m: Option<f64>,
-    rail_x_start_m: f64,
-    element_length_m: f64,
-    n_nodes: usize,
     mass_rows: Vec<[f64; 2 * BAND + 1]>,
     damping_diag: Vec<f64>,
     vehicle_mass: Mat10,
@@ -220,6 +217,15 @@ fn band_mul_many(
             }
         }
     }
+}
+
+/// The rearmost and the foremost of the wheelsets at `wheels_x` (m).
+fn vehicle_span(wheels_x: [f64; 4]) -> (f64, f64) {
+    wheels_x
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(r, f), &x| {
+            (r.min(x), f.max(x))
+        })
 }
 
 /// Ranges of consecutive `true` indices.
@@ -359,9 +365,6 @@ impl Sensitivities {
             k_hat_matrix,
             rows: (0, n),
             row_margin_m: None,
-            rail_x_start_m: rail.x_start_m,
-            element_length_m: rail.element_length_m,
-            n_nodes: rail.n_nodes(),
             mass_rows: band_rows(&rail.mass),
             damping_diag: rail.damping_diag.clone(),
             vehicle_mass: veh.mass,
@@ -472,7 +475,7 @@ impl Sensitivities {
     /// the reach (measured in the tests). Call at the static start, before any step.
     pub fn set_reach(&mut self, sim: &Simulation, reach_m: f64) {
         self.reach_m = Some(reach_m);
-        self.update_activity(sim.wheelset_x_m());
+        self.update_activity(vehicle_span(sim.wheelset_x_m()));
     }
 
     /// Carries only the rail DOFs within `margin_m` of the outer wheelsets (a window that
@@ -498,31 +501,31 @@ impl Sensitivities {
             });
         }
         self.row_margin_m = Some(margin_m);
-        self.update_rows(sim.wheelset_x_m())
+        self.update_rows(sim.rail(), vehicle_span(sim.wheelset_x_m()))
     }
 
-    /// The rows the vehicle at `wheels_x` needs (see [`Self::set_row_window`]); moves the
-    /// window (zeroing the rows it leaves, refactoring its block) if they are not covered.
-    fn update_rows(&mut self, wheels_x: [f64; 4]) -> Result<(), ModelError> {
+    /// The rows the vehicle spanning `(rear, front)` (m) on `rail` needs (see
+    /// [`Self::set_row_window`]); moves the window (zeroing the rows it leaves, refactoring
+    /// its block) if they are not covered.
+    fn update_rows(
+        &mut self,
+        rail: &RailBeam,
+        (rear, front): (f64, f64),
+    ) -> Result<(), ModelError> {
         let Some(margin) = self.row_margin_m else {
             return Ok(());
         };
-        let front = wheels_x.iter().fold(f64::NEG_INFINITY, |a, &x| a.max(x));
-        let rear = wheels_x.iter().fold(f64::INFINITY, |a, &x| a.min(x));
-        let last = self.n_nodes - 2; // last interior node
-        let node_at = |x: f64| (x - self.rail_x_start_m) / self.element_length_m;
-        let clamp = |node: f64| (node.max(1.0) as usize).clamp(1, last);
-        let need_lo = clamp(node_at(rear - margin).floor());
-        let need_hi = clamp(node_at(front + margin).ceil());
+        let need_lo = rail.interior_node(rear - margin, false);
+        let need_hi = rail.interior_node(front + margin, true);
         let (lo, hi) = self.rows;
-        let (lo_node, hi_node) = (lo / 2 + 1, (hi.max(2) - 2) / 2 + 1);
+        let (lo_node, hi_node) = RailBeam::window_nodes(lo, hi);
         let whole = (lo, hi) == (0, self.n);
         if !whole && lo_node <= need_lo && hi_node >= need_hi {
             return Ok(());
         }
         // a new window reaching a slack further ahead, so that it moves in jumps
-        let slack = clamp(node_at(front + margin + ROW_SLACK_M).ceil());
-        let (new_lo, new_hi) = (2 * (need_lo - 1), 2 * (slack - 1) + 2);
+        let slack = rail.interior_node(front + margin + ROW_SLACK_M, true);
+        let (new_lo, new_hi) = RailBeam::node_window_dofs(need_lo, slack);
         let m = self.m;
         for i in (lo..hi).filter(|&i| i < new_lo || i >= new_hi) {
             for f in [&mut self.sq, &mut self.sv, &mut self.sa] {
@@ -573,13 +576,12 @@ impl Sensitivities {
         }
     }
 
-    /// Which parameters the vehicle at `wheels_x` (m) reaches (see [`Self::set_reach`]).
-    fn update_activity(&mut self, wheels_x: [f64; 4]) {
+    /// Which parameters the vehicle spanning `(rear, front)` (m) reaches (see
+    /// [`Self::set_reach`]).
+    fn update_activity(&mut self, (rear, front): (f64, f64)) {
         let Some(reach) = self.reach_m else {
             return;
         };
-        let front = wheels_x.iter().fold(f64::NEG_INFINITY, |a, &x| a.max(x));
-        let rear = wheels_x.iter().fold(f64::INFINITY, |a, &x| a.min(x));
         let mut changed = false;
         for p in 0..self.m {
             if self.retired[p] {
@@ -638,8 +640,9 @@ impl Sensitivities {
                 "the run solves a moving window of rail: the sensitivities need a row window (set_row_window) to follow it",
             ));
         }
-        self.update_activity(sim.wheelset_x_m());
-        self.update_rows(sim.wheelset_x_m())?;
+        let span = vehicle_span(sim.wheelset_x_m());
+        self.update_activity(span);
+        self.update_rows(sim.rail(), span)?;
         let (lo, hi) = self.rows;
         let cols = std::mem::take(&mut self.ranges);
         // 1. R = M (a0 s + a2 v + a3 a) + C (a1 s + a4 v + a5 a) + e_i (k_f u1_i + c_f v1_i)

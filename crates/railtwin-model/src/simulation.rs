@@ -267,14 +267,12 @@ impl Structure {
         let Some(margin) = self.window_margin_m else {
             return (0, n);
         };
-        let le = self.rail.element_length_m;
-        let last = self.rail.n_nodes() - 2; // last interior node
-        let node_at = |x: f64| (x - self.rail.x_start_m) / le;
-        let clamp = |node: f64| (node.max(1.0) as usize).clamp(1, last);
-        let need_lo = clamp(node_at(wheel_x_m[3] - margin).floor());
-        let need_hi = clamp(node_at(wheel_x_m[0] + margin).ceil());
+        let rail = &self.rail;
+        let last = rail.n_nodes() - 2; // last interior node
+        let need_lo = rail.interior_node(wheel_x_m[3] - margin, false);
+        let need_hi = rail.interior_node(wheel_x_m[0] + margin, true);
         if current.1 > current.0 {
-            let (lo_node, hi_node) = (current.0 / 2 + 1, (current.1 - 2) / 2 + 1);
+            let (lo_node, hi_node) = RailBeam::window_nodes(current.0, current.1);
             if lo_node <= need_lo && hi_node >= need_hi {
                 return current;
             }
@@ -283,9 +281,9 @@ impl Structure {
         // equal and keep their factor.
         let per = self.scenario.track.elements_per_spacing.max(1) as usize;
         let lo_node = (need_lo / per * per).max(1);
-        let hi_node = clamp(node_at(wheel_x_m[0] + margin + self.window_slack_m).ceil());
+        let hi_node = rail.interior_node(wheel_x_m[0] + margin + self.window_slack_m, true);
         let hi_node = (hi_node.div_ceil(per) * per).min(last);
-        (2 * (lo_node - 1), 2 * (hi_node - 1) + 2)
+        RailBeam::node_window_dofs(lo_node, hi_node)
     }
 
     fn locate_wheels(&self, time_s: f64) -> Result<[RailPoint; 4], ModelError> {

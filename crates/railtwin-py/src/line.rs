@@ -222,7 +222,8 @@ pub fn line_combine<'py>(
 }
 
 /// The line's map from every segment's outcome (`line_segment` or `line_failed_segment`,
-/// any order): a dict of `railtwin identify-line`'s result (`fasteners`, `detections`,
+/// any order; a pilot's outcome is its segment's, and of two for the same segment the first
+/// is kept, with a warning): a dict of `railtwin identify-line`'s result (`fasteners`, `detections`,
 /// `length_m`, `detections_per_100m`, `nuisances`, `pilot_segments`, `segments`,
 /// `false_alarm_rate`, `forward_runs`, `sensitivity_columns`, `wall_s`, `warnings`: one
 /// for each failed segment). With `out_dir`, also writes fasteners.csv, segments.csv and

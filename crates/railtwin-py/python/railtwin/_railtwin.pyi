@@ -186,5 +186,6 @@ def line_stitch(
     wall_s: float,
     out_dir: Optional[PathLike] = None,
 ) -> dict[str, Any]:
-    """The line's map (`railtwin identify-line`'s result) from every segment's outcome;
-    with `out_dir`, also writes fasteners.csv, segments.csv and summary.json there."""
+    """The line's map (`railtwin identify-line`'s result) from every segment's outcome
+    (the pilots' among them: a pilot's outcome is its segment's); with `out_dir`, also
+    writes fasteners.csv, segments.csv and summary.json there."""
