@@ -221,11 +221,10 @@ def build_parser() -> argparse.ArgumentParser:
                     help="LocalCluster worker processes (1 thread each; the model's own "
                          "threads run inside)")
     li.add_argument("--model-threads", type=int, default=None, metavar="N",
-                    help="threads of the model in each LocalCluster worker (default: one per "
-                         "core, as `railtwin identify-line` without --jobs). The fit's "
-                         "sensitivity columns are split among them, which moves the results "
-                         "at the 1e-10 level: with the same number the map is the CLI's with "
-                         "--jobs N to the last bit. A running cluster (--scheduler) keeps its "
+                    help="threads of the model in each LocalCluster worker (default 1: a "
+                         "worker fits one segment at a time, its Jacobian in one chunk, and "
+                         "more threads would only wait). The map does not depend on it (nor "
+                         "on the CLI's --jobs). A running cluster (--scheduler) keeps its "
                          "workers' setting (RAYON_NUM_THREADS)")
     li.add_argument("--no-plots", action="store_true", help="skip map.png")
     li.add_argument("--no-progress", action="store_true",

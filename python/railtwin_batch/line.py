@@ -173,10 +173,10 @@ def run_line(experiment: str, out_dir: Optional[Path], settings: Optional[dict] 
              plan: Optional[dict] = None) -> LineRun:
     """Identifies the line of ``experiment`` on Dask (an in-process LocalCluster of
     ``n_workers`` processes x ``threads_per_worker`` threads, the cluster at ``scheduler``,
-    or ``client``): the pilots, the pass's nuisances, every segment, the stitched map
+    or ``client``): the pilots, the pass's nuisances, every other segment, the stitched map
     (written to ``out_dir`` when given). ``model_threads``: the model's threads in each
-    LocalCluster worker (RAYON_NUM_THREADS; default: one per core, as the CLI's default
-    ``--jobs``). ``plan``: ``railtwin.line_plan(experiment, **settings)`` if already made. ``settings``: ``segment_m``, ``overlap_m``,
+    LocalCluster worker (RAYON_NUM_THREADS; default 1: a worker fits one segment at a time,
+    its Jacobian in one chunk; the map does not depend on it). ``plan``: ``railtwin.line_plan(experiment, **settings)`` if already made. ``settings``: ``segment_m``, ``overlap_m``,
     ``lead_in_m``, ``pilot_segments`` (missing ones: ``railtwin.line_defaults()``). Raises
     ``railtwin.BadInputError`` for a bad experiment or setting, ``railtwin.RunError`` when
     a pilot fails (no segment can be fitted without the pass's nuisances)."""
@@ -195,7 +195,7 @@ def run_line(experiment: str, out_dir: Optional[Path], settings: Optional[dict] 
     workers: Dict[int, str] = {}
     with contextlib.ExitStack() as stack:
         if client is None:
-            env = None if model_threads is None else {"RAYON_NUM_THREADS": str(model_threads)}
+            env = {"RAYON_NUM_THREADS": str(model_threads or 1)}
             client = dask_client(stack, scheduler, n_workers, threads_per_worker, env)
         t1 = time.perf_counter()
         shared = plan["start"]

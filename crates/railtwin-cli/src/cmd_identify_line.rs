@@ -43,7 +43,8 @@ pub struct IdentifyLineArgs {
     #[arg(long, value_name = "M", default_value_t = LineSettings::default().lead_in_m)]
     pub lead_in_m: f64,
     /// Segments on which the pass's nuisances (speed, car body mass, gains, offsets, nominal
-    /// fastener stiffness and damping) are estimated; 0 keeps the stated values.
+    /// fastener stiffness and damping) are estimated (their fits are kept as their
+    /// segments'); 0 keeps the stated values. Every segment fits its own clock offset.
     #[arg(long, value_name = "N", default_value_t = LineSettings::default().pilot_segments)]
     pub pilot_segments: usize,
     /// Segments fitted at once (default: the number of cores).
@@ -58,7 +59,9 @@ const LINE_HELP: &str = "\
 The experiment file is that of `railtwin identify` with on-board sensors only (wheelset =
 1..4: contact_force, wheelset_acceleration, rail_deflection_under_wheel) and one pass; the
 record's time is the model's (0 when the front wheelset is at run.x_front_start_m). A
-rail profile ([irregularity] in the scenario) is given to every segment.
+rail profile ([irregularity] in the scenario) is given to every segment: give the measured
+one if there is one (without it the response to the rail's irregularity is fitted as
+fastener scatter, and the map loses most of its power: see the README).
 
 Outputs (DIR):
   fasteners.csv   x_m, segment, support (1 = nominal), support_std, gamma, gamma_std, z,
