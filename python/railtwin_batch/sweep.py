@@ -345,23 +345,31 @@ def dask_client(stack: contextlib.ExitStack, scheduler: Optional[str], n_workers
     """A Dask client entered into ``stack``: of the running cluster at ``scheduler``
     (tcp://HOST:PORT; this package is shipped to its workers), or of an in-process
     LocalCluster of ``n_workers`` processes with ``threads_per_worker`` threads each and the
-    environment variables ``env`` in every worker process."""
+    environment variables ``env`` in every worker process.
+
+    The LocalCluster's workers keep glibc's own malloc tuning: Dask's nannies set
+    ``MALLOC_TRIM_THRESHOLD_=65536`` in their workers (``distributed.nanny.pre-spawn-environ``),
+    which fixes glibc's thresholds, so that every allocation above 128 KiB is a fresh mmap
+    whose pages fault in again; a line segment's fit then takes 14 % more CPU (twice the page
+    faults: measured with ``perf stat`` on the CLI with and without that variable)."""
+    import dask
     from distributed import Client, LocalCluster
 
     if scheduler:
         client = stack.enter_context(Client(scheduler))
         _upload_package(client)
         return client
-    cluster = stack.enter_context(
-        LocalCluster(
-            n_workers=n_workers,
-            threads_per_worker=threads_per_worker,
-            processes=True,
-            dashboard_address=None,
-            silence_logs=logging.ERROR,
-            **({"env": env} if env else {}),
+    with dask.config.set({"distributed.nanny.pre-spawn-environ.MALLOC_TRIM_THRESHOLD_": None}):
+        cluster = stack.enter_context(
+            LocalCluster(
+                n_workers=n_workers,
+                threads_per_worker=threads_per_worker,
+                processes=True,
+                dashboard_address=None,
+                silence_logs=logging.ERROR,
+                **({"env": env} if env else {}),
+            )
         )
-    )
     return stack.enter_context(Client(cluster))
 
 
