@@ -93,33 +93,47 @@ pub fn run(runs: u32) -> Result<(), CliError> {
     let paper = Scenario::default();
     let mut paper_win = paper.clone();
     paper_win.run.moving_window = true;
-    let cases: Vec<(String, Scenario, u32)> = vec![
-        ("paper, 165 m rail, whole rail".into(), paper.clone(), runs),
-        ("paper, 165 m rail, window".into(), paper_win, runs),
+    // (name, scenario, timed runs, whether the name states the run's travel)
+    let cases: Vec<(&str, Scenario, u32, bool)> = vec![
+        ("paper, 165 m rail, whole rail", paper.clone(), runs, false),
+        ("paper, 165 m rail, window", paper_win, runs, false),
         (
-            "1 km rail, window".into(),
+            "1 km rail, window",
             long_track(1000.0, None, true),
             runs.min(3),
+            false,
         ),
         (
-            "1 km rail, whole rail (10 m run)".into(),
+            "1 km rail, whole rail",
             long_track(1000.0, Some(10.0), false),
             1,
+            true,
         ),
         (
-            "10 km rail, window".into(),
+            "10 km rail, window",
             long_track(10000.0, None, true),
             1,
+            false,
         ),
         (
-            "10 km rail, whole rail (1 m run)".into(),
+            "10 km rail, whole rail",
             long_track(10000.0, Some(1.0), false),
             1,
+            true,
         ),
     ];
+    // The names say the travel actually run (after the cap of MAX_DISTANCE_ENV).
     let cases: Vec<(String, Scenario, u32)> = cases
         .into_iter()
-        .map(|(name, sc, n)| (name, capped(sc), n))
+        .map(|(name, sc, n, says_distance)| {
+            let sc = capped(sc);
+            let name = if says_distance {
+                format!("{name} ({} m run)", sc.run.distance_m)
+            } else {
+                name.to_string()
+            };
+            (name, sc, n)
+        })
         .collect();
     if let Some(d) = cap {
         println!("(every run cut to at most {d} m of travel by {MAX_DISTANCE_ENV})");

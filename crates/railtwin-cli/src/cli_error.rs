@@ -32,6 +32,10 @@ pub enum CliError {
     /// The simulation failed while running (coupling divergence, vehicle off the rail).
     #[error("the run failed")]
     RunFailed(#[source] ModelError),
+    /// A bad option or combination of options on the command line (exit 2): `option` names
+    /// it (`--out`), `message` says what is wrong and what is allowed.
+    #[error("{option}: {message}")]
+    Usage { option: String, message: String },
     /// Anything else.
     #[error("{0}")]
     Other(String),
@@ -41,7 +45,7 @@ impl CliError {
     /// The process exit code: 2 for bad input, 1 otherwise.
     pub fn exit_code(&self) -> u8 {
         match self {
-            CliError::BadFile { .. } | CliError::Model { .. } => 2,
+            CliError::BadFile { .. } | CliError::Model { .. } | CliError::Usage { .. } => 2,
             CliError::Io { .. } | CliError::RunFailed(_) | CliError::Other(_) => 1,
         }
     }
@@ -60,6 +64,14 @@ impl CliError {
             src = s.source();
         }
         out
+    }
+
+    /// A usage error of `option`.
+    pub fn usage(option: impl Into<String>, message: impl Into<String>) -> Self {
+        CliError::Usage {
+            option: option.into(),
+            message: message.into(),
+        }
     }
 
     /// An I/O error on `path`.

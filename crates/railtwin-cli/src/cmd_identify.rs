@@ -38,7 +38,8 @@ pub struct IdentifyArgs {
     /// fastener_stiffness_factor (stiffness only); gains, offsets and clock stay here.
     #[arg(long, value_name = "FILE.fmu")]
     pub fmu: Option<PathBuf>,
-    /// Print every step of the fit (rounds, fasteners added, iterations) on stderr.
+    /// Print every step of the fit (rounds, fasteners added, iterations) on stderr, a line
+    /// each with the elapsed time (always so when stderr is not a terminal).
     #[arg(long, short)]
     pub verbose: bool,
 }
@@ -136,6 +137,10 @@ fn spinner() -> ProgressBar {
 
 pub fn run(args: IdentifyArgs) -> Result<(), CliError> {
     let set = ExperimentSet::load(&args.experiment).map_err(cli_error)?;
+    crate::outputs::check_file("--out", &args.out)?;
+    if let Some(dir) = &args.plots {
+        crate::outputs::check_dir("--plots", dir)?;
+    }
     let n_sensors: usize = set.experiments.iter().map(|e| e.sensors.len()).sum();
     eprintln!(
         "{}: {} pass(es), {} sensors, {} values; {} fasteners from {} to {} m",
@@ -161,10 +166,12 @@ pub fn run(args: IdentifyArgs) -> Result<(), CliError> {
     let pb = spinner();
     let mut opts = Options::from_set(&set);
     let pb2 = pb.clone();
-    let verbose = args.verbose;
+    // Without a terminal (a log file, cron, CI) the spinner is hidden: every message becomes a
+    // line with the elapsed time, so a fit that runs for minutes is never silent.
+    let lines = args.verbose || !std::io::stderr().is_terminal();
     let t0 = std::time::Instant::now();
     opts.progress = Some(Arc::new(move |m: &str| {
-        if verbose {
+        if lines {
             pb2.suspend(|| eprintln!("{:7.1} s  {m}", t0.elapsed().as_secs_f64()));
         }
         pb2.set_message(m.to_string());
@@ -262,6 +269,36 @@ fn print_detections(r: &railtwin_identify::IdentifyResult) {
 /// Most signals plotted (measured vs fitted), in file order.
 const MAX_SIGNAL_PLOTS: usize = 40;
 
+/// The curves of the estimate's plot: the +-2 std band and the level first, the estimate
+/// last, so that it is drawn on top and not hidden under its band where the std is small.
+fn estimate_curves<'a>(
+    name: &str,
+    estimate: &'a [(f64, f64)],
+    hi: &'a [(f64, f64)],
+    lo: &'a [(f64, f64)],
+    level: &'a [(f64, f64)],
+    level_label: String,
+) -> Vec<Curve<'a>> {
+    vec![
+        Curve {
+            label: format!("{name} + 2 std"),
+            points: hi,
+        },
+        Curve {
+            label: format!("{name} - 2 std"),
+            points: lo,
+        },
+        Curve {
+            label: level_label,
+            points: level,
+        },
+        Curve {
+            label: name.into(),
+            points: estimate,
+        },
+    ]
+}
+
 fn draw_plots(
     dir: &std::path::Path,
     set: &ExperimentSet,
@@ -319,24 +356,7 @@ fn draw_plots(
         .iter()
         .map(|d| [(d.x_m, -0.2), (d.x_m, 1.6)])
         .collect();
-    let mut curves = vec![
-        Curve {
-            label: name.into(),
-            points: &g,
-        },
-        Curve {
-            label: format!("{name} + 2 std"),
-            points: &hi,
-        },
-        Curve {
-            label: format!("{name} - 2 std"),
-            points: &lo,
-        },
-        Curve {
-            label: level_label,
-            points: &thr,
-        },
-    ];
+    let mut curves = estimate_curves(name, &g, &hi, &lo, &thr, level_label);
     if field {
         for (d, pts) in id.result.detections.iter().zip(&detected) {
             curves.push(Curve {
@@ -408,4 +428,20 @@ fn draw_plots(
         }
     }
     Ok(written)
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn the_estimate_is_drawn_over_its_band() {
+        let g = [(0.0, 0.5), (1.0, 0.51)];
+        let hi = [(0.0, 0.51), (1.0, 0.52)];
+        let lo = [(0.0, 0.49), (1.0, 0.50)];
+        let thr = [(0.0, 0.3), (1.0, 0.3)];
+        let c = super::estimate_curves("gamma", &g, &hi, &lo, &thr, "threshold".into());
+        let last = c.last().unwrap();
+        assert_eq!(last.label, "gamma");
+        assert_eq!(last.points, &g[..]);
+        assert_eq!(c.len(), 4);
+    }
 }

@@ -118,7 +118,8 @@ impl Bars {
 impl LineObserver for Bars {
     fn started(&self, plan: &SegmentPlan, pilot: bool, opts: &mut Options) {
         let name = format!(
-            "{} {} ({:.0} .. {:.0} m)",
+            // the same numbers as the segment's summary line when it is done
+            "{} {} ({:.1} .. {:.1} m)",
             if pilot { "pilot" } else { "segment" },
             plan.index,
             plan.core_from_m,
@@ -179,13 +180,14 @@ pub fn run(args: IdentifyLineArgs) -> Result<(), CliError> {
             message: "--jobs: 0: allowed an integer >= 1".into(),
         });
     }
+    crate::outputs::check_dir("--out", &args.out)?;
     eprintln!(
-        "{}: {} fasteners from {} to {} m in {} segments of {:.1} m{}",
+        "{}: {} fasteners from {} to {} m in {} of {:.1} m{}",
         args.experiment.display(),
         set.candidates.len(),
         set.search.x_min_m,
         set.search.x_max_m,
-        plans.len(),
+        count(plans.len(), "segment"),
         plans.first().map_or(0.0, |p| p.core_to_m - p.core_from_m),
         if line::needs_pilots(&set, &settings) {
             format!(
@@ -261,8 +263,8 @@ fn print_summary(r: &LineResult) {
     let times: Vec<f64> = r.segments.iter().map(|s| s.wall_s).collect();
     let mean = times.iter().sum::<f64>() / times.len().max(1) as f64;
     println!(
-        "{} segments ({:.1} s each on average), {} forward runs, {} sensitivity columns, {:.1} s in all",
-        r.segments.len(),
+        "{} ({:.1} s each on average), {} forward runs, {} sensitivity columns, {:.1} s in all",
+        count(r.segments.len(), "segment"),
         mean,
         r.forward_runs,
         r.sensitivity_columns,
@@ -372,4 +374,23 @@ fn draw_map(dir: &Path, r: &LineResult) -> Result<usize, CliError> {
         written += 1;
     }
     Ok(written)
+}
+
+/// `n` and the noun, plural unless `n` is 1 ("1 segment", "3 segments").
+fn count(n: usize, noun: &str) -> String {
+    if n == 1 {
+        format!("1 {noun}")
+    } else {
+        format!("{n} {noun}s")
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn counts_take_the_plural_unless_one() {
+        assert_eq!(super::count(1, "segment"), "1 segment");
+        assert_eq!(super::count(0, "segment"), "0 segments");
+        assert_eq!(super::count(18, "segment"), "18 segments");
+    }
 }

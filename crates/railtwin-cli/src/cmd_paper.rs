@@ -256,7 +256,7 @@ pub fn run(args: PaperArgs) -> Result<(), CliError> {
         })?;
         runner::check(sc, args.settle_m, &format!("paper case {}", c.label()))?;
     }
-    std::fs::create_dir_all(&args.out_dir).map_err(|e| CliError::io(&args.out_dir, e))?;
+    crate::outputs::check_dir("--out-dir", &args.out_dir)?;
     let jobs = args
         .jobs
         .unwrap_or_else(|| std::thread::available_parallelism().map_or(2, |n| n.get()))
@@ -575,6 +575,11 @@ fn draw_figures(dir: &Path, r: &[CaseResult]) -> Result<Vec<PathBuf>, CliError> 
     ];
     charts
         .iter()
-        .map(|(name, chart)| plots::draw(&dir.join(name), chart))
+        .map(|(name, chart)| {
+            // Fig. 6 overplots 160 sleeper cycles: its cases come apart only near the failed
+            // fastener, which a second panel shows (62 .. 70 m).
+            let zoom = name.starts_with("fig6").then_some((62.0, 70.0));
+            plots::draw_with_zoom(&dir.join(name), chart, zoom)
+        })
         .collect()
 }

@@ -77,6 +77,7 @@ pub fn run(args: ProfileArgs) -> Result<(), CliError> {
                 .into(),
         });
     };
+    crate::outputs::check_file("--out", &args.out)?;
     let p = irr.profile(sc.track.x_start_m, sc.track.x_end_m);
     let tmp = atomic_file::temp_beside(&args.out, ".csv")?;
     let mut w = std::io::BufWriter::new(tmp.as_file());

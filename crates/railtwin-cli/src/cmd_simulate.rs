@@ -38,11 +38,11 @@ pub const LONG_ABOUT: &str = "Run one scenario and write its time history as CSV
         railtwin simulate                                  # paper case gamma = 1, 80 km/h -> run.csv\n  \
         railtwin simulate --scenario my.toml --out out/my.csv --plots out/plots\n\n\
         A scenario file (any key left out keeps the paper's value):\n  \
-        [run]\n  speed_kmh = 62.0\n  distance_m = 50.0\n  \
+        [run]\n  speed_kmh = 62.0\n  distance_m = 100.0          # the vehicle passes the failed fastener\n  \
         [[track.failed_fasteners]]\n  x_m = 65.2\n  gamma = 0.5\n  \
-        [output]\n  every_n_steps = 10\n  rail_sensors_x_m = [60.2, 65.2]\n  \
-        [irregularity]               # a vertical rail profile (none: the paper's smooth rail)\n  \
-        file = \"profile.csv\"         # header x_m,z_m (m, downward positive), beside the scenario\n  \
+        [output]\n  every_n_steps = 10\n  rail_sensors_x_m = [60.2, 65.2]   # a healthy and the failed fastener\n  \
+        # [irregularity]             # a vertical rail profile (none: the paper's smooth rail)\n  \
+        # file = \"profile.csv\"       # header x_m,z_m (m, downward positive), beside the scenario\n  \
         # spectrum = \"german-low\"    # or generated: german-low|german-high|fra-4|fra-5|fra-6, seed = N\n\n\
         Load the CSV with pandas: pandas.read_csv(\"run.csv\")"
 )]
@@ -51,13 +51,14 @@ pub struct SimulateArgs {
     /// several times to run a batch in parallel (one CSV per scenario in --out-dir).
     #[arg(long, value_name = "FILE")]
     pub scenario: Vec<PathBuf>,
-    /// Time-history CSV to write (its directory is created if missing); one scenario only.
-    #[arg(long, value_name = "FILE", default_value = "run.csv")]
-    pub out: PathBuf,
+    /// Time-history CSV to write (its directory is created if missing); one scenario only
+    /// [default: run.csv].
+    #[arg(long, value_name = "FILE")]
+    pub out: Option<PathBuf>,
     /// With several --scenario: the directory of the CSVs, one `<scenario file stem>.csv`
-    /// each.
-    #[arg(long, value_name = "DIR", default_value = "out/batch")]
-    pub out_dir: PathBuf,
+    /// each [default: out/batch].
+    #[arg(long, value_name = "DIR")]
+    pub out_dir: Option<PathBuf>,
     /// With several --scenario: how many runs at once (default: one per core).
     #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..))]
     pub jobs: Option<u32>,
@@ -78,9 +79,11 @@ pub struct SimulateArgs {
 
 /// Runs `railtwin simulate`.
 pub fn run(args: SimulateArgs) -> Result<(), CliError> {
+    check_options(&args)?;
     if args.scenario.len() > 1 {
         return run_batch(&args);
     }
+    let out_csv = args.out.clone().unwrap_or_else(|| PathBuf::from("run.csv"));
     let scenario = args.scenario.first();
     let sc = scenario_file::load(scenario.map(PathBuf::as_path))?;
     let context = match scenario {
@@ -88,9 +91,10 @@ pub fn run(args: SimulateArgs) -> Result<(), CliError> {
         None => "the default scenario".to_string(),
     };
     runner::check(&sc, args.settle_m, &context)?;
+    // Fail before the run, not after it, if an output cannot be written.
+    crate::outputs::check_file("--out", &out_csv)?;
     if let Some(dir) = &args.plots {
-        // Fail before the run, not after it, if the plot directory cannot be made.
-        std::fs::create_dir_all(dir).map_err(|e| CliError::io(dir, e))?;
+        crate::outputs::check_dir("--plots", dir)?;
     }
     let pb = runner::progress_bar(sc.run.n_steps(), "simulate");
     let out = runner::run(
@@ -98,7 +102,7 @@ pub fn run(args: SimulateArgs) -> Result<(), CliError> {
         RunOptions {
             context: &context,
             settle_m: args.settle_m,
-            csv: Some(&args.out),
+            csv: Some(&out_csv),
             traces: args.plots.is_some(),
             arrays: false,
             progress: pb,
@@ -110,7 +114,7 @@ pub fn run(args: SimulateArgs) -> Result<(), CliError> {
     let rows = steps / every + 1 + u64::from(steps % every != 0);
     println!(
         "wrote {} ({} rows of {} columns, {} steps of {} s in {:.2} s)",
-        out.csv.as_deref().unwrap_or(&args.out).display(),
+        out.csv.as_deref().unwrap_or(&out_csv).display(),
         rows,
         history::columns(&sc).len(),
         out.summary.steps,
@@ -134,6 +138,10 @@ pub fn run(args: SimulateArgs) -> Result<(), CliError> {
 /// and does not stop the others (exit 1 at the end if any failed).
 fn run_batch(args: &SimulateArgs) -> Result<(), CliError> {
     use rayon::prelude::*;
+    let out_dir = args
+        .out_dir
+        .clone()
+        .unwrap_or_else(|| PathBuf::from("out/batch"));
     let mut jobs = Vec::with_capacity(args.scenario.len());
     for path in &args.scenario {
         let sc = scenario_file::load(Some(path))?;
@@ -142,7 +150,7 @@ fn run_batch(args: &SimulateArgs) -> Result<(), CliError> {
         let stem = path
             .file_stem()
             .map_or_else(|| "run".to_string(), |s| s.to_string_lossy().into_owned());
-        jobs.push((sc, context, args.out_dir.join(format!("{stem}.csv"))));
+        jobs.push((sc, context, out_dir.join(format!("{stem}.csv"))));
     }
     for (i, (_, _, csv)) in jobs.iter().enumerate() {
         if let Some(j) = jobs[..i].iter().position(|(_, _, c)| c == csv) {
@@ -156,6 +164,7 @@ fn run_batch(args: &SimulateArgs) -> Result<(), CliError> {
             });
         }
     }
+    crate::outputs::check_dir("--out-dir", &out_dir)?;
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(args.jobs.map_or(0, |j| j as usize))
         .build()
@@ -205,6 +214,44 @@ fn run_batch(args: &SimulateArgs) -> Result<(), CliError> {
             "{failed} of {} runs failed",
             jobs.len()
         )));
+    }
+    Ok(())
+}
+
+/// The options that belong to one run or to a batch, not both: an option the chosen mode
+/// would ignore is a usage error (exit 2) naming it.
+fn check_options(args: &SimulateArgs) -> Result<(), CliError> {
+    let n = args.scenario.len();
+    if n > 1 {
+        let batch_ignores = [
+            ("--out", args.out.is_some()),
+            ("--plots", args.plots.is_some()),
+        ];
+        for (option, given) in batch_ignores {
+            if given {
+                return Err(CliError::usage(
+                    option,
+                    format!(
+                        "is for one scenario; a batch of {n} --scenario files writes one CSV \
+                         each into --out-dir (default out/batch) and draws no plots"
+                    ),
+                ));
+            }
+        }
+    } else {
+        let single_ignores = [
+            ("--out-dir", args.out_dir.is_some()),
+            ("--jobs", args.jobs.is_some()),
+        ];
+        for (option, given) in single_ignores {
+            if given {
+                return Err(CliError::usage(
+                    option,
+                    "is for a batch of two or more --scenario files; one scenario writes \
+                     --out (default run.csv)",
+                ));
+            }
+        }
     }
     Ok(())
 }

@@ -350,6 +350,7 @@ pub fn run(args: SynthArgs) -> Result<(), CliError> {
         (None, None) => synth::stretch_scenario(),
     };
     let spec = spec(&args, sc)?;
+    crate::outputs::check_dir("--out", &args.out)?;
     eprintln!(
         "simulating {} steps with {} failed fastener(s), {} sensors...",
         spec.scenario.run.n_steps(),
@@ -397,8 +398,26 @@ pub fn spec(args: &SynthArgs, mut sc: railtwin_model::Scenario) -> Result<SynthS
             format!("{}: allowed a fraction >= 0", args.noise),
         ));
     }
-    if !(args.rate_hz.is_finite() && args.rate_hz > 0.0) {
-        return Err(bad("--rate-hz", format!("{}: allowed > 0", args.rate_hz)));
+    // The data are samples of the model's steps: a rate above the step rate would only
+    // repeat them (and a rate of MHz writes gigabytes).
+    let step_rate_hz = 1.0 / sc.run.dt_s;
+    if !(args.rate_hz.is_finite()
+        && args.rate_hz > 0.0
+        && args.rate_hz <= step_rate_hz * (1.0 + 1e-9))
+    {
+        return Err(bad(
+            "--rate-hz",
+            format!(
+                "{}: allowed 0 < rate <= {} Hz (the model's step rate, 1 / run.dt_s)",
+                args.rate_hz, step_rate_hz
+            ),
+        ));
+    }
+    if args.wayside_every == Some(0) {
+        return Err(bad(
+            "--wayside-every",
+            "0: allowed an integer >= 1 (1 = a sensor at every fastener)".into(),
+        ));
     }
     if from.partial_cmp(&to) != Some(std::cmp::Ordering::Less) {
         return Err(bad(

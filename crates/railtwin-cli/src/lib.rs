@@ -17,6 +17,7 @@ pub mod cmd_simulate;
 pub mod cmd_synth;
 pub mod cmd_verify;
 pub mod history;
+pub mod outputs;
 pub mod plots;
 pub mod runner;
 pub mod sample;

@@ -43,31 +43,38 @@ struct Cli {
 #[derive(Debug, Subcommand)]
 enum Command {
     /// Check that a scenario file is valid and print the run it describes.
+    #[command(allow_negative_numbers = true)]
     Check {
         /// Scenario file (TOML). Without it, the paper's gamma = 1 case at 80 km/h.
         #[arg(long)]
         scenario: Option<std::path::PathBuf>,
     },
     /// Package the FMI 2.0 (or, with --fmi-version 3, FMI 3.0) Co-Simulation FMU (default: dist/railtwin.fmu).
+    #[command(allow_negative_numbers = true)]
     Fmu(cmd_fmu::FmuArgs),
     /// Run one scenario and write its time history (CSV) and, optionally, plots.
-    #[command(long_about = cmd_simulate::LONG_ABOUT)]
+    #[command(allow_negative_numbers = true, long_about = cmd_simulate::LONG_ABOUT)]
     Simulate(cmd_simulate::SimulateArgs),
     /// Reproduce the paper's Section 5 (four cases) and compare with its numbers.
-    #[command(long_about = cmd_paper::LONG_ABOUT)]
+    #[command(allow_negative_numbers = true, long_about = cmd_paper::LONG_ABOUT)]
     Paper(cmd_paper::PaperArgs),
     /// Write a rail profile (generated from a spectrum, or a scenario's) as CSV.
+    #[command(allow_negative_numbers = true)]
     Profile(cmd_profile::ProfileArgs),
     /// Time the model's step (microseconds per step, whole-run time).
-    #[command(long_about = cmd_bench::LONG_ABOUT)]
+    #[command(allow_negative_numbers = true, long_about = cmd_bench::LONG_ABOUT)]
     Bench(cmd_bench::BenchArgs),
     /// Identify failed fasteners (gamma per fastener, with its std) from measured responses.
+    #[command(allow_negative_numbers = true)]
     Identify(cmd_identify::IdentifyArgs),
     /// Map every fastener of a whole line from one long on-board pass, in segments.
+    #[command(allow_negative_numbers = true)]
     IdentifyLine(cmd_identify_line::IdentifyLineArgs),
     /// Make synthetic measurements (and a matching experiment file) from a scenario.
+    #[command(allow_negative_numbers = true)]
     Synth(Box<cmd_synth::SynthArgs>),
     /// Run the analytic and convergence checks of the model (pass/fail table).
+    #[command(allow_negative_numbers = true)]
     Verify(cmd_verify::VerifyArgs),
 }
 
@@ -75,6 +82,16 @@ fn run(cli: Cli) -> Result<(), CliError> {
     match cli.command {
         Command::Check { scenario } => {
             let sc = scenario_file::load(scenario.as_deref())?;
+            // Every check `simulate` makes before its run, so that a scenario `check`
+            // accepts is one `simulate` starts.
+            let context = scenario
+                .as_deref()
+                .map_or("the default scenario".into(), |p| p.display().to_string());
+            railtwin_cli::runner::check(&sc, 0.0, &context)?;
+            railtwin_model::Simulation::new(&sc).map_err(|source| CliError::Model {
+                context: context.clone(),
+                source,
+            })?;
             let n = sc.track.elements_per_spacing;
             println!(
                 "valid scenario: {} steps of {} s at {} km/h, {n} element{} per fastener spacing",
@@ -99,11 +116,39 @@ fn run(cli: Cli) -> Result<(), CliError> {
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
-    match run(cli) {
-        Ok(()) => ExitCode::SUCCESS,
-        Err(e) => {
+    quiet_on_closed_stdout();
+    let outcome = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| run(cli)));
+    match outcome {
+        Ok(Ok(())) => ExitCode::SUCCESS,
+        Ok(Err(e)) => {
             eprintln!("error: {}", e.chain());
             ExitCode::from(e.exit_code())
         }
+        // The reader of stdout went away (`railtwin paper | head -2`): end quietly, as
+        // other Unix tools do; the unwinding has removed any half-written output.
+        Err(payload) if is_closed_stdout(payload.as_ref()) => ExitCode::SUCCESS,
+        Err(payload) => std::panic::resume_unwind(payload),
     }
+}
+
+/// `println!` panics when stdout is a closed pipe; this hook keeps that panic silent (no
+/// message, no backtrace) and leaves every other panic to the default hook.
+fn quiet_on_closed_stdout() {
+    let default_hook = std::panic::take_hook();
+    std::panic::set_hook(Box::new(move |info| {
+        if !is_closed_stdout(info.payload()) {
+            default_hook(info);
+        }
+    }));
+}
+
+/// Whether a panic payload is the standard library's "failed printing to stdout" of a
+/// broken pipe (EPIPE).
+fn is_closed_stdout(payload: &(dyn std::any::Any + Send)) -> bool {
+    let text = payload
+        .downcast_ref::<String>()
+        .map(String::as_str)
+        .or_else(|| payload.downcast_ref::<&str>().copied())
+        .unwrap_or("");
+    text.starts_with("failed printing to stdout") && text.contains("Broken pipe")
 }

@@ -198,26 +198,69 @@ fn coincide(a: &[(f64, f64)], b: &[(f64, f64)]) -> bool {
 
 /// Draws `chart` to the PNG `path`, through a temporary file renamed on success.
 pub fn draw(path: &Path, chart: &Chart) -> Result<PathBuf, CliError> {
+    draw_with_zoom(path, chart, None)
+}
+
+/// Draws `chart` to the PNG `path` and, with `zoom_x = Some((a, b))`, a second panel below
+/// it of the same curves over `a <= x <= b` (m or s, the chart's x), where curves that
+/// overlap at full scale come apart.
+pub fn draw_with_zoom(
+    path: &Path,
+    chart: &Chart,
+    zoom_x: Option<(f64, f64)>,
+) -> Result<PathBuf, CliError> {
     let tmp = atomic_file::temp_beside(path, ".png")?;
-    render(tmp.path(), chart)
-        .map_err(|e| CliError::Other(format!("{}: drawing failed: {e}", path.display())))?;
+    let size = if zoom_x.is_some() { ZOOMED_SIZE } else { SIZE };
+    render_on(
+        BitMapBackend::new(tmp.path(), size).into_drawing_area(),
+        chart,
+        zoom_x,
+    )
+    .map_err(|e| CliError::Other(format!("{}: drawing failed: {e}", path.display())))?;
     atomic_file::persist(tmp, path)
 }
 
 /// Image size of every chart, pixels.
 const SIZE: (u32, u32) = (1000, 600);
-
-fn render(path: &Path, chart: &Chart) -> Result<(), Box<dyn std::error::Error>> {
-    render_on(BitMapBackend::new(path, SIZE).into_drawing_area(), chart)
-}
+/// Image size of a chart with a zoom panel below it, pixels.
+const ZOOMED_SIZE: (u32, u32) = (1000, 1100);
 
 fn render_on<DB: DrawingBackend>(
     root: DrawingArea<DB, plotters::coord::Shift>,
     chart: &Chart,
+    zoom_x: Option<(f64, f64)>,
 ) -> Result<(), Box<dyn std::error::Error>>
 where
     DB::ErrorType: 'static,
 {
+    root.fill(&WHITE)?;
+    match zoom_x {
+        None => render_panel(&root, chart, None, &chart.title)?,
+        Some((a, b)) => {
+            let (upper, lower) = root.split_vertically(SIZE.1);
+            render_panel(&upper, chart, None, &chart.title)?;
+            let caption = format!("zoom: {a} <= x <= {b}");
+            render_panel(&lower, chart, Some((a, b)), &caption)?;
+        }
+    }
+    root.present()?;
+    Ok(())
+}
+
+/// One panel of `chart` on `root`: every curve, or with `x_range` only its points within.
+fn render_panel<DB: DrawingBackend>(
+    root: &DrawingArea<DB, plotters::coord::Shift>,
+    chart: &Chart,
+    x_range: Option<(f64, f64)>,
+    caption: &str,
+) -> Result<(), Box<dyn std::error::Error>>
+where
+    DB::ErrorType: 'static,
+{
+    let inside = |x: f64| match x_range {
+        Some((a, b)) => x >= a && x <= b,
+        None => true,
+    };
     let (mut x0, mut x1, mut y0, mut y1) = (
         f64::INFINITY,
         f64::NEG_INFINITY,
@@ -225,7 +268,7 @@ where
         f64::NEG_INFINITY,
     );
     for c in &chart.curves {
-        for &(x, y) in c.points {
+        for &(x, y) in c.points.iter().filter(|p| inside(p.0)) {
             x0 = x0.min(x);
             x1 = x1.max(x);
             y0 = y0.min(y);
@@ -263,9 +306,11 @@ where
         })
         .collect();
 
-    root.fill(&WHITE)?;
-    let mut ctx = ChartBuilder::on(&root)
-        .caption(&chart.title, ("sans-serif", 22))
+    if let Some((a, b)) = x_range {
+        (x0, x1) = (a, b);
+    }
+    let mut ctx = ChartBuilder::on(root)
+        .caption(caption, ("sans-serif", 22))
         .margin(15)
         .x_label_area_size(45)
         .y_label_area_size(80)
@@ -287,7 +332,8 @@ where
         } else {
             colour.stroke_width(2)
         };
-        ctx.draw_series(LineSeries::new(c.points.iter().copied(), style))?
+        let points = c.points.iter().copied().filter(|p| inside(p.0));
+        ctx.draw_series(LineSeries::new(points, style))?
             .label(c.label.clone())
             .legend(move |(x, y)| PathElement::new([(x, y), (x + 20, y)], legend_style));
     }
@@ -299,7 +345,6 @@ where
             .label_font(("sans-serif", 15))
             .draw()?;
     }
-    root.present()?;
     Ok(())
 }
 
@@ -332,6 +377,7 @@ mod tests {
         render_on(
             BitMapBackend::with_buffer(&mut buf, SIZE).into_drawing_area(),
             chart,
+            None,
         )
         .unwrap();
         buf
@@ -418,6 +464,53 @@ mod tests {
         let top_px = count(&buf, COLOURS[1], 0..SIZE.0);
         assert!(band_px > 2000, "the first curve's band: {band_px} pixels");
         assert!(top_px > 200, "the second curve on top: {top_px} pixels");
+    }
+
+    #[test]
+    fn a_zoom_panel_shows_curves_apart_that_overlap_at_full_scale() {
+        // 160 cycles of the same ripple, and a second curve that differs only near x = 66.
+        let a: Vec<(f64, f64)> = (0..=16_000)
+            .map(|i| {
+                let x = f64::from(i) * 0.00625;
+                (x, (x * 10.0).sin())
+            })
+            .collect();
+        let b: Vec<(f64, f64)> = a
+            .iter()
+            .map(|&(x, y)| (x, y + 0.4 * (-(x - 66.0) * (x - 66.0)).exp()))
+            .collect();
+        let chart = Chart {
+            title: "t".into(),
+            x_label: "x",
+            y_label: "y",
+            curves: vec![
+                Curve {
+                    label: "a".into(),
+                    points: &a,
+                },
+                Curve {
+                    label: "b".into(),
+                    points: &b,
+                },
+            ],
+        };
+        let mut buf = vec![0u8; (ZOOMED_SIZE.0 * ZOOMED_SIZE.1 * 3) as usize];
+        render_on(
+            BitMapBackend::with_buffer(&mut buf, ZOOMED_SIZE).into_drawing_area(),
+            &chart,
+            Some((62.0, 70.0)),
+        )
+        .unwrap();
+        let lower = &buf[(SIZE.0 * SIZE.1 * 3) as usize..];
+        let px = |c: RGBColor| {
+            lower
+                .chunks(3)
+                .filter(|p| p[0] == c.0 && p[1] == c.1 && p[2] == c.2)
+                .count()
+        };
+        // Both curves drawn in the zoom panel: the first is not hidden under the second.
+        assert!(px(COLOURS[0]) > 1000, "curve a: {} pixels", px(COLOURS[0]));
+        assert!(px(COLOURS[1]) > 1000, "curve b: {} pixels", px(COLOURS[1]));
     }
 
     #[test]

@@ -151,6 +151,9 @@ pub fn run(sc: &Scenario, opts: RunOptions) -> Result<RunOutput, CliError> {
     }
     let csv = csv.map(HistoryCsv::finish).transpose()?;
     pb.finish();
+    if let Some(w) = implausible_result(sc, &summary) {
+        pb.suspend(|| eprintln!("warning: {}: {w}", opts.context));
+    }
     Ok(RunOutput {
         summary,
         traces: traces.map(Traces::finish),
@@ -159,6 +162,31 @@ pub fn run(sc: &Scenario, opts: RunOptions) -> Result<RunOutput, CliError> {
         wall_s: t0.elapsed().as_secs_f64(),
     })
 }
+
+/// A run's results beyond what any track and vehicle in contact show: a contact force above
+/// [`MAX_FORCE_OVER_STATIC`] times the static wheel load (a profile in the wrong unit, a
+/// stiffness or mass off by orders of magnitude). The run is not wrong in its own terms, so
+/// this is a warning, naming the value and the bound.
+pub fn implausible_result(sc: &Scenario, s: &RunSummary) -> Option<String> {
+    let v = &sc.vehicle;
+    let static_n = (v.carbody_mass_kg + 2.0 * v.bogie_mass_kg + 4.0 * v.wheelset_mass_kg)
+        * sc.run.gravity_m_s2
+        / 4.0;
+    let f = s.contact_force_max_n;
+    (f > MAX_FORCE_OVER_STATIC * static_n).then(|| {
+        format!(
+            "the largest contact force, {:.1} kN, is {:.0} times the static wheel load \
+             ({:.2} kN); wheel/rail forces in service stay within a few times it: check the \
+             rail profile's unit (m) and the stiffnesses and masses",
+            f * 1e-3,
+            f / static_n,
+            static_n * 1e-3
+        )
+    })
+}
+
+/// See [`implausible_result`].
+pub const MAX_FORCE_OVER_STATIC: f64 = 10.0;
 
 /// Peak resident memory of this process so far (Linux `VmHWM`), MB; `None` elsewhere.
 pub fn peak_memory_mb() -> Option<f64> {

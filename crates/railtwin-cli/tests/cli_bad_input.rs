@@ -199,11 +199,12 @@ fn an_existing_output_survives_bad_input() {
 
 #[test]
 fn a_run_that_fails_exits_1_with_time_and_residual_and_leaves_no_file() {
-    // A tolerance no iteration can reach: the coupling must report it, not return a result.
+    // A tolerance two iterations cannot reach (the smallest tolerance accepted, 1e-15 m, takes
+    // three at the first step): the coupling must report it, not return a result.
     let dir = tempfile::tempdir().unwrap();
     std::fs::write(
         dir.path().join("scenario.toml"),
-        "[run]\ndistance_m = 1.0\ntolerance_m = 1e-300\nmax_iterations = 3\n",
+        "[run]\ndistance_m = 1.0\ntolerance_m = 1e-15\nmax_iterations = 2\n",
     )
     .unwrap();
     let out = railtwin(
@@ -223,7 +224,7 @@ fn a_run_that_fails_exits_1_with_time_and_residual_and_leaves_no_file() {
         stderr.contains("t = 0.0001 s"),
         "the time of the failure: {stderr}"
     );
-    assert!(stderr.contains("3 iterations"), "{stderr}");
+    assert!(stderr.contains("2 iterations"), "{stderr}");
     assert_eq!(stderr.matches("error:").count(), 1, "said once: {stderr}");
     assert_eq!(outputs(dir.path()), Vec::<String>::new());
 }

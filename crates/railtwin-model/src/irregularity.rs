@@ -247,6 +247,11 @@ impl IrregularityParams {
 }
 
 /// Checks increasing finite x and finite z; `err(i, (value, allowed))` builds the error.
+/// The largest rail profile depth accepted, m: measured vertical irregularities of track in
+/// service are millimetres to a few centimetres; a profile beyond 5 cm is almost always one
+/// given in millimetres where metres are meant.
+pub const MAX_PROFILE_DEPTH_M: f64 = 0.05;
+
 fn check_points(
     points: &[[f64; 2]],
     err: impl Fn(usize, (String, &str)) -> ModelError,
@@ -260,6 +265,15 @@ fn check_points(
     for (i, p) in points.iter().enumerate() {
         if !p[0].is_finite() || !p[1].is_finite() {
             return Err(err(i, (format!("{p:?}"), "finite x_m and z_m")));
+        }
+        if p[1].abs() > MAX_PROFILE_DEPTH_M {
+            return Err(err(
+                i,
+                (
+                    format!("z_m = {}", p[1]),
+                    "|z_m| <= 0.05 m (profiles are in metres: 1 mm = 0.001)",
+                ),
+            ));
         }
         if i > 0 && p[0] <= points[i - 1][0] {
             return Err(err(
@@ -321,6 +335,15 @@ pub fn parse_profile_csv(text: &[u8], source: &str) -> Result<Vec<[f64; 2]>, Mod
                     ))
                 }
             };
+        }
+        if p[1].abs() > MAX_PROFILE_DEPTH_M {
+            return Err(bad(
+                line,
+                format!(
+                    "column 2 (z_m): {} m is deeper than any track's profile: allowed |z_m| <= {MAX_PROFILE_DEPTH_M} m (profiles are in metres: 1 mm = 0.001)",
+                    p[1]
+                ),
+            ));
         }
         if let Some(prev) = points.last() {
             if p[0] <= prev[0] {

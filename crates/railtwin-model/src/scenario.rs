@@ -281,11 +281,34 @@ fn check(key: &str, value: f64, ok: bool, allowed: &str) -> Result<(), ModelErro
     } else {
         Err(ModelError::InvalidParameter {
             key: key.to_string(),
-            value: format!("{value}"),
+            value: short_number(value),
             allowed: allowed.to_string(),
         })
     }
 }
+
+/// `value` as a person would write it: plain decimals in 1e-4 ..= 1e15, exponent form
+/// outside (`1e-300`, not three hundred zeros), always the shortest form that reads back
+/// to the same number.
+pub fn short_number(value: f64) -> String {
+    let a = value.abs();
+    if a == 0.0 || !a.is_finite() || (1e-4..1e15).contains(&a) {
+        format!("{value}")
+    } else {
+        format!("{value:e}")
+    }
+}
+
+/// The fastest speed accepted, km/h: above any rail vehicle's service speed.
+pub const MAX_SPEED_KMH: f64 = 600.0;
+/// The coupling tolerance's range, m: below 1e-15 m the iteration cannot reach it in double
+/// precision (the rail's displacements are about 1e-3 m); above 1e-3 m it accepts anything.
+pub const MIN_TOLERANCE_M: f64 = 1e-15;
+/// See [`MIN_TOLERANCE_M`].
+pub const MAX_TOLERANCE_M: f64 = 1e-3;
+/// The Hertz constant's range, N/m^1.5: steel wheels on steel rails of any radius and wear
+/// lie well inside (the paper's 9.37e10).
+pub const HERTZ_CONSTANT_RANGE_N_PER_M1_5: std::ops::RangeInclusive<f64> = 1e9..=1e13;
 
 fn positive(key: &str, value: f64) -> Result<(), ModelError> {
     check(key, value, value > 0.0, "a finite number > 0")
@@ -332,7 +355,12 @@ impl Scenario {
     /// vehicle staying on the rail, sensors on the rail). The error names the key.
     pub fn validate(&self) -> Result<(), ModelError> {
         let r = &self.run;
-        positive("run.speed_kmh", r.speed_kmh)?;
+        check(
+            "run.speed_kmh",
+            r.speed_kmh,
+            r.speed_kmh > 0.0 && r.speed_kmh <= MAX_SPEED_KMH,
+            "0 < speed_kmh <= 600 km/h",
+        )?;
         check(
             "run.x_front_start_m",
             r.x_front_start_m,
@@ -342,7 +370,13 @@ impl Scenario {
         non_negative("run.distance_m", r.distance_m)?;
         positive("run.dt_s", r.dt_s)?;
         check("run.dt_s", r.dt_s, r.dt_s <= 0.01, "0 < dt_s <= 0.01")?;
-        positive("run.tolerance_m", r.tolerance_m)?;
+        check(
+            "run.tolerance_m",
+            r.tolerance_m,
+            (MIN_TOLERANCE_M..=MAX_TOLERANCE_M).contains(&r.tolerance_m),
+            "1e-15 <= tolerance_m <= 1e-3 m (the rail's displacements are about 1e-3 m; \
+             below 1e-15 m no iteration in double precision can reach the tolerance)",
+        )?;
         positive("run.gravity_m_s2", r.gravity_m_s2)?;
         check(
             "run.window_margin_m",
@@ -393,9 +427,12 @@ impl Scenario {
             v.axle_half_spacing_m < v.bogie_half_spacing_m,
             "less than vehicle.bogie_half_spacing_m (the bogies must not overlap)",
         )?;
-        positive(
+        let ch = self.contact.hertz_constant_n_per_m1_5;
+        check(
             "contact.hertz_constant_n_per_m1_5",
-            self.contact.hertz_constant_n_per_m1_5,
+            ch,
+            HERTZ_CONSTANT_RANGE_N_PER_M1_5.contains(&ch),
+            "1e9 <= C_H <= 1e13 N/m^1.5 (steel wheels on steel rails: about 4e10 to 2e11)",
         )?;
 
         let t = &self.track;
