@@ -9,12 +9,15 @@ the command lines: ``RAILTWIN_BENCH_MAX_DISTANCE_M`` cuts every run of ``railtwi
 --suite``, ``RAILTWIN_SWEEP_DISTANCE_M`` is the default ``--distance`` of
 ``railtwin-batch sweep``.
 
-The commands quoted inline in the README's text and tables are too long to run (whole
-benchmarks, ignored tests, the fuzzer); their subcommands, options, packages, tests, examples,
-benches and scripts must exist.
+The commands quoted inline in the text and tables of the README and of docs/*.md are too
+long to run (whole benchmarks, ignored tests, the fuzzer); their subcommands, options,
+packages, tests, examples, benches and scripts must exist.
 
-Also here: the README links only files of the repository, and no tracked file points outside
-it.
+Also here: the README is a front page (fewer than 400 lines); README.md, docs/*.md and
+CHANGELOG.md speak in the project's voice (no word of how the work was done); every relative
+link of README.md and docs/*.md resolves to a file of the repository (and an anchor to a
+heading of it), the README links every page of docs/, and no tracked file points outside the
+repository.
 """
 
 import os
@@ -29,6 +32,7 @@ import pytest
 
 REPO = pathlib.Path(__file__).resolve().parents[2]
 README = (REPO / "README.md").read_text()
+DOCS = sorted((REPO / "docs").glob("*.md"))
 PROGRAMS = ("railtwin", ".venv/bin/railtwin-batch", "fmpy")
 
 
@@ -117,9 +121,9 @@ def test_every_readme_command_runs_as_written(railtwin_cli, tmp_path):
         assert (tmp_path / p).is_file(), f"{p} was not written"
 
 
-def _inline_commands():
-    """Inline code spans of the README (outside fenced blocks) that are commands."""
-    prose = re.sub(r"^```.*?^```", "", README, flags=re.S | re.M)
+def _inline_commands(text: str = README):
+    """Inline code spans of a Markdown text (outside fenced blocks) that are commands."""
+    prose = re.sub(r"^```.*?^```", "", text, flags=re.S | re.M)
     spans = [" ".join(m.split()) for m in re.findall(r"`([^`]+)`", prose)]
     # "... sweep" in the batch table continues railtwin-batch.
     spans = [("railtwin-batch" + sp[3:]) if sp.startswith("... sweep") else sp for sp in spans]
@@ -128,12 +132,9 @@ def _inline_commands():
                         r"|\.venv/bin/python) ", sp)]
 
 
-def test_every_inline_readme_command_names_options_that_exist(railtwin_cli):
-    """Commands in the README's prose and tables are too long to run in the suite (whole
-    benchmarks, the fuzzer, ignored tests): their subcommands, options, packages, tests,
-    examples and benches must exist."""
-    cmds = _inline_commands()
-    assert len(cmds) >= 15, cmds
+def _check_inline_commands(railtwin_cli, cmds):
+    """Checks that the subcommands, options, packages, tests, examples, benches and scripts
+    of `cmds` exist; returns how many commands were checked."""
     helps = {}
     batch = [str(REPO / ".venv" / "bin" / "railtwin-batch")]
     packages = {p.parent.name: p.parent for p in REPO.glob("*/Cargo.toml")}
@@ -177,7 +178,99 @@ def test_every_inline_readme_command_names_options_that_exist(railtwin_cli):
             if opt.startswith("--"):
                 assert re.search(re.escape(opt) + r"\b", helps[key]), f"{shlex.join(argv)}: {opt} is not an option of {sub}"
         checked += 1
-    assert checked >= 25, checked
+    return checked
+
+
+def test_every_inline_readme_command_names_options_that_exist(railtwin_cli):
+    """Commands in the README's prose and tables are too long to run in the suite (whole
+    benchmarks, the fuzzer, ignored tests): their subcommands, options, packages, tests,
+    examples and benches must exist."""
+    cmds = _inline_commands()
+    assert len(cmds) >= 5, cmds
+    assert _check_inline_commands(railtwin_cli, cmds) >= 5
+
+
+# The pages that reproduce the README's measured results; each quotes the commands that do.
+MEASURED_PAGES = ("verification.md", "paper.md", "speed.md", "batch.md", "identify.md", "fmu.md")
+
+
+def test_every_inline_docs_command_names_options_that_exist(railtwin_cli):
+    """The same check for the commands quoted in docs/*.md, where the README's measured
+    results are reproduced: every such page quotes its commands, and they exist."""
+    names = {p.name for p in DOCS}
+    missing = [n for n in MEASURED_PAGES if n not in names]
+    assert not missing, f"docs pages missing: {missing}"
+    total = 0
+    for page in DOCS:
+        cmds = _inline_commands(page.read_text())
+        if page.name in MEASURED_PAGES:
+            assert cmds, f"docs/{page.name} quotes no command that reproduces its results"
+        try:
+            total += _check_inline_commands(railtwin_cli, cmds)
+        except AssertionError as e:
+            raise AssertionError(f"docs/{page.name}: {e}") from None
+    assert total >= 40, total
+
+
+def test_the_readme_is_a_front_page():
+    n = len(README.splitlines())
+    assert n < 400, f"README.md has {n} lines: move the long material into docs/"
+
+
+# Words of how the work was done, not of the project.
+SESSION_WORDS = re.compile(r"session \d|other sessions|helper|this session", re.I)
+
+
+def test_the_docs_speak_in_the_projects_voice():
+    hits = []
+    for p in [REPO / "README.md", REPO / "CHANGELOG.md", *DOCS]:
+        if not p.is_file():
+            continue
+        for n, line in enumerate(p.read_text().splitlines(), 1):
+            if SESSION_WORDS.search(line):
+                hits.append(f"{p.relative_to(REPO)}:{n}: {line.strip()}")
+    assert not hits, "words of how the work was done (history goes to CHANGELOG.md, by version):\n" + "\n".join(hits)
+    assert (REPO / "CHANGELOG.md").is_file(), "CHANGELOG.md is missing"
+
+
+def _slug(heading: str) -> str:
+    """GitHub's anchor of a Markdown heading."""
+    s = re.sub(r"[^\w\- ]", "", heading.strip().lower())
+    return s.replace(" ", "-")
+
+
+def _anchors(path: pathlib.Path):
+    text = re.sub(r"^```.*?^```", "", path.read_text(), flags=re.S | re.M)
+    seen, out = {}, set()
+    for h in re.findall(r"^#{1,6} (.+)$", text, re.M):
+        a = _slug(h)
+        k = seen.get(a, 0)
+        seen[a] = k + 1
+        out.add(a if k == 0 else f"{a}-{k}")
+    return out
+
+
+def test_every_relative_link_of_the_readme_and_the_docs_resolves():
+    """Every relative link of README.md and docs/*.md names a file of the repository (and,
+    with `#anchor`, a heading of it); the README links every page of docs/."""
+    bad = []
+    for page in [REPO / "README.md", *DOCS]:
+        text = re.sub(r"^```.*?^```", "", page.read_text(), flags=re.S | re.M)
+        for target in re.findall(r"\]\(([^)\s]+)\)", text):
+            if re.match(r"[a-z]+://", target) or target.startswith("mailto:"):
+                continue
+            where, _, anchor = target.partition("#")
+            path = (page.parent / where).resolve() if where else page
+            if not path.is_relative_to(REPO) or not path.exists():
+                bad.append(f"{page.relative_to(REPO)}: {target}: no such file in the repository")
+            elif anchor and path.suffix == ".md" and anchor not in _anchors(path):
+                bad.append(f"{page.relative_to(REPO)}: {target}: no heading #{anchor} in {path.relative_to(REPO)}")
+    assert not bad, "\n".join(bad)
+    linked = set(re.findall(r"\]\(docs/([\w.-]+\.md)", README))
+    unlinked = [p.name for p in DOCS if p.name not in linked]
+    assert not unlinked, f"docs pages the README does not link: {unlinked}"
+    for n in MEASURED_PAGES:
+        assert n in linked, f"the README does not link docs/{n}"
 
 
 def _tracked_files():
