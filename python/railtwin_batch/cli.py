@@ -11,6 +11,7 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import re
 import shutil
 import sys
 import textwrap
@@ -22,16 +23,21 @@ from typing import List, Optional
 DEFAULT_FMU = os.environ.get("RAILTWIN_FMU", "dist/railtwin.fmu")
 
 EPILOG_TOP = """\
-Build the FMU first (from the repository root):
+validate-paper needs the FMU, and so does sweep without the Python bindings (or with
+--backend fmu / --fmu). Build it first (from the repository root):
   scripts/build-fmu.sh                 # writes dist/railtwin.fmu
+The bindings (sweep's default backend, needed by identify-line):
+  pip install ./crates/railtwin-py
 then, for example:
   railtwin-batch validate-paper
   railtwin-batch sweep --gamma 0:1:11 --speed 40:120:9
+  railtwin-batch sweep --backend fmu --gamma 0:1:11 --speed 40:120:9
   railtwin-batch sweep --design montecarlo --n-runs 200 --kf-dist normal --kf-mean 0.9 --kf-cov 0.1
 
 Exit codes (as for every railtwin command): 0 success; 1 a failure of the run (a failed check
 of validate-paper; a failed sweep run with --fail-on-error); 2 bad input or usage (a bad option
-or value, a missing or invalid FMU).
+or value, a missing or invalid FMU, an output directory that cannot be written), before any
+run.
 """
 
 
@@ -58,7 +64,7 @@ def _default_distance() -> float:
 
 
 def _wrap(text: str) -> str:
-    return textwrap.fill(text, width=88)
+    return textwrap.fill(text, width=88, break_on_hyphens=False)
 
 
 def _common(p: argparse.ArgumentParser, out_default: str, step_default: float) -> None:
@@ -66,20 +72,25 @@ def _common(p: argparse.ArgumentParser, out_default: str, step_default: float) -
                    help=f"the packaged railtwin FMU (default {DEFAULT_FMU}; env RAILTWIN_FMU "
                         "overrides the default)")
     p.add_argument("--out-dir", default=out_default, metavar="DIR",
-                   help="output directory (created if missing)")
+                   help="output directory (created if missing; checked to be writable before "
+                        "the first run)")
     p.add_argument("--step", type=float, default=step_default, metavar="SECONDS",
                    help="communication step of fmpy's doStep loop, s; the FMU sub-steps it "
                         "with its internal dt (1e-4 s) and the extremes are taken over the "
                         "communication points")
-    p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    p.add_argument("--no-progress", action="store_true",
+                   help="no progress bar (none either when stderr is not a terminal): a line "
+                        "per finished run on stderr instead")
 
 
 def build_parser() -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(
         prog="railtwin-batch",
-        description=_wrap("Drive the railtwin FMU (FMI 2.0 co-simulation) from Python: validate it "
-                    "against the paper (Wang, Mao & Hu 2015) and run parameter sweeps and "
-                    "Monte Carlo designs on Dask."),
+        description=_wrap("Batch runs of the railtwin model from Python: validate the FMU "
+                    "(FMI 2.0 co-simulation, through fmpy) against the paper (Wang, Mao & Hu "
+                    "2015); run parameter sweeps and Monte Carlo designs on Dask, through the "
+                    "Python bindings (module railtwin) when they are installed, else through "
+                    "the FMU; map a line's fasteners on Dask (bindings)."),
         epilog=EPILOG_TOP,
         formatter_class=_Fmt,
     )
@@ -92,7 +103,10 @@ def build_parser() -> argparse.ArgumentParser:
         description=_wrap("Runs the paper's Section 5 through the FMU with fmpy: gamma = 0, 0.5, 1 "
                     "for the fastener at 65.2 m at 80 km/h and the 62 km/h validation case, "
                     "100 m of travel from x_front = 0. Prints the FMU's numbers beside the "
-                    "paper's (and the in-process Rust model's), writes Figs. 5-8 "
+                    "paper's and the in-process model's: computed by this run through the "
+                    "Python bindings when they are installed (column 'bindings'), else the "
+                    "numbers of `railtwin paper` recorded in the README, with their 4 "
+                    "significant digits (column 'reference*'). Writes Figs. 5-8 "
                     "(fig5_rail_displacement_62kmh.png, fig6_contact_force_w1.png, "
                     "fig7_carbody_acceleration.png, fig8_rail_displacement_fsf.png), "
                     "validate.json and one time-series CSV per case into --out-dir. Exits 1 "
@@ -104,19 +118,32 @@ def build_parser() -> argparse.ArgumentParser:
 
     s = sub.add_parser(
         "sweep",
-        help="run a grid or Monte Carlo design on Dask",
+        help="run a grid or Monte Carlo design on Dask (bindings by default, or the FMU)",
         formatter_class=_Fmt,
-        description=_wrap("Runs a design through the FMU on Dask (an in-process LocalCluster by "
-                    "default, or --scheduler tcp://HOST:PORT), one FMU instance per worker "
-                    "thread, reset between runs. Writes results.csv (one row per run: its "
+        description=_wrap("Runs a design on Dask (an in-process LocalCluster by default, or "
+                    "--scheduler tcp://HOST:PORT; --serial: in this process). Each run goes "
+                    "through the Python bindings (module railtwin, one railtwin.simulate call "
+                    "per run) by default when they are installed and no --fmu is given; "
+                    "through the FMU (FMI 2.0 co-simulation in fmpy, one FMU instance per "
+                    "worker thread, reset between runs) with --backend fmu, with --fmu PATH, "
+                    "or when the bindings are not installed. The first line on stderr says "
+                    "which (\"N runs (grid) through ...\"). Values out of their range (gamma "
+                    "outside 0..1, a speed <= 0, a position off the fastener grid, ...) and "
+                    "an --out-dir that cannot be written are usage errors (exit 2) before "
+                    "any run. Writes results.csv (one row per run: its "
                     "inputs; contact_force_max_n (all wheelsets), contact_force_w1_min_n/"
                     "_max_n, rail_u_fsf_max_m (rail displacement at the failed fastener, or "
                     "at --sensor-x for Monte Carlo), rail_u_under_wheel_max_m, "
                     "carbody_acc_max_m_s2 (largest magnitude), t_end_s, n_samples; status "
-                    "ok/failed/stopped, message (the FMU's log text), wall_s, worker) and "
-                    "plots: heatmap_x<pos>.png over gamma and speed for a grid, "
-                    "histograms.png and kf_factors.csv for Monte Carlo. A failed run is a "
-                    "row with its message; the other runs go on."),
+                    "ok/failed/stopped, message (the model's or the FMU's text), wall_s, "
+                    "worker) and plots: heatmap_x<pos>.png over gamma and speed for a grid "
+                    "(the values against gamma, or speed, when the grid has one speed, or "
+                    "one gamma), histograms.png and kf_factors.csv for Monte Carlo, and "
+                    "sweep-manifest.json, the list of these files: a later sweep into the "
+                    "same --out-dir removes the files of that list it does not write again "
+                    "(no other file). A failed run is a row with its message; the other "
+                    "runs go on. Without a progress bar (--no-progress, or stderr not a "
+                    "terminal) a line per finished run goes to stderr."),
         epilog="Value lists: a comma list (0,0.5,1) or start:stop:count (0:1:11).\n"
                "Examples:\n"
                "  railtwin-batch sweep --gamma 0:1:11 --speed 40:120:9\n"
@@ -204,7 +231,9 @@ def build_parser() -> argparse.ArgumentParser:
     li.add_argument("experiment", metavar="EXPERIMENT",
                     help="experiment file (TOML) of one on-board pass, as for `railtwin "
                          "identify-line`; read by every worker (same path on each)")
-    li.add_argument("--out", default="line", metavar="DIR", help="output directory")
+    li.add_argument("--out", default="line", metavar="DIR",
+                    help="output directory (created if missing; checked to be writable before "
+                         "the first segment)")
     li.add_argument("--segment-m", type=float, default=d["segment_m"], metavar="M",
                     help="length of a segment's core (the fasteners it reports), m")
     li.add_argument("--overlap-m", type=float, default=d["overlap_m"], metavar="M",
@@ -272,27 +301,46 @@ def _check_step(step: float) -> None:
 
 
 def cmd_validate(args) -> int:
-    import pandas as pd
     from tqdm import tqdm
 
-    from . import paper, plots
-    from .atomic import atomic_path, write_csv
+    from . import bindings_runner, paper, plots
+    from .checks import writable_dir
     from .fmu_runner import FmuRunner
 
     fmu = _check_fmu(args.fmu or DEFAULT_FMU)
     _check_step(args.step)
-    out = Path(args.out_dir)
+    out = writable_dir("--out-dir", args.out_dir)  # before the first case
+    bar = not args.no_progress and sys.stderr.isatty()
+    n = len(paper.CASES)
     runner = FmuRunner(fmu)
     results = {}
     t0 = time.perf_counter()
-    for i, case in enumerate(tqdm(paper.CASES, desc="paper cases", unit="case",
-                                  disable=args.no_progress)):
+    for i, case in enumerate(tqdm(paper.CASES, desc="paper cases", unit="case", disable=not bar)):
+        t = time.perf_counter()
         results[case.name] = runner.run(case.spec(i, args.step), record=True)
+        if not bar:
+            print(f"case {case.name} through the FMU: {results[case.name].row['status']} "
+                  f"[{i + 1}/{n}], {time.perf_counter() - t:.1f} s", file=sys.stderr, flush=True)
     wall = time.perf_counter() - t0
     runner.close()
-    checks = paper.evaluate(results)
+    in_process = None
+    if bindings_runner.available():  # the in-process model's numbers, computed
+        in_process = {}
+        for i, case in enumerate(tqdm(paper.CASES, desc="paper cases (bindings)", unit="case",
+                                      disable=not bar)):
+            t = time.perf_counter()
+            in_process[case.name] = bindings_runner.run(case.spec(i, args.step))
+            if not bar:
+                print(f"case {case.name} through the bindings: "
+                      f"{in_process[case.name].row['status']} [{i + 1}/{n}], "
+                      f"{time.perf_counter() - t:.1f} s", file=sys.stderr, flush=True)
+    checks = paper.evaluate(results, in_process)
     print(paper.table_text(results, checks))
     print(f"({len(paper.CASES)} cases through {fmu} in {wall:.1f} s, communication step {args.step} s)")
+
+    import pandas as pd
+
+    from .atomic import atomic_path, write_csv
 
     for name, r in results.items():
         if r.series is not None:
@@ -307,7 +355,13 @@ def cmd_validate(args) -> int:
         "checks": [
             {"quantity": c.check.quantity, "value": c.value, "unit": c.check.unit,
              "paper": c.check.paper * c.check.scale, "rel_err": c.rel_err,
-             "rel_tol": c.check.rel_tol, "in_process": c.check.rust, "passed": c.passed}
+             "rel_tol": c.check.rel_tol, "passed": c.passed,
+             # computed by this run through the bindings (None: not installed)
+             "in_process": c.in_process,
+             "in_process_source": "the Python bindings (railtwin.simulate), this run"
+             if c.in_process is not None else None,
+             # the recorded number, with its digits
+             "reference": c.check.reference, "reference_source": paper.REFERENCE_SOURCE}
             for c in checks
         ],
     }
@@ -353,9 +407,67 @@ def _apply_profiles(args, specs, out: Path):
     return specs
 
 
+def _check_design(args, grid) -> None:
+    """The design's values against their ranges (the FMU's and the model's, the fastener
+    grid of the track), before any run: BadInput naming the option, the value and what is
+    allowed."""
+    from .checks import in_range, integer_at_least
+    from .sweep import parse_values
+    from .track import BadInput
+
+    x_lo, x_hi = grid.x_start_m, grid.x_end_m
+
+    def on_grid(option: str, xs) -> None:
+        for x in xs:
+            try:
+                grid.index_of(x)
+            except BadInput as e:
+                raise BadInput(f"{option} {x:g}: {e}") from None
+
+    speeds = parse_values(args.speed, "--speed")
+    in_range("--speed", speeds, 0.0, low_open=True, what="speed", unit="km/h")
+    in_range("--x-front-start", [args.x_front_start], x_lo, x_hi, what="x_front_start",
+             unit="m (on the rail)")
+    in_range("--settle", [args.settle], 0.0, args.distance, high_open=True, what="settle",
+             unit=f"m (less than --distance {args.distance:g} m)")
+    if args.dt is not None:
+        in_range("--dt", [args.dt], 0.0, 0.01, low_open=True, what="dt", unit="s")
+    if args.design == "grid":
+        in_range("--gamma", parse_values(args.gamma, "--gamma"), 0.0, 1.0, what="gamma",
+                 unit="(0 healthy .. 1 failed)")
+        on_grid("--failure-x", parse_values(args.failure_x, "--failure-x"))
+        return
+    if len(speeds) != 1:
+        raise BadInput(f"--speed {args.speed!r}: montecarlo takes one speed")
+    integer_at_least("--n-runs", args.n_runs, 1)
+    integer_at_least("--seed", args.seed, 0)
+    on_grid("--sensor-x", [args.sensor_x])
+    # the FMU's fastener_stiffness_factor[i] is in [0, 100]
+    if args.kf_dist == "uniform":
+        low_high = parse_values(args.kf_range, "--kf-range")
+        if len(low_high) != 2 or not 0.0 <= low_high[0] < low_high[1] <= 100.0:
+            raise BadInput(f"--kf-range {args.kf_range}: allowed LOW,HIGH with "
+                           "0 <= LOW < HIGH <= 100 (factors of kf)")
+    else:
+        in_range("--kf-mean", [args.kf_mean], 0.0, 100.0, low_open=True, what="kf_mean")
+        in_range("--kf-cov", [args.kf_cov], 0.0, what="kf_cov")
+
+
+def choose_backend(args) -> str:
+    """sweep's backend: --backend if given; else the FMU with --fmu or without the bindings,
+    else the bindings (what the help says)."""
+    from . import bindings_runner
+
+    if args.backend:
+        return args.backend
+    return "fmu" if args.fmu is not None or not bindings_runner.available() else "bindings"
+
+
 def cmd_sweep(args) -> int:
     from . import plots
     from .atomic import write_csv
+    from .checks import writable_dir
+    from .manifest import Manifest
     from fmpy import read_model_description
 
     from .sweep import (
@@ -371,15 +483,16 @@ def cmd_sweep(args) -> int:
 
     _check_step(args.step)
     if not args.distance > 0:
-        raise BadInput(f"--distance {args.distance}: must be > 0 m"
+        raise BadInput(f"--distance {args.distance:g}: allowed is distance > 0 m"
                        + (f" (RAILTWIN_SWEEP_DISTANCE_M = {os.environ['RAILTWIN_SWEEP_DISTANCE_M']!r})"
                           if "RAILTWIN_SWEEP_DISTANCE_M" in os.environ else ""))
-    if args.workers < 1 or args.threads_per_worker < 1:
-        raise BadInput("--workers and --threads-per-worker must be >= 1")
+    if args.workers < 1:
+        raise BadInput(f"--workers {args.workers}: allowed an integer >= 1")
+    if args.threads_per_worker < 1:
+        raise BadInput(f"--threads-per-worker {args.threads_per_worker}: allowed an integer >= 1")
     from . import bindings_runner
 
-    backend = args.backend or ("fmu" if args.fmu is not None or not bindings_runner.available()
-                               else "bindings")
+    backend = choose_backend(args)
     if backend == "bindings":
         bindings_runner.require()
         fmu, via = None, "the Python bindings"
@@ -391,7 +504,11 @@ def cmd_sweep(args) -> int:
         start = {v.name: float(v.start) for v in md.modelVariables
                  if v.start is not None and v.type != "String"}
         grid = TrackGrid.from_start_values(start)  # the FMU's default track
-    out = Path(args.out_dir)
+    _check_design(args, grid)
+    if args.profile and args.profile_spectrum:
+        raise BadInput("--profile and --profile-spectrum: give one of them")
+    if args.profile and not Path(args.profile).is_file():
+        raise BadInput(f"--profile {args.profile}: no such file")
     common = dict(distance_m=args.distance, x_front_start_m=args.x_front_start,
                   step_s=args.step, dt_s=args.dt, settle_m=args.settle)
     factors = None
@@ -400,50 +517,60 @@ def cmd_sweep(args) -> int:
                             parse_values(args.failure_x, "--failure-x"), grid, **common)
     else:
         speeds = parse_values(args.speed, "--speed")
-        if len(speeds) != 1:
-            raise BadInput(f"--speed {args.speed!r}: montecarlo takes one speed")
-        low_high = parse_values(args.kf_range, "--kf-range")
-        if len(low_high) != 2 or not low_high[0] < low_high[1]:
-            raise BadInput(f"--kf-range {args.kf_range!r}: expected LOW,HIGH with LOW < HIGH")
-        if not (args.kf_mean > 0 and args.kf_cov >= 0):
-            raise BadInput(f"--kf-mean {args.kf_mean} / --kf-cov {args.kf_cov}: need mean > 0, cov >= 0")
+        low_high = (parse_values(args.kf_range, "--kf-range") if args.kf_dist == "uniform"
+                    else [0.5, 1.0])
         dist = StiffnessDistribution(args.kf_dist, args.kf_mean, args.kf_cov, *low_high)
-        grid.index_of(args.sensor_x)
         specs, factors = monte_carlo_design(args.n_runs, args.seed, dist, grid, speed_kmh=speeds[0],
                                             sensor_x_m=args.sensor_x, **common)
         clipped = sum(s.inputs["n_clipped_negative"] for s in specs)
         if clipped:
             print(f"note: {clipped} of {len(specs) * len(grid.positions_m())} draws were negative "
                   "and run as fasteners of zero stiffness (kf_i = 0)", file=sys.stderr)
+    # the outputs can be written: checked before the first run (and before profiles are made)
+    out = writable_dir("--out-dir", args.out_dir)
     specs = _apply_profiles(args, specs, out)
     print(f"{len(specs)} runs ({args.design}) through {via}", file=sys.stderr)
     t0 = time.perf_counter()
-    progress = not args.no_progress
+    bar = not args.no_progress and sys.stderr.isatty()
+    log = None if bar else _run_line_writer(len(specs))
     if args.serial:
-        df = run_serial(specs, fmu and str(fmu), progress=progress, backend=backend)
+        df = run_serial(specs, fmu and str(fmu), progress=bar, backend=backend, log=log)
     else:
         timing = BatchTiming()
         try:
             df = run_dask(specs, fmu and str(fmu), scheduler=args.scheduler, n_workers=args.workers,
-                          threads_per_worker=args.threads_per_worker, progress=progress,
-                          timing=timing, backend=backend)
+                          threads_per_worker=args.threads_per_worker, progress=bar,
+                          timing=timing, backend=backend, log=log)
         except (OSError, TimeoutError) as e:
             if not args.scheduler:
                 raise
             raise BadInput(f"--scheduler {args.scheduler}: cannot reach the Dask scheduler: {e}") from None
     wall = time.perf_counter() - t0
-    path = write_csv(df, out / "results.csv")
-    print(f"wrote {path}")
-    if factors is not None:
-        print(f"wrote {write_csv(factors, out / 'kf_factors.csv')}")
-    ok = df[df["status"] == "ok"]
-    if args.design == "grid" and len(ok):
-        for x, part in df.groupby("failure_x_m"):
-            p = plots.heatmap(part, out / f"heatmap_x{x:g}.png",
-                              title=f"failed fastener at {x:g} m, {args.distance:g} m of travel")
+    with Manifest(out, "sweep") as written:
+        path = write_csv(df, out / "results.csv")
+        written.add(path)
+        print(f"wrote {path}")
+        if factors is not None:
+            path = write_csv(factors, out / "kf_factors.csv")
+            written.add(path)
+            print(f"wrote {path}")
+        if args.profile_spectrum:  # the generated profiles (out/profiles/*.csv)
+            for profile in sorted({s.rail_profile_file for s in specs}):
+                written.add(Path(profile))
+        ok = df[df["status"] == "ok"]
+        if args.design == "grid" and len(ok):
+            for x, part in df.groupby("failure_x_m"):
+                p = plots.heatmap(part, out / f"heatmap_x{x:g}.png",
+                                  title=f"failed fastener at {x:g} m, {args.distance:g} m of travel")
+                written.add(p)
+                print(f"wrote {p}")
+        elif len(ok):
+            p = plots.histograms(df, out / "histograms.png", title=f"{len(ok)} Monte Carlo runs")
+            written.add(p)
             print(f"wrote {p}")
-    elif len(ok):
-        print(f"wrote {plots.histograms(df, out / 'histograms.png', title=f'{len(ok)} Monte Carlo runs')}")
+    print(f"wrote {written.path}")
+    for p in written.removed:
+        print(f"removed {p} (written by an earlier sweep into {out}, not by this one)")
     n_bad = int((df["status"] != "ok").sum())
     print(f"{len(df) - n_bad} ok, {n_bad} not ok, {wall:.1f} s")
     for _, r in df[df["status"] != "ok"].iterrows():
@@ -451,8 +578,27 @@ def cmd_sweep(args) -> int:
     return 1 if (n_bad and args.fail_on_error) else 0
 
 
+def _run_line_writer(total: int):
+    """A line on stderr per finished run (when no progress bar is shown: --no-progress, or
+    stderr is not a terminal), so that a long sweep is not silent."""
+    done = [0]
+
+    def log(row: dict) -> None:
+        done[0] += 1
+        keys = [k for k in ("gamma", "speed_kmh", "failure_x_m", "profile") if k in row]
+        what = ", ".join(f"{k} {row[k]:g}" if isinstance(row[k], float) else f"{k} {row[k]}"
+                         for k in keys)
+        msg = "" if row.get("status") == "ok" else f": {row.get('message', '')}"
+        wall = row.get("wall_s", float("nan"))
+        print(f"run {row['run_id']} {row.get('status')} [{done[0]}/{total}] ({what}), "
+              f"{wall:.1f} s{msg}", file=sys.stderr, flush=True)
+
+    return log
+
+
 def cmd_identify_line(args) -> int:
     from . import bindings_runner
+    from .checks import writable_dir
     from .line import check_experiment, run_line
     from .track import BadInput
 
@@ -473,6 +619,7 @@ def cmd_identify_line(args) -> int:
     settings = {"segment_m": args.segment_m, "overlap_m": args.overlap_m,
                 "lead_in_m": args.lead_in_m, "pilot_segments": args.pilot_segments}
     plan = railtwin.line_plan(args.experiment, **settings)  # bad input: exit 2 before Dask
+    out = writable_dir("--out", args.out)  # before the cluster starts and any segment runs
     n = len(plan["segments"])
     first = plan["segments"][0]
     print(f"{args.experiment}: {plan['fasteners']} fasteners in {n} segments of "
@@ -481,7 +628,6 @@ def cmd_identify_line(args) -> int:
              if plan["pilots"] else "")
           + (f", on {args.scheduler}" if args.scheduler else f", on {args.workers} Dask workers"),
           file=sys.stderr)
-    out = Path(args.out)
     try:
         run = run_line(args.experiment, out, settings, scheduler=args.scheduler,
                        n_workers=args.workers, model_threads=args.model_threads, plan=plan,
@@ -532,10 +678,48 @@ def print_line_summary(r: dict) -> None:
           f"runs, {r['sensitivity_columns']} sensitivity columns, {r['wall_s']:.1f} s in all")
 
 
+def _value_options(ap: argparse.ArgumentParser) -> set:
+    """The option strings of ``ap`` and its subcommands that take a value."""
+    out = set()
+    for a in ap._actions:
+        if isinstance(a, argparse._SubParsersAction):
+            for sub in a.choices.values():
+                out |= _value_options(sub)
+        elif a.option_strings and a.nargs != 0:
+            out.update(a.option_strings)
+    return out
+
+
+_NEGATIVE = re.compile(r"^-(\d|\.\d|inf|nan)", re.IGNORECASE)
+
+
+def _join_negative_values(ap: argparse.ArgumentParser, argv: List[str]) -> List[str]:
+    """``--opt -1e-3`` and ``--gamma -1:1:3`` as ``--opt=-1e-3``: argparse takes a value
+    that starts with '-' for an option only when it looks like a plain negative number
+    (-1, -0.5), so that ``--dt -1e-4`` would be "expected one argument" instead of the
+    range check's message. No option of railtwin-batch starts with '-' and a digit."""
+    takes = _value_options(ap)
+    out: List[str] = []
+    i = 0
+    while i < len(argv):
+        a = argv[i]
+        if a == "--":
+            out += argv[i:]
+            break
+        if a in takes and i + 1 < len(argv) and _NEGATIVE.match(argv[i + 1]):
+            out.append(f"{a}={argv[i + 1]}")
+            i += 2
+            continue
+        out.append(a)
+        i += 1
+    return out
+
+
 def main(argv: Optional[List[str]] = None) -> int:
     from .track import BadInput
 
-    args = build_parser().parse_args(argv)
+    ap = build_parser()
+    args = ap.parse_args(_join_negative_values(ap, sys.argv[1:] if argv is None else list(argv)))
     try:
         if args.command == "validate-paper":
             return cmd_validate(args)

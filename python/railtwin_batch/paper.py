@@ -43,6 +43,11 @@ CASES = [
 ]
 
 
+# Where the reference numbers of the in-process model come from.
+REFERENCE_SOURCE = ("`railtwin paper` (the in-process Rust model: dt 1e-4, the paper's mesh, "
+                    "every step), as recorded in the README to 4 significant digits")
+
+
 @dataclass(frozen=True)
 class Check:
     """One number of the paper's Section 5 (the table of docs/model.md)."""
@@ -55,19 +60,19 @@ class Check:
     unit: str
     # Relative tolerance against the paper; None: reported only, not a pass criterion.
     rel_tol: Optional[float]
-    # The in-process Rust model (railtwin paper, dt 1e-4, paper mesh, whole run) for the
-    # same number, in display units: a second method the FMU must reproduce.
-    rust: Optional[float] = None
+    # The in-process Rust model's number for it, in display units, as recorded (with the
+    # digits it has: REFERENCE_SOURCE); shown when the bindings cannot compute it.
+    reference: Optional[str] = None
 
 
 CHECKS: List[Check] = [
-    Check("F_w1 min, gamma 0", "gamma0_80kmh", "contact_force_w1_min_n", 67.52e3, 1e-3, "kN", 0.01, 67.68),
-    Check("F_w1 max, gamma 0", "gamma0_80kmh", "contact_force_w1_max_n", 69.76e3, 1e-3, "kN", 0.01, 69.56),
-    Check("F_w1 max, gamma 0.5", "gamma0.5_80kmh", "contact_force_w1_max_n", 70.15e3, 1e-3, "kN", 0.01, 69.87),
-    Check("F_w1 max, gamma 1", "gamma1_80kmh", "contact_force_w1_max_n", 70.71e3, 1e-3, "kN", 0.01, 70.39),
-    Check("u_FSF max, gamma 0", "gamma0_80kmh", "rail_u_fsf_max_m", 1.37e-3, 1e3, "mm", 0.01, 1.3735),
-    Check("u_FSF max, gamma 0.5", "gamma0.5_80kmh", "rail_u_fsf_max_m", 1.63e-3, 1e3, "mm", 0.01, 1.6331),
-    Check("u_FSF max, gamma 1", "gamma1_80kmh", "rail_u_fsf_max_m", 2.01e-3, 1e3, "mm", 0.01, 2.0128),
+    Check("F_w1 min, gamma 0", "gamma0_80kmh", "contact_force_w1_min_n", 67.52e3, 1e-3, "kN", 0.01, "67.68"),
+    Check("F_w1 max, gamma 0", "gamma0_80kmh", "contact_force_w1_max_n", 69.76e3, 1e-3, "kN", 0.01, "69.56"),
+    Check("F_w1 max, gamma 0.5", "gamma0.5_80kmh", "contact_force_w1_max_n", 70.15e3, 1e-3, "kN", 0.01, "69.87"),
+    Check("F_w1 max, gamma 1", "gamma1_80kmh", "contact_force_w1_max_n", 70.71e3, 1e-3, "kN", 0.01, "70.39"),
+    Check("u_FSF max, gamma 0", "gamma0_80kmh", "rail_u_fsf_max_m", 1.37e-3, 1e3, "mm", 0.01, "1.3735"),
+    Check("u_FSF max, gamma 0.5", "gamma0.5_80kmh", "rail_u_fsf_max_m", 1.63e-3, 1e3, "mm", 0.01, "1.6331"),
+    Check("u_FSF max, gamma 1", "gamma1_80kmh", "rail_u_fsf_max_m", 2.01e-3, 1e3, "mm", 0.01, "2.0128"),
 ]
 
 # Acceleration ratios of Fig. 7 (max carbody acceleration over that at gamma = 0): reported
@@ -82,33 +87,55 @@ class CheckResult:
     value: float  # display units
     rel_err: float  # against the paper
     passed: bool
+    # the same number computed by this run in-process (the Python bindings), display units;
+    # None when the bindings were not run
+    in_process: Optional[float] = None
 
 
-def evaluate(results: Dict[str, RunResult]) -> List[CheckResult]:
-    """The checks of the paper against the FMU's runs (by case name)."""
+def evaluate(results: Dict[str, RunResult],
+             in_process: Optional[Dict[str, RunResult]] = None) -> List[CheckResult]:
+    """The checks of the paper against the FMU's runs (by case name); with ``in_process``
+    (the same cases through the bindings), each check's in-process value."""
     out = []
     for c in CHECKS:
         r = results[c.case]
         v = float(r.row[c.column]) if r.ok else float("nan")
         rel = (v - c.paper) / c.paper
         passed = r.ok and (c.rel_tol is None or abs(rel) <= c.rel_tol)
-        out.append(CheckResult(c, v * c.scale, rel, passed))
+        ip = None
+        if in_process is not None:
+            b = in_process[c.case]
+            ip = (float(b.row[c.column]) if b.ok else float("nan")) * c.scale
+        out.append(CheckResult(c, v * c.scale, rel, passed, ip))
     return out
 
 
 def table_text(results: Dict[str, RunResult], checks: List[CheckResult]) -> str:
-    """The table printed by validate-paper."""
+    """The table printed by validate-paper. The last column is the in-process model's: the
+    bindings' numbers when this run computed them ("bindings"), else the recorded reference
+    numbers with the digits they have ("reference*", REFERENCE_SOURCE)."""
+    computed = any(cr.in_process is not None for cr in checks)
+    head = "bindings" if computed else "reference*"
     lines = [
-        f"{'quantity':<22} {'FMU':>10} {'paper':>10} {'diff':>8} {'tol':>6} {'in-process':>11}  result",
+        f"{'quantity':<22} {'FMU':>10} {'paper':>10} {'diff':>8} {'tol':>6} {head:>11}  result",
     ]
     for cr in checks:
         c = cr.check
-        rust = f"{c.rust:>11.4f}" if c.rust is not None else f"{'':>11}"
+        if computed:
+            ip = f"{cr.in_process:>11.4f}" if cr.in_process is not None else f"{'-':>11}"
+        else:
+            ip = f"{c.reference or '-':>11}"
         lines.append(
             f"{c.quantity:<22} {cr.value:>7.4f} {c.unit:<2} {c.paper * c.scale:>7.2f} {c.unit:<2}"
-            f" {100 * cr.rel_err:>+7.2f}% {100 * c.rel_tol:>5.1f}% {rust}  "
+            f" {100 * cr.rel_err:>+7.2f}% {100 * c.rel_tol:>5.1f}% {ip}  "
             f"{'pass' if cr.passed else 'FAIL'}"
         )
+    if computed:
+        lines.append("(bindings: the same cases computed in-process by this run through the "
+                     "Python bindings, railtwin.simulate, sampled at the same points)")
+    else:
+        lines.append(f"(* not computed by this run: {REFERENCE_SOURCE}; install the bindings, "
+                     "pip install ./crates/railtwin-py, to compute them)")
     a0 = results["gamma0_80kmh"].row["carbody_acc_max_m_s2"]
     lines.append("")
     lines.append("carbody acceleration (Fig. 7; reported, not a pass criterion):")

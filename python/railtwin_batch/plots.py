@@ -75,7 +75,9 @@ HEATMAP_PANELS = [
 
 
 def heatmap(df: pd.DataFrame, path: Path, columns=None, title: str = "") -> Path:
-    """Heatmaps over gamma (x) and speed (y) of the given summary columns (ok runs only)."""
+    """Heatmaps over gamma (x) and speed (y) of the given summary columns (ok runs only).
+    With one speed (or one gamma) a heatmap would be one row of cells on a made-up axis:
+    each panel is then the value against gamma (or speed), a line with its points."""
     panels = [p for p in HEATMAP_PANELS if columns is None or p[0] in columns]
     ok = df[df["status"] == "ok"]
     fig, axes = plt.subplots(1, len(panels), figsize=(5.6 * len(panels), 4.8), squeeze=False)
@@ -83,6 +85,9 @@ def heatmap(df: pd.DataFrame, path: Path, columns=None, title: str = "") -> Path
         piv = ok.pivot_table(index="speed_kmh", columns="gamma", values=col, aggfunc="mean") * scale
         g = piv.columns.to_numpy(dtype=float)
         v = piv.index.to_numpy(dtype=float)
+        if len(g) == 1 or len(v) == 1:
+            _profile(ax, piv, g, v, label)
+            continue
         im = ax.pcolormesh(_edges(g), _edges(v), piv.to_numpy(), shading="flat", cmap="viridis")
         fig.colorbar(im, ax=ax, label=label)
         if piv.size <= 120:
@@ -97,6 +102,29 @@ def heatmap(df: pd.DataFrame, path: Path, columns=None, title: str = "") -> Path
         fig.suptitle(title)
     fig.tight_layout()
     return _save(fig, path)
+
+
+GAMMA_LIMITS = (-0.05, 1.05)  # gamma's range, 0 .. 1, with a margin
+
+
+def _profile(ax, piv: pd.DataFrame, g: np.ndarray, v: np.ndarray, label: str) -> None:
+    """One panel of a grid with one speed or one gamma: the value against the other input
+    (against gamma when both are single), limits from the data (gamma: 0 .. 1)."""
+    if len(v) == 1:  # one speed: against gamma
+        x, y = g, piv.to_numpy()[0, :]
+        ax.set(xlabel="gamma of the failed fastener", xlim=GAMMA_LIMITS,
+               title=f"at {v[0]:g} km/h")
+    else:  # one gamma: against speed
+        x, y = v, piv.to_numpy()[:, 0]
+        ax.set(xlabel="speed [km/h]", title=f"gamma {g[0]:g}")
+    ax.plot(x, y, "o-", color="tab:blue")
+    ax.set_ylabel(label)
+    finite = y[np.isfinite(y)]
+    if len(finite) and np.ptp(finite) == 0:  # one value: +-5 % around it, not +-0.1 %
+        c = finite[0]
+        half = 0.05 * abs(c) if c != 0 else 1.0
+        ax.set_ylim(c - half, c + half)
+    ax.grid(alpha=0.3)
 
 
 def label_colour(rgba) -> str:

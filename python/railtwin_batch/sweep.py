@@ -23,7 +23,7 @@ import time
 import uuid
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Iterable, List, Optional, Sequence, Tuple
+from typing import Callable, Iterable, List, Optional, Sequence, Tuple
 
 import numpy as np
 import pandas as pd
@@ -270,14 +270,17 @@ def _frame(rows: Iterable[dict]) -> pd.DataFrame:
 
 
 def run_serial(specs: Sequence[RunSpec], fmu_path: Optional[str], progress: bool = False,
-               backend: str = "fmu") -> pd.DataFrame:
+               backend: str = "fmu", log: Optional[Callable[[dict], None]] = None) -> pd.DataFrame:
     """Every run in this process, one after the other, on one FMU instance (or through the
-    bindings: ``backend="bindings"``, ``fmu_path`` unused)."""
+    bindings: ``backend="bindings"``, ``fmu_path`` unused). ``progress``: a progress bar;
+    ``log``: called with each row as its run ends."""
     rows = []
     with _progress(len(specs), progress, "runs (serial)") as bar:
         for s in specs:
             rows.append(run_one_bindings(s) if backend == "bindings" else run_one(s, str(fmu_path)))
             bar.update()
+            if log is not None:
+                log(rows[-1])
     return _frame(rows)
 
 
@@ -299,12 +302,14 @@ def run_dask(
     timing: Optional[BatchTiming] = None,
     client=None,
     backend: str = "fmu",
+    log: Optional[Callable[[dict], None]] = None,
 ) -> pd.DataFrame:
     """Every run on Dask: an in-process LocalCluster (``n_workers`` processes of
     ``threads_per_worker`` threads), or the cluster at ``scheduler`` (tcp://HOST:PORT), or an
     existing ``client``. Workers need this package installed (``pip install railtwin-batch``
     or ``pip install -e python/``) but not the FMU file; with ``backend="bindings"`` they need
-    the bindings (``pip install ./crates/railtwin-py``) and no FMU at all."""
+    the bindings (``pip install ./crates/railtwin-py``) and no FMU at all. ``log``: called
+    with each row as its run ends (in the order they end)."""
     from distributed import as_completed
 
     t0 = time.perf_counter()
@@ -334,6 +339,8 @@ def run_dask(
                 except Exception as e:  # noqa: BLE001 - worker lost, task cancelled ...
                     rows.append(failed_row(spec, f"task lost on Dask: {type(e).__name__}: {e}"))
                 bar.update()
+                if log is not None:
+                    log(rows[-1])
         t2 = time.perf_counter()
     if timing is not None:
         timing.startup_s, timing.runs_s = t1 - t0, t2 - t1

@@ -64,7 +64,7 @@ class TrackGrid:
             nearest = min(max(kr, self._k0), self._k0 + n - 1)
             x_near = self.first_fastener_x_m + nearest * self.spacing_m
             raise BadInput(
-                f"failure position {x_m} m is not a fastener of the track: fasteners sit at "
+                f"position {x_m:g} m is not a fastener of the track: fasteners sit at "
                 f"{self.first_fastener_x_m} + k * {self.spacing_m} m within "
                 f"[{self.x_start_m}, {self.x_end_m}] m (nearest: {x_near:.4f} m)"
             )

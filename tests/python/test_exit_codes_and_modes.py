@@ -69,19 +69,23 @@ def test_an_fmu_with_an_invalid_model_description_exits_2(tmp_path):
         assert "invalid modelDescription.xml" in r.stderr, r.stderr
 
 
-def test_a_failed_run_with_fail_on_error_exits_1(fmu_path, tmp_path):
-    r = _run(BATCH + ["sweep", "--fmu", fmu_path, "--gamma", "1.5", "--speed", "80", "--distance", "2",
-                      "--serial", "--no-progress", "--fail-on-error", "--out-dir", "o"], tmp_path)
+def test_a_run_that_does_not_end_ok_with_fail_on_error_exits_1(fmu_path, tmp_path):
+    # the leading wheelset leaves the rail (125.2 m) after 5.2 m: the FMU stops the run
+    r = _run(BATCH + ["sweep", "--fmu", fmu_path, "--gamma", "0", "--speed", "80", "--distance", "10",
+                      "--x-front-start", "120", "--serial", "--no-progress", "--fail-on-error",
+                      "--out-dir", "o"], tmp_path)
     assert r.returncode == 1, r.stderr
-    assert "outside its allowed range" in r.stdout, r.stdout
+    assert "0 ok, 1 not ok" in r.stdout and "left the rail" in r.stdout, r.stdout
 
 
-def test_an_output_that_cannot_be_written_exits_1_with_a_message(fmu_path, tmp_path):
+def test_an_output_that_cannot_be_written_exits_2_before_any_run(fmu_path, tmp_path):
     (tmp_path / "file").write_text("not a directory")
     r = _run(BATCH + ["sweep", "--fmu", fmu_path, "--gamma", "0", "--speed", "80", "--distance", "2",
                       "--serial", "--no-progress", "--out-dir", "file/s"], tmp_path)
-    assert r.returncode == 1, r.stderr
-    assert "railtwin-batch sweep: error:" in r.stderr and "file" in r.stderr, r.stderr
+    assert r.returncode == 2, r.stderr
+    assert "railtwin-batch sweep: error: --out-dir file/s: file exists and is not a directory" \
+        in r.stderr, r.stderr
+    assert "runs (grid) through" not in r.stderr, "no run started"
     assert "Traceback" not in r.stderr, r.stderr
 
 
@@ -102,7 +106,7 @@ def test_sweep_lists_every_file_and_honours_umask_027(fmu_path, tmp_path):
                       "--serial", "--no-progress", "--out-dir", "s"], tmp_path, umask="027")
     assert r.returncode == 0, r.stderr
     files = _files(tmp_path / "s")
-    assert {p.name for p in files} == {"results.csv", "heatmap_x65.2.png"}, files
+    assert {p.name for p in files} == {"results.csv", "heatmap_x65.2.png", "sweep-manifest.json"}, files
     assert _wrote(r.stdout, tmp_path) == [p.resolve() for p in files], r.stdout
     for p in files:
         assert stat.S_IMODE(p.stat().st_mode) == 0o640, p

@@ -204,6 +204,24 @@ def test_bad_input_exits_2_with_a_clear_message_and_writes_nothing(line20, railt
     assert not out.exists()
 
 
+def test_an_out_that_cannot_be_written_exits_2_before_any_segment(line20, tmp_path):
+    (tmp_path / "afile").write_text("mine")
+    r = _batch(line20, *SEG, "--out", "afile", cwd=tmp_path)
+    assert r.returncode == 2, r.stderr
+    # the error is all it printed: no plan, no cluster, no segment
+    assert r.stderr.splitlines() == [
+        "railtwin-batch identify-line: error: --out afile: exists and is not a directory"], r.stderr
+    assert (tmp_path / "afile").read_text() == "mine"
+    ro = pathlib.Path("/sys") if os.geteuid() == 0 else tmp_path / "ro"
+    if ro != pathlib.Path("/sys"):
+        ro.mkdir()
+        ro.chmod(0o555)
+    r = _batch(line20, *SEG, "--out", ro / "line", cwd=tmp_path)
+    assert r.returncode == 2, r.stderr
+    assert f"--out {ro / 'line'}: cannot create the directory" in r.stderr, r.stderr
+    assert "Traceback" not in r.stderr
+
+
 def test_the_defaults_are_rusts():
     """The command's defaults are the bindings' (Rust's LineSettings::default()), which the
     CLI shows in its --help."""

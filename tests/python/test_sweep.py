@@ -173,20 +173,23 @@ def test_an_early_stop_is_recorded_as_stopped_with_the_fmus_message(fmu_path, gr
 def test_sweep_cli_on_a_running_cluster_via_scheduler(fmu_path, client, tmp_path):
     out = tmp_path / "sw"
     r = subprocess.run([sys.executable, "-m", "railtwin_batch.cli", "sweep", "--backend", "fmu",
-                        "--fmu", fmu_path, "--out-dir", str(out), "--gamma", "0,1.5", "--speed", "80",
+                        "--fmu", fmu_path, "--out-dir", str(out), "--gamma", "0,1", "--speed", "80",
                         "--distance", "10", "--x-front-start", "60", "--no-progress",
                         "--scheduler", client.scheduler.address],
                        capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
     df = pd.read_csv(out / "results.csv")
-    assert list(df["status"]) == ["ok", "failed"]
-    assert "outside its allowed range" in df["message"].iloc[1]
-    assert "1 ok, 1 not ok" in r.stdout
+    assert list(df["status"]) == ["ok", "ok"]
+    assert "2 ok, 0 not ok" in r.stdout
+    # a run that is stopped (the vehicle leaves the rail) on the cluster: a row, and exit 1
+    # with --fail-on-error
     r = subprocess.run([sys.executable, "-m", "railtwin_batch.cli", "sweep", "--backend", "fmu",
-                        "--fmu", fmu_path, "--out-dir", str(out), "--gamma", "1.5", "--speed", "80",
-                        "--distance", "10", "--fail-on-error", "--serial", "--no-progress"],
+                        "--fmu", fmu_path, "--out-dir", str(out), "--gamma", "1", "--speed", "80",
+                        "--distance", "10", "--x-front-start", "120", "--fail-on-error",
+                        "--no-progress", "--scheduler", client.scheduler.address],
                        capture_output=True, text=True)
-    assert r.returncode == 1
+    assert r.returncode == 1, r.stderr
+    assert list(pd.read_csv(out / "results.csv")["status"]) == ["stopped"]
 
 
 def test_sweep_over_profile_seeds_equals_railtwin_simulate(fmu_path, railtwin_cli, tmp_path):

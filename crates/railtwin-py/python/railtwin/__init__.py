@@ -16,7 +16,7 @@ segments on Dask). Units: m, s, N, rad; displacements positive downward.
 
 from typing import TYPE_CHECKING
 
-from ._errors import BadInputError, RailtwinError, RunError
+from ._errors import BadInputError, MissingDependencyError, RailtwinError, RunError
 from ._railtwin import (
     Detection,
     Identification,
@@ -40,6 +40,7 @@ __all__ = [
     "BadInputError",
     "Detection",
     "Identification",
+    "MissingDependencyError",
     "RailtwinError",
     "RunError",
     "Scenario",
@@ -58,8 +59,17 @@ __all__ = [
 
 def simulate_dataframe(scenario: "Scenario | None" = None) -> "pandas.DataFrame":
     """`simulate(scenario)` as a pandas DataFrame (one column per CSV column, one row per
-    output time point); needs pandas."""
-    import pandas as pd
+    output time point); needs pandas (``pip install 'railtwin[pandas]'``), else raises
+    `MissingDependencyError` (an `ImportError`) before it runs anything."""
+    try:
+        import pandas as pd
+    except ImportError as e:
+        raise MissingDependencyError(
+            "railtwin.simulate_dataframe needs pandas, which is not installed here "
+            f"({e}): install it with pip install 'railtwin[pandas]' (or pip install pandas); "
+            "railtwin.simulate returns the same columns as numpy arrays without it",
+            name="pandas",
+        ) from e
 
     return pd.DataFrame(simulate(scenario), copy=False)
 

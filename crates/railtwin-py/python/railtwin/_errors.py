@@ -16,3 +16,9 @@ class BadInputError(RailtwinError, ValueError):
 class RunError(RailtwinError, RuntimeError):
     """A run that failed: the wheel/rail coupling did not converge, the vehicle left the
     rail, a fit failed, an output could not be written (the CLI's exit code 1)."""
+
+
+class MissingDependencyError(RailtwinError, ImportError):
+    """An optional dependency of a function is not installed (`simulate_dataframe` needs
+    pandas: ``pip install 'railtwin[pandas]'``). The message names the function, the missing
+    module and the command that installs it; ``name`` is the missing module."""
