@@ -95,6 +95,11 @@ def test_validate_paper_exits_0_lists_every_file_and_honours_umask_022(fmu_path,
     assert r.returncode == 0, r.stderr
     files = _files(tmp_path / "v")
     assert len(files) == 9, files  # 4 CSVs, 4 figures, validate.json
+    # no bar (--no-progress, and stderr is a pipe): a line per finished case, FMU and bindings
+    for via in ("the FMU", "the bindings"):
+        done = re.findall(rf"^case (\S+) through {via}: ok \[(\d)/4\], \d+\.\d s$", r.stderr, re.M)
+        assert [n for _, n in done] == ["1", "2", "3", "4"], r.stderr
+        assert done[0][0] == "gamma0_80kmh" and done[3][0] == "validation_62kmh", r.stderr
     assert _wrote(r.stdout, tmp_path) == [p.resolve() for p in files], r.stdout
     for p in files:
         mode = stat.S_IMODE(p.stat().st_mode)
