@@ -80,7 +80,7 @@ def _common(p: argparse.ArgumentParser, out_default: str, step_default: float) -
                         "communication points")
     p.add_argument("--no-progress", action="store_true",
                    help="no progress bar (none either when stderr is not a terminal): a line "
-                        "per finished run on stderr instead")
+                        "per finished run (case) on stderr instead")
 
 
 def build_parser() -> argparse.ArgumentParser:

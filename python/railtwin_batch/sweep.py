@@ -49,7 +49,8 @@ def grid_design(
 
     Failure positions are checked against the fastener grid here (BadInput); gammas are
     passed to the FMU as given, so that an out-of-range gamma is a failed run with the FMU's
-    message, like any other refused parameter."""
+    message, like any other refused parameter (`railtwin-batch sweep` refuses it before any
+    run: exit 2)."""
     for x in failure_xs_m:
         grid.index_of(x)
     for v in speeds_kmh:
