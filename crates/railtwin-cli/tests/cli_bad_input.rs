@@ -333,3 +333,40 @@ fn irregularity_keys_are_checked() {
         &["missing.csv", "cannot read the rail profile"],
     );
 }
+
+#[test]
+fn track_option_keys_are_checked() {
+    assert_bad_input(
+        "[track]\nrail_beam = \"timoshenko-beam\"\n",
+        &[
+            "unknown variant `timoshenko-beam`",
+            "euler-bernoulli",
+            "timoshenko",
+            "line 2",
+        ],
+    );
+    assert_bad_input(
+        "[track]\nrail_beam = \"timoshenko\"\nrail_shear_coefficient = 2.0\n",
+        &["track.rail_shear_coefficient", "2", "0.1 <= kappa <= 1"],
+    );
+    assert_bad_input(
+        "[track]\nrail_area_m2 = 0.5\n",
+        &["track.rail_area_m2", "0.5", "1e-4 <= area <= 5e-2 m^2"],
+    );
+    assert_bad_input(
+        "[track]\nrail_beam = \"timoshenko\"\nrail_shear_modulus_pa = 1.5e11\n",
+        &[
+            "track.rail_shear_modulus_pa",
+            "150000000000",
+            "E / 3 <= G <= E / 2",
+        ],
+    );
+    assert_bad_input(
+        "[track]\npad_length_m = 0.8\n",
+        &[
+            "track.pad_length_m",
+            "0.8",
+            "0 <= pad_length_m <= track.fastener_spacing_m",
+        ],
+    );
+}

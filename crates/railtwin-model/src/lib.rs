@@ -35,8 +35,8 @@ pub mod verify;
 pub use error::ModelError;
 pub use irregularity::{IrregularityParams, RailProfile, Spectrum};
 pub use scenario::{
-    ContactParams, FailedFastener, FastenerStiffness, OutputParams, RunParams, Scenario,
-    TrackParams, VehicleParams,
+    ContactParams, FailedFastener, FastenerStiffness, OutputParams, RailBeamTheory, RunParams,
+    Scenario, TrackParams, VehicleParams,
 };
 pub use sensitivity::{FastenerTerm, Sensitivities, SupportParam};
 pub use simulation::{ModelState, Simulation, SolverStats, StepInfo, STATE_VERSION};

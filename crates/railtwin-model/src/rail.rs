@@ -4,9 +4,14 @@
 //! Node `i` sits at `x_start + i * le`; its DOFs are the displacement `u_i` (m, downward) and
 //! the rotation `th_i = du/dx` (rad). The clamped end nodes carry no DOF, so the free DOFs
 //! are `2 (i - 1) + {0, 1}` for the interior nodes `i = 1 .. n_nodes - 2`.
+//!
+//! Options (docs/model.md, "Track options"): a Timoshenko rail (`track.rail_beam`), whose
+//! element is the interdependent-interpolation element of Friedman & Kosmatka (1993) on the
+//! same DOFs (`th` is then the rotation of the section); and rail pads of finite length
+//! (`track.pad_length_m`), each fastener a uniform Winkler foundation over its pad.
 
 use crate::banded::SymBanded;
-use crate::scenario::{grid_index, Scenario};
+use crate::scenario::{grid_index, RailBeamTheory, Scenario};
 
 /// Where a point load or a read-out sits on the rail: the four DOFs of its element and the
 /// Hermite weights. A clamped DOF has weight 0 (and index 0, so it can be read safely).
@@ -16,7 +21,8 @@ pub struct RailPoint {
     pub element: usize,
     /// Free-DOF indices of `[u_j, th_j, u_j+1, th_j+1]`.
     pub dofs: [usize; 4],
-    /// Hermite shape-function values `N1..N4` (Eq. 14) at the point.
+    /// Shape-function values `N1..N4` at the point: Hermite (Eq. 14), or the Timoshenko
+    /// element's ([`timoshenko_shape`]).
     pub weights: [f64; 4],
 }
 
@@ -63,6 +69,96 @@ pub fn hermite(xi: f64, l: f64) -> [f64; 4] {
     ]
 }
 
+/// Displacement shape functions of the Timoshenko element of Friedman & Kosmatka (1993),
+/// Eq. 10 (the interdependent interpolation, exact for a beam loaded only at its nodes) at
+/// `xi` in an element of length `l` (m) with the shear parameter `phi = 12 E I / (kappa G A
+/// l^2)`: `N1..N4` of `[u_j, th_j, u_j+1, th_j+1]`, `th` the rotation of the section. At
+/// `phi = 0` they are the Hermite functions.
+pub fn timoshenko_shape(xi: f64, l: f64, phi: f64) -> [f64; 4] {
+    let s = xi / l;
+    let c = 1.0 / (1.0 + phi);
+    [
+        c * (2.0 * s * s * s - 3.0 * s * s - phi * s + 1.0 + phi),
+        c * l * (s * s * s - (2.0 + 0.5 * phi) * s * s + (1.0 + 0.5 * phi) * s),
+        c * (-2.0 * s * s * s + 3.0 * s * s + phi * s),
+        c * l * (s * s * s - (1.0 - 0.5 * phi) * s * s - 0.5 * phi * s),
+    ]
+}
+
+/// Rotation shape functions of the same element (Friedman & Kosmatka 1993, Eq. 10): the
+/// section rotation `th(xi) = sum N_k q_k`, rad per unit nodal DOF (1/m for the
+/// displacements, dimensionless for the rotations).
+pub fn timoshenko_rotation_shape(xi: f64, l: f64, phi: f64) -> [f64; 4] {
+    let s = xi / l;
+    let c = 1.0 / (1.0 + phi);
+    [
+        c * 6.0 * (s * s - s) / l,
+        c * (3.0 * s * s - (4.0 + phi) * s + 1.0 + phi),
+        -c * 6.0 * (s * s - s) / l,
+        c * (3.0 * s * s - (2.0 - phi) * s),
+    ]
+}
+
+/// Stiffness of the Timoshenko element (Friedman & Kosmatka 1993, Eq. 13; Przemieniecki's
+/// exact matrix): `E I / ((1 + phi) l^3) [...]`, `ei` in N m^2, `l` in m, `phi` the shear
+/// parameter. At `phi = 0` it is [`element_stiffness`].
+pub fn timoshenko_element_stiffness(ei_n_m2: f64, l: f64, phi: f64) -> [[f64; 4]; 4] {
+    let c = ei_n_m2 / ((1.0 + phi) * l * l * l);
+    let k = [
+        [12.0, 6.0 * l, -12.0, 6.0 * l],
+        [6.0 * l, (4.0 + phi) * l * l, -6.0 * l, (2.0 - phi) * l * l],
+        [-12.0, -6.0 * l, 12.0, -6.0 * l],
+        [6.0 * l, (2.0 - phi) * l * l, -6.0 * l, (4.0 + phi) * l * l],
+    ];
+    k.map(|row| row.map(|v| c * v))
+}
+
+/// Consistent mass of the Timoshenko element (Friedman & Kosmatka 1993, Eqs. 14a-b): the
+/// translational part `m l / (210 (1 + phi)^2) [...]` (`m` kg/m) plus the rotary part
+/// `rho_i / (30 (1 + phi)^2 l) [...]` (`rho_i = rho I` kg m). At `phi = 0` and `rho_i = 0` it
+/// is [`element_mass`].
+pub fn timoshenko_element_mass(
+    m_kg_per_m: f64,
+    rho_i_kg_m: f64,
+    l: f64,
+    phi: f64,
+) -> [[f64; 4]; 4] {
+    let p = phi;
+    let ct = m_kg_per_m * l / (210.0 * (1.0 + p) * (1.0 + p));
+    let a = 70.0 * p * p + 147.0 * p + 78.0;
+    let b = (35.0 * p * p + 77.0 * p + 44.0) * l / 4.0;
+    let c = 35.0 * p * p + 63.0 * p + 27.0;
+    let d = (35.0 * p * p + 63.0 * p + 26.0) * l / 4.0;
+    let e = (7.0 * p * p + 14.0 * p + 8.0) * l * l / 4.0;
+    let f = (7.0 * p * p + 14.0 * p + 6.0) * l * l / 4.0;
+    let mt = [[a, b, c, -d], [b, e, d, -f], [c, d, a, -b], [-d, -f, -b, e]];
+    let cr = rho_i_kg_m / (30.0 * (1.0 + p) * (1.0 + p) * l);
+    let g = (3.0 - 15.0 * p) * l;
+    let h = (10.0 * p * p + 5.0 * p + 4.0) * l * l;
+    let r = (5.0 * p * p - 5.0 * p - 1.0) * l * l;
+    let mr = [
+        [36.0, g, -36.0, g],
+        [g, h, -g, r],
+        [-36.0, -g, 36.0, -g],
+        [g, r, -g, h],
+    ];
+    let mut out = [[0.0; 4]; 4];
+    for i in 0..4 {
+        for j in 0..4 {
+            out[i][j] = ct * mt[i][j] + cr * mr[i][j];
+        }
+    }
+    out
+}
+
+/// Nodes and weights of the 4-point Gauss-Legendre rule on [-1, 1] (exact to degree 7).
+const GAUSS4: [(f64, f64); 4] = [
+    (-0.861_136_311_594_052_6, 0.347_854_845_137_453_85),
+    (-0.339_981_043_584_856_26, 0.652_145_154_862_546_1),
+    (0.339_981_043_584_856_26, 0.652_145_154_862_546_1),
+    (0.861_136_311_594_052_6, 0.347_854_845_137_453_85),
+];
+
 /// The rail's mesh, matrices and fasteners.
 #[derive(Debug, Clone, PartialEq)]
 pub struct RailBeam {
@@ -85,6 +181,14 @@ pub struct RailBeam {
     pub damping_diag: Vec<f64>,
     /// Fasteners: node index, position (m), stiffness (N/m), damping (N s/m).
     pub fasteners: Vec<Fastener>,
+    /// Timoshenko shear parameter of the elements `phi = 12 E I / (kappa G A l^2)`,
+    /// dimensionless; 0 for the Euler-Bernoulli rail (Hermite shape functions).
+    pub shear_parameter: f64,
+    /// Rail pad length, m (0: point fasteners).
+    pub pad_length_m: f64,
+    /// With pads (`pad_length_m > 0`): the consistent damping matrix of the pads, N s/m,
+    /// which then replaces `damping_diag` (all zero). None for point fasteners.
+    pub pad_damping: Option<SymBanded>,
 }
 
 /// One fastener (Eq. 17-19): spring and dashpot from a rail node to the ground.
@@ -116,8 +220,18 @@ impl RailBeam {
         let n_free = 2 * (n_nodes - 2);
         let mut mass = SymBanded::zeros(n_free);
         let mut stiffness = SymBanded::zeros(n_free);
-        let m_e = element_mass(t.rail_mass_kg_per_m, le);
-        let k_e = element_stiffness(t.rail_youngs_modulus_pa * t.rail_second_moment_m4, le);
+        let ei = t.rail_youngs_modulus_pa * t.rail_second_moment_m4;
+        let phi = t.shear_parameter(le);
+        let (m_e, k_e) = match t.rail_beam {
+            RailBeamTheory::EulerBernoulli => (
+                element_mass(t.rail_mass_kg_per_m, le),
+                element_stiffness(ei, le),
+            ),
+            RailBeamTheory::Timoshenko => (
+                timoshenko_element_mass(t.rail_mass_kg_per_m, t.rotary_inertia_kg_m(), le, phi),
+                timoshenko_element_stiffness(ei, le, phi),
+            ),
+        };
         for e in 0..n_elements {
             let dofs = element_dofs(e, n_nodes);
             for a in 0..4 {
@@ -178,15 +292,107 @@ impl RailBeam {
             stiffness,
             damping_diag: vec![0.0; n_free],
             fasteners,
+            shear_parameter: phi,
+            pad_length_m: t.pad_length_m,
+            pad_damping: None,
         };
-        for f in &rail.fasteners {
-            if let Some(i) = rail.u_dof(f.node) {
-                rail.stiffness.add(i, i, f.stiffness_n_per_m);
-                damping_diag[i] += f.damping_n_s_per_m;
+        if t.pad_length_m > 0.0 {
+            let mut pad_damping = SymBanded::zeros(n_free);
+            for k in 0..rail.fasteners.len() {
+                let f = rail.fasteners[k];
+                for (i, j, w) in rail.support_pattern(f.x_m) {
+                    rail.stiffness.add(i, j, w * f.stiffness_n_per_m);
+                    pad_damping.add(i, j, w * f.damping_n_s_per_m);
+                }
+            }
+            rail.pad_damping = Some(pad_damping);
+        } else {
+            for f in &rail.fasteners {
+                if let Some(i) = rail.u_dof(f.node) {
+                    rail.stiffness.add(i, i, f.stiffness_n_per_m);
+                    damping_diag[i] += f.damping_n_s_per_m;
+                }
             }
         }
         rail.damping_diag = damping_diag;
         rail
+    }
+
+    /// How a fastener at `x_m` (a node) of unit stiffness (1 N/m) enters the stiffness
+    /// matrix: the entries `(i, j, w)` of its support matrix (free DOFs, `i >= j`,
+    /// dimensionless weights; a pair shared by two elements comes twice, the entries add
+    /// up). A point fastener is `(u, u, 1)` at its node; a pad of length `a` is the
+    /// Winkler foundation `int N^T N / a dx` over `[x - a/2, x + a/2]` (cut at the rail
+    /// ends), integrated on each element it covers with the element's displacement shape
+    /// functions by 4-point Gauss quadrature (exact: the integrand is of degree 6).
+    pub fn support_pattern(&self, x_m: f64) -> Vec<(usize, usize, f64)> {
+        let mut out = Vec::new();
+        let le = self.element_length_m;
+        let a = self.pad_length_m;
+        if a == 0.0 {
+            let node = ((x_m - self.x_start_m) / le).round() as usize;
+            if let Some(i) = self.u_dof(node) {
+                out.push((i, i, 1.0));
+            }
+            return out;
+        }
+        // In coordinates from the fastener's node (exact multiples of `le`), so that the
+        // pieces add up to the pad length to rounding of the pad, not of the position.
+        let node = ((x_m - self.x_start_m) / le).round() as usize;
+        let lo = (-0.5 * a).max(-(node as f64) * le);
+        let hi = (0.5 * a).min((self.n_elements - node) as f64 * le);
+        let reach = (0.5 * a / le).ceil() as usize;
+        let n_nodes = self.n_nodes();
+        for e in node.saturating_sub(reach)..(node + reach).min(self.n_elements) {
+            let x0 = (e as f64 - node as f64) * le;
+            let (a0, a1) = (lo.max(x0) - x0, hi.min(x0 + le) - x0);
+            if a1 <= a0 {
+                continue;
+            }
+            let mut m = [[0.0; 4]; 4];
+            let (mid, half) = (0.5 * (a0 + a1), 0.5 * (a1 - a0));
+            for (g, wg) in GAUSS4 {
+                let n = self.shape(mid + half * g);
+                let w = wg * half / a;
+                for (r, row) in m.iter_mut().enumerate() {
+                    for (c, v) in row.iter_mut().enumerate().take(r + 1) {
+                        *v += w * n[r] * n[c];
+                    }
+                }
+            }
+            let dofs = element_dofs(e, n_nodes);
+            for r in 0..4 {
+                let Some(i) = dofs[r] else { continue };
+                for c in 0..=r {
+                    let Some(j) = dofs[c] else { continue };
+                    out.push((i, j, m[r][c]));
+                }
+            }
+        }
+        out
+    }
+
+    /// Displacement shape functions of an element at `xi` (m from its start): Hermite for
+    /// the Euler-Bernoulli rail, the interdependent interpolation for the Timoshenko rail.
+    pub fn shape(&self, xi: f64) -> [f64; 4] {
+        if self.shear_parameter == 0.0 {
+            hermite(xi, self.element_length_m)
+        } else {
+            timoshenko_shape(xi, self.element_length_m, self.shear_parameter)
+        }
+    }
+
+    /// `y = C_T x` on the free DOFs `lo .. lo + x.len()` (those outside count as zero): the
+    /// fastener dashpots, point or pad.
+    pub fn damping_mul_window(&self, lo: usize, x: &[f64], y: &mut [f64]) {
+        match &self.pad_damping {
+            Some(c) => c.mul_vec_window(lo, x, y),
+            None => {
+                for ((yi, xi), c) in y.iter_mut().zip(x).zip(&self.damping_diag[lo..]) {
+                    *yi = c * xi;
+                }
+            }
+        }
     }
 
     /// The LDL^T factor of the static stiffness `K_T` (rail bending plus fasteners).
@@ -250,7 +456,7 @@ impl RailBeam {
         let s = ((x_m - self.x_start_m) / le).max(0.0);
         let element = (s as usize).min(self.n_elements - 1);
         let xi = (x_m - self.x_start_m - element as f64 * le).clamp(0.0, le);
-        let mut weights = hermite(xi, le);
+        let mut weights = self.shape(xi);
         let mut dofs = [0usize; 4];
         for (k, d) in element_dofs(element, self.n_nodes()).iter().enumerate() {
             match d {

@@ -178,6 +178,109 @@ pub struct TrackParams {
     /// `c = damping_factor (1 - gamma) c_f` (damping_factor 1 unless given). Fasteners not
     /// listed have factors 1.
     pub fastener_stiffness: Vec<FastenerStiffness>,
+    /// Beam theory of the rail: Euler-Bernoulli (the paper's Hermite elements, the default)
+    /// or Timoshenko (shear deformation and rotary inertia, the interdependent-interpolation
+    /// element of Friedman & Kosmatka 1993; docs/model.md, "Track options").
+    #[serde(skip_serializing_if = "RailBeamTheory::is_default")]
+    pub rail_beam: RailBeamTheory,
+    /// Timoshenko shear coefficient kappa of the rail section, dimensionless (0.4 is common
+    /// for a rail; 5/6 is a rectangle). Used only with `rail_beam = "timoshenko"`.
+    #[serde(skip_serializing_if = "is_default_shear_coefficient")]
+    pub rail_shear_coefficient: f64,
+    /// Cross-section area of the rail A_r, m^2 (60E1 / UIC60: 7.67e-3 m^2). Used only with
+    /// `rail_beam = "timoshenko"` (shear stiffness `kappa G A_r`, rotary inertia
+    /// `m_r I_r / A_r`).
+    #[serde(skip_serializing_if = "is_default_area")]
+    pub rail_area_m2: f64,
+    /// Shear modulus of the rail G_r, Pa (steel: `E / (2 (1 + 0.3))` = 7.92e10 Pa). Used only
+    /// with `rail_beam = "timoshenko"`.
+    #[serde(skip_serializing_if = "is_default_shear_modulus")]
+    pub rail_shear_modulus_pa: f64,
+    /// Whether the Timoshenko rail carries the rotary inertia of its sections, `rho I_r =
+    /// m_r I_r / A_r` kg m per unit length (true, the default: a full Timoshenko beam; false:
+    /// shear deformation only). Used only with `rail_beam = "timoshenko"`.
+    #[serde(skip_serializing_if = "is_true")]
+    pub rail_rotary_inertia: bool,
+    /// Length of a rail pad along the rail, m: each fastener's stiffness and damping (with its
+    /// gamma and factors) are spread uniformly over `[x_f - a/2, x_f + a/2]` as a Winkler
+    /// foundation. 0 (the default, the paper's model) is a point spring at the fastener node.
+    /// At most `fastener_spacing_m` (pads do not overlap); a pad reaching past a clamped end
+    /// of the rail is cut there.
+    #[serde(skip_serializing_if = "is_zero")]
+    pub pad_length_m: f64,
+}
+
+/// Beam theory of the rail (`track.rail_beam`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "kebab-case")]
+pub enum RailBeamTheory {
+    /// Euler-Bernoulli beam, cubic Hermite elements (the paper's Eqs. 13-15).
+    #[default]
+    EulerBernoulli,
+    /// Timoshenko beam: shear deformation (`kappa G A`) and rotary inertia.
+    Timoshenko,
+}
+
+impl RailBeamTheory {
+    fn is_default(&self) -> bool {
+        *self == Self::default()
+    }
+}
+
+/// Default Timoshenko shear coefficient of a rail section, dimensionless.
+pub const DEFAULT_RAIL_SHEAR_COEFFICIENT: f64 = 0.4;
+/// Default rail cross-section area (60E1), m^2.
+pub const DEFAULT_RAIL_AREA_M2: f64 = 7.67e-3;
+/// Default shear modulus of rail steel, Pa.
+pub const DEFAULT_RAIL_SHEAR_MODULUS_PA: f64 = 7.92e10;
+
+fn is_default_shear_coefficient(v: &f64) -> bool {
+    *v == DEFAULT_RAIL_SHEAR_COEFFICIENT
+}
+
+fn is_default_area(v: &f64) -> bool {
+    *v == DEFAULT_RAIL_AREA_M2
+}
+
+fn is_default_shear_modulus(v: &f64) -> bool {
+    *v == DEFAULT_RAIL_SHEAR_MODULUS_PA
+}
+
+fn is_true(v: &bool) -> bool {
+    *v
+}
+
+fn is_zero(v: &f64) -> bool {
+    *v == 0.0
+}
+
+impl TrackParams {
+    /// Timoshenko shear parameter of an element of length `l_m`, `phi = 12 E I / (kappa G A
+    /// l^2)`, dimensionless; 0 for the Euler-Bernoulli rail.
+    pub fn shear_parameter(&self, l_m: f64) -> f64 {
+        match self.rail_beam {
+            RailBeamTheory::EulerBernoulli => 0.0,
+            RailBeamTheory::Timoshenko => {
+                12.0 * self.rail_youngs_modulus_pa * self.rail_second_moment_m4
+                    / (self.rail_shear_coefficient
+                        * self.rail_shear_modulus_pa
+                        * self.rail_area_m2
+                        * l_m
+                        * l_m)
+            }
+        }
+    }
+
+    /// Rotary inertia of the rail per unit length, `rho I_r = m_r I_r / A_r`, kg m; 0 for the
+    /// Euler-Bernoulli rail or when `rail_rotary_inertia` is off.
+    pub fn rotary_inertia_kg_m(&self) -> f64 {
+        match self.rail_beam {
+            RailBeamTheory::Timoshenko if self.rail_rotary_inertia => {
+                self.rail_mass_kg_per_m * self.rail_second_moment_m4 / self.rail_area_m2
+            }
+            _ => 0.0,
+        }
+    }
 }
 
 impl Default for TrackParams {
@@ -200,6 +303,12 @@ impl Default for TrackParams {
                 gamma: 1.0,
             }],
             fastener_stiffness: Vec::new(),
+            rail_beam: RailBeamTheory::EulerBernoulli,
+            rail_shear_coefficient: DEFAULT_RAIL_SHEAR_COEFFICIENT,
+            rail_area_m2: DEFAULT_RAIL_AREA_M2,
+            rail_shear_modulus_pa: DEFAULT_RAIL_SHEAR_MODULUS_PA,
+            rail_rotary_inertia: true,
+            pad_length_m: 0.0,
         }
     }
 }
@@ -410,6 +519,43 @@ impl Scenario {
         non_negative(
             "track.fastener_damping_n_s_per_m",
             t.fastener_damping_n_s_per_m,
+        )?;
+        check(
+            "track.rail_shear_coefficient",
+            t.rail_shear_coefficient,
+            (0.1..=1.0).contains(&t.rail_shear_coefficient),
+            "0.1 <= kappa <= 1 (a rail section: about 0.4; a rectangle: 5/6)",
+        )?;
+        check(
+            "track.rail_area_m2",
+            t.rail_area_m2,
+            (1e-4..=5e-2).contains(&t.rail_area_m2),
+            "1e-4 <= area <= 5e-2 m^2 (a 60E1 rail: 7.67e-3 m^2)",
+        )?;
+        if t.rail_beam == RailBeamTheory::Timoshenko {
+            // Poisson's ratio 0 .. 0.5: E / 3 <= G <= E / 2.
+            let e = t.rail_youngs_modulus_pa;
+            check(
+                "track.rail_shear_modulus_pa",
+                t.rail_shear_modulus_pa,
+                t.rail_shear_modulus_pa >= e / 3.0 && t.rail_shear_modulus_pa <= e / 2.0,
+                &format!(
+                    "E / 3 <= G <= E / 2 (Poisson's ratio 0 to 0.5), {:.4e} to {:.4e} Pa with \
+                     track.rail_youngs_modulus_pa = {e:e}",
+                    e / 3.0,
+                    e / 2.0
+                ),
+            )?;
+        }
+        check(
+            "track.pad_length_m",
+            t.pad_length_m,
+            t.pad_length_m >= 0.0 && t.pad_length_m <= t.fastener_spacing_m,
+            &format!(
+                "0 <= pad_length_m <= track.fastener_spacing_m = {} m (0: point fasteners; \
+                 pads must not overlap)",
+                t.fastener_spacing_m
+            ),
         )?;
         let n = t.elements_per_spacing;
         if !(1..=64).contains(&n) {

@@ -104,12 +104,13 @@ impl SupportParam {
 /// How far beyond the margin a moved row window reaches ahead, m (it moves in jumps).
 const ROW_SLACK_M: f64 = 2.0;
 
-/// One parameter as the recursion uses it: free displacement DOF and `-dk`, `-dc` (a term at
-/// a clamped end has no effect and is dropped).
+/// One parameter as the recursion uses it: the entries of `-dK/dp` and `-dC/dp` (a point
+/// fastener is one diagonal entry on its displacement DOF, a rail pad the entries of its
+/// support matrix; a term at a clamped end has no effect and is dropped).
 #[derive(Debug, Clone, PartialEq)]
 struct Param {
-    /// (DOF, `-dk/dp` N/m, `-dc/dp` N s/m).
-    terms: Vec<(usize, f64, f64)>,
+    /// (row DOF, column DOF, `-dk/dp` N/m, `-dc/dp` N s/m); both triangles listed.
+    terms: Vec<(usize, usize, f64, f64)>,
     /// Positions of its first and last fastener, m.
     x_range: (f64, f64),
 }
@@ -133,6 +134,8 @@ pub struct Sensitivities {
     row_margin_m: Option<f64>,
     mass_rows: Vec<[f64; 2 * BAND + 1]>,
     damping_diag: Vec<f64>,
+    /// Rows of the pads' damping matrix (rail pads only; empty for point fasteners).
+    pad_damping_rows: Vec<[f64; 2 * BAND + 1]>,
     vehicle_mass: Mat10,
     vehicle_damping: Mat10,
     vehicle_inv: Mat10,
@@ -150,6 +153,8 @@ pub struct Sensitivities {
     sa: Vec<f64>,
     work: Vec<f64>,
     work2: Vec<f64>,
+    /// Scratch of the pads' damping product (rail pads only).
+    work3: Vec<f64>,
     tz: VehicleMat,
     tv: VehicleMat,
     ta: VehicleMat,
@@ -319,9 +324,23 @@ impl Sensitivities {
                         allowed: format!("0 ..= {}", rail.fasteners.len().saturating_sub(1)),
                     }
                 })?;
-                if let Some(i) = rail.u_dof(f.node) {
-                    terms.push((i, -term.dk_n_per_m, -term.dc_n_s_per_m));
-                    x_range = (x_range.0.min(f.x_m), x_range.1.max(f.x_m));
+                if rail.pad_damping.is_none() {
+                    if let Some(i) = rail.u_dof(f.node) {
+                        terms.push((i, i, -term.dk_n_per_m, -term.dc_n_s_per_m));
+                        x_range = (x_range.0.min(f.x_m), x_range.1.max(f.x_m));
+                    }
+                } else {
+                    let pattern = rail.support_pattern(f.x_m);
+                    for &(i, j, w) in &pattern {
+                        let (dk, dc) = (-term.dk_n_per_m * w, -term.dc_n_s_per_m * w);
+                        terms.push((i, j, dk, dc));
+                        if i != j {
+                            terms.push((j, i, dk, dc));
+                        }
+                    }
+                    if !pattern.is_empty() {
+                        x_range = (x_range.0.min(f.x_m), x_range.1.max(f.x_m));
+                    }
                 }
             }
             params.push(Param { terms, x_range });
@@ -336,6 +355,9 @@ impl Sensitivities {
         let mut k_hat = rail.stiffness.plus_scaled(nm.a0, &rail.mass);
         for (i, c) in rail.damping_diag.iter().enumerate() {
             k_hat.lower[i][0] += nm.a1 * c;
+        }
+        if let Some(c) = &rail.pad_damping {
+            k_hat = k_hat.plus_scaled(nm.a1, c);
         }
         let k_hat_matrix = k_hat;
         let k_hat = k_hat_matrix
@@ -367,6 +389,7 @@ impl Sensitivities {
             row_margin_m: None,
             mass_rows: band_rows(&rail.mass),
             damping_diag: rail.damping_diag.clone(),
+            pad_damping_rows: rail.pad_damping.as_ref().map_or(Vec::new(), band_rows),
             vehicle_mass: veh.mass,
             vehicle_damping: veh.damping,
             vehicle_inv,
@@ -383,6 +406,11 @@ impl Sensitivities {
             sa: vec![0.0; n * m],
             work: vec![0.0; n * m],
             work2: vec![0.0; n * m],
+            work3: if rail.pad_damping.is_some() {
+                vec![0.0; n * m]
+            } else {
+                Vec::new()
+            },
             tz: VehicleMat::zeros(m),
             tv: VehicleMat::zeros(m),
             ta: VehicleMat::zeros(m),
@@ -405,8 +433,8 @@ impl Sensitivities {
         // K s0 = k_f u0_i e_i
         let mut forcing = vec![0.0; n * m];
         for (p, par) in self.params.iter().enumerate() {
-            for &(i, kf, _) in &par.terms {
-                forcing[i * m + p] += kf * u0[i];
+            for &(i, j, kf, _) in &par.terms {
+                forcing[i * m + p] += kf * u0[j];
             }
         }
         self.sq.copy_from_slice(&forcing);
@@ -684,13 +712,45 @@ impl Sensitivities {
                 }
             }
         }
+        if !self.pad_damping_rows.is_empty() {
+            // the pads' damping is banded: R += C (a1 s + a4 v + a5 a)
+            for i in lo..hi {
+                for cr in &cols {
+                    let row = i * m + cr.start..i * m + cr.end;
+                    for (h, ((q, v), a)) in self.work[row.clone()].iter_mut().zip(
+                        self.sq[row.clone()]
+                            .iter()
+                            .zip(&self.sv[row.clone()])
+                            .zip(&self.sa[row]),
+                    ) {
+                        *h = nm.a1 * q + nm.a4 * v + nm.a5 * a;
+                    }
+                }
+            }
+            band_mul_many(
+                &self.pad_damping_rows,
+                &self.work,
+                &mut self.work3,
+                m,
+                &cols,
+                (lo, hi),
+            );
+            for i in lo..hi {
+                for cr in &cols {
+                    let row = i * m + cr.start..i * m + cr.end;
+                    for (ri, c) in r[row.clone()].iter_mut().zip(&self.work3[row]) {
+                        *ri += c;
+                    }
+                }
+            }
+        }
         for (p, par) in self.params.iter().enumerate() {
             if !self.active[p] {
                 continue;
             }
-            for &(i, kf, cf) in &par.terms {
+            for &(i, j, kf, cf) in &par.terms {
                 if i >= lo && i < hi {
-                    r[i * m + p] += kf * st.rail_q[i] + cf * st.rail_v[i];
+                    r[i * m + p] += kf * st.rail_q[j] + cf * st.rail_v[j];
                 }
             }
         }

@@ -121,6 +121,9 @@ impl StepOperator {
         for (i, c) in rail.damping_diag.iter().enumerate() {
             k_hat.lower[i][0] += nm.a1 * c;
         }
+        if let Some(c) = &rail.pad_damping {
+            k_hat = k_hat.plus_scaled(nm.a1, c);
+        }
         let kv = vehicle.stiffness + vehicle.mass * nm.a0 + vehicle.damping * nm.a1;
         let vehicle_inv = kv
             .cholesky()
@@ -315,6 +318,8 @@ struct Scratch {
     damp: Vec<f64>,
     /// Mass part of the history, `h_m`.
     hist_m: Vec<f64>,
+    /// Damping part of the history, `h_c` (rail pads only).
+    hist_c: Vec<f64>,
 }
 
 /// Counters of the solver, for tests and benchmarks.
@@ -351,6 +356,7 @@ impl Simulation {
         };
         let full = StepOperator::new(scenario.run.dt_s, &vehicle, &rail)?;
         let n = rail.n_dofs();
+        let rail_has_pads = rail.pad_damping.is_some();
         let sensor_points = scenario
             .output
             .rail_sensors_x_m
@@ -401,6 +407,11 @@ impl Simulation {
                 rhs: vec![0.0; n],
                 damp: vec![0.0; n],
                 hist_m: vec![0.0; n],
+                hist_c: if rail_has_pads {
+                    vec![0.0; n]
+                } else {
+                    Vec::new()
+                },
             },
         };
         sim.static_start()?;
@@ -462,6 +473,13 @@ impl Simulation {
         }
         for i in 0..n {
             rhs[i] -= ku[i] + s.rail.damping_diag[i] * self.state.rail_v[i];
+        }
+        if let Some(c) = &s.rail.pad_damping {
+            let mut cv = vec![0.0; n];
+            c.mul_vec(&self.state.rail_v, &mut cv);
+            for (r, cv) in rhs.iter_mut().zip(&cv) {
+                *r -= cv;
+            }
         }
         let m = s
             .rail
@@ -752,10 +770,18 @@ fn advance(
     let (q, v, acc) = (&st.rail_q[lo..hi], &st.rail_v[lo..hi], &st.rail_a[lo..hi]);
     let c = &s.rail.damping_diag[lo..hi];
     // 1. track history load over the window: rhs = M_T h_m + C_T h_c
-    for i in 0..m {
-        let (hm, hc) = nm.history(q[i], v[i], acc[i]);
-        hist_m[i] = hm;
-        damp[i] = c[i] * hc;
+    if let Some(pads) = &s.rail.pad_damping {
+        let hist_c = &mut buf.hist_c[..m];
+        for i in 0..m {
+            (hist_m[i], hist_c[i]) = nm.history(q[i], v[i], acc[i]);
+        }
+        pads.mul_vec_window(lo, hist_c, damp);
+    } else {
+        for i in 0..m {
+            let (hm, hc) = nm.history(q[i], v[i], acc[i]);
+            hist_m[i] = hm;
+            damp[i] = c[i] * hc;
+        }
     }
     s.rail.mass_blocks.mul_vec_add(hist_m, damp, rhs);
     // 2. vehicle free response: z_free = K_hat_V^{-1} (F_g + M_V h_m + C_V h_c)
