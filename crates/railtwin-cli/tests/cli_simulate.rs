@@ -209,3 +209,69 @@ fn csv_values_round_trip_the_model_exactly() {
         );
     }
 }
+
+/// The track options of a scenario file reach the model: a Timoshenko rail on 0.156 m pads,
+/// run by the binary, gives the in-process model's contact force exactly, and differs from
+/// the paper's rail.
+#[test]
+fn track_options_from_the_scenario_file_reach_the_model() {
+    const OPTIONS: &str = r#"
+[run]
+distance_m = 0.5
+
+[track]
+elements_per_spacing = 2
+rail_beam = "timoshenko"
+rail_shear_coefficient = 0.34
+rail_area_m2 = 7.7e-3
+rail_shear_modulus_pa = 8.0e10
+rail_rotary_inertia = false
+pad_length_m = 0.156
+"#;
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join("pads.toml"), OPTIONS).unwrap();
+    let out = railtwin(
+        &["simulate", "--scenario", "pads.toml", "--out", "run.csv"],
+        dir.path(),
+    );
+    assert!(
+        out.status.success(),
+        "stderr: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let sc: Scenario = toml::from_str(OPTIONS).unwrap();
+    let t = &sc.track;
+    assert_eq!(t.rail_beam, railtwin_model::RailBeamTheory::Timoshenko);
+    assert_eq!(
+        (
+            t.rail_shear_coefficient,
+            t.rail_area_m2,
+            t.rail_shear_modulus_pa
+        ),
+        (0.34, 7.7e-3, 8.0e10)
+    );
+    assert!(!t.rail_rotary_inertia);
+    assert_eq!(t.pad_length_m, 0.156);
+    let run = |sc: &Scenario| {
+        let mut sim = Simulation::new(sc).unwrap();
+        for _ in 0..sc.run.n_steps() {
+            sim.step().unwrap();
+        }
+        sim.contact_force_n()[0]
+    };
+    let mut rdr = csv::Reader::from_path(dir.path().join("run.csv")).unwrap();
+    let col = rdr
+        .headers()
+        .unwrap()
+        .iter()
+        .position(|h| h == "contact_force_w1_n")
+        .unwrap();
+    let last: f64 = rdr.records().last().unwrap().unwrap()[col].parse().unwrap();
+    assert_eq!(last, run(&sc));
+    let mut paper = sc.clone();
+    paper.track = railtwin_model::TrackParams {
+        elements_per_spacing: 2,
+        ..Default::default()
+    };
+    assert_ne!(last, run(&paper));
+}

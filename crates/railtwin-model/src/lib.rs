@@ -6,7 +6,8 @@
 //!
 //! - [`vehicle`]: the 10-DOF multibody vehicle (Eqs. 1-10, 12);
 //! - [`rail`]: the Euler-Bernoulli rail of Hermite elements on discrete fasteners with
-//!   invalidation factors (Eqs. 13-19);
+//!   invalidation factors (Eqs. 13-19); as options, a Timoshenko rail and rail pads of
+//!   finite length;
 //! - [`contact`]: the Hertz contact with loss of contact (Eq. 11);
 //! - [`newmark`]: Newmark-beta time integration;
 //! - [`simulation`]: the coupled stepper (Section 3), started from static equilibrium;

@@ -177,7 +177,8 @@ pub struct RailBeam {
     pub mass_blocks: NodeBlocks,
     /// Stiffness: rail bending (Eq. 15) plus the fastener springs.
     pub stiffness: SymBanded,
-    /// Damping: the fastener dashpots, on the displacement DOFs (diagonal), N s/m.
+    /// Damping: the fastener dashpots, on the displacement DOFs (diagonal), N s/m. All zero
+    /// with rail pads, whose damping is [`Self::pad_damping`].
     pub damping_diag: Vec<f64>,
     /// Fasteners: node index, position (m), stiffness (N/m), damping (N s/m).
     pub fasteners: Vec<Fastener>,

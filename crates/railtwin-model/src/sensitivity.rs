@@ -57,7 +57,9 @@ pub struct FastenerTerm {
 }
 
 /// A parameter of the track's support: it changes the stiffness and damping of one or more
-/// fasteners linearly (`K = K_0 + p sum dk_i e_i e_i^T`, the same for `C`). The invalidation
+/// fasteners linearly (`K = K_0 + p sum dk_i S_i`, the same for `C`, with `S_i` the support
+/// matrix of fastener `i`: `e_i e_i^T` at its node for a point fastener, the pad's foundation
+/// matrix with `track.pad_length_m > 0`, [`crate::rail::RailBeam::support_pattern`]). The invalidation
 /// factor of one fastener is one term with `dk = -factor k_f`, `dc = -damping_factor c_f`; a
 /// global stiffness scale is a term on every fastener.
 #[derive(Debug, Clone, PartialEq, Default)]
