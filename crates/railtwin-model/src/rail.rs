@@ -14,7 +14,7 @@ use crate::banded::SymBanded;
 use crate::scenario::{grid_index, RailBeamTheory, Scenario};
 
 /// Where a point load or a read-out sits on the rail: the four DOFs of its element and the
-/// Hermite weights. A clamped DOF has weight 0 (and index 0, so it can be read safely).
+/// shape-function weights. A clamped DOF has weight 0 (and index 0, so it can be read safely).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RailPoint {
     /// Element index.
@@ -69,8 +69,8 @@ pub fn hermite(xi: f64, l: f64) -> [f64; 4] {
     ]
 }
 
-/// Displacement shape functions of the Timoshenko element of Friedman & Kosmatka (1993),
-/// Eq. 10 (the interdependent interpolation, exact for a beam loaded only at its nodes) at
+/// Displacement shape functions of the Timoshenko element of Friedman & Kosmatka (1993)
+/// (the interdependent interpolation, exact for a beam loaded only at its nodes) at
 /// `xi` in an element of length `l` (m) with the shear parameter `phi = 12 E I / (kappa G A
 /// l^2)`: `N1..N4` of `[u_j, th_j, u_j+1, th_j+1]`, `th` the rotation of the section. At
 /// `phi = 0` they are the Hermite functions.
@@ -85,7 +85,7 @@ pub fn timoshenko_shape(xi: f64, l: f64, phi: f64) -> [f64; 4] {
     ]
 }
 
-/// Rotation shape functions of the same element (Friedman & Kosmatka 1993, Eq. 10): the
+/// Rotation shape functions of the same element (Friedman & Kosmatka 1993): the
 /// section rotation `th(xi) = sum N_k q_k`, rad per unit nodal DOF (1/m for the
 /// displacements, dimensionless for the rotations).
 pub fn timoshenko_rotation_shape(xi: f64, l: f64, phi: f64) -> [f64; 4] {
@@ -99,8 +99,8 @@ pub fn timoshenko_rotation_shape(xi: f64, l: f64, phi: f64) -> [f64; 4] {
     ]
 }
 
-/// Stiffness of the Timoshenko element (Friedman & Kosmatka 1993, Eq. 13; Przemieniecki's
-/// exact matrix): `E I / ((1 + phi) l^3) [...]`, `ei` in N m^2, `l` in m, `phi` the shear
+/// Stiffness of the Timoshenko element (Friedman & Kosmatka 1993; Przemieniecki's exact
+/// matrix): `E I / ((1 + phi) l^3) [...]`, `ei` in N m^2, `l` in m, `phi` the shear
 /// parameter. At `phi = 0` it is [`element_stiffness`].
 pub fn timoshenko_element_stiffness(ei_n_m2: f64, l: f64, phi: f64) -> [[f64; 4]; 4] {
     let c = ei_n_m2 / ((1.0 + phi) * l * l * l);
@@ -113,7 +113,7 @@ pub fn timoshenko_element_stiffness(ei_n_m2: f64, l: f64, phi: f64) -> [[f64; 4]
     k.map(|row| row.map(|v| c * v))
 }
 
-/// Consistent mass of the Timoshenko element (Friedman & Kosmatka 1993, Eqs. 14a-b): the
+/// Consistent mass of the Timoshenko element (Friedman & Kosmatka 1993): the
 /// translational part `m l / (210 (1 + phi)^2) [...]` (`m` kg/m) plus the rotary part
 /// `rho_i / (30 (1 + phi)^2 l) [...]` (`rho_i = rho I` kg m). At `phi = 0` and `rho_i = 0` it
 /// is [`element_mass`].
