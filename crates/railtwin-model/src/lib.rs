@@ -6,7 +6,8 @@
 //!
 //! - [`vehicle`]: the 10-DOF multibody vehicle (Eqs. 1-10, 12);
 //! - [`rail`]: the Euler-Bernoulli rail of Hermite elements on discrete fasteners with
-//!   invalidation factors (Eqs. 13-19);
+//!   invalidation factors (Eqs. 13-19); as options, a Timoshenko rail and rail pads of
+//!   finite length;
 //! - [`contact`]: the Hertz contact with loss of contact (Eq. 11);
 //! - [`newmark`]: Newmark-beta time integration;
 //! - [`simulation`]: the coupled stepper (Section 3), started from static equilibrium;
@@ -35,8 +36,8 @@ pub mod verify;
 pub use error::ModelError;
 pub use irregularity::{IrregularityParams, RailProfile, Spectrum};
 pub use scenario::{
-    ContactParams, FailedFastener, FastenerStiffness, OutputParams, RunParams, Scenario,
-    TrackParams, VehicleParams,
+    ContactParams, FailedFastener, FastenerStiffness, OutputParams, RailBeamTheory, RunParams,
+    Scenario, TrackParams, VehicleParams,
 };
 pub use sensitivity::{FastenerTerm, Sensitivities, SupportParam};
 pub use simulation::{ModelState, Simulation, SolverStats, StepInfo, STATE_VERSION};
