@@ -266,21 +266,24 @@ fn check_points(
         if !p[0].is_finite() || !p[1].is_finite() {
             return Err(err(i, (format!("{p:?}"), "finite x_m and z_m")));
         }
-        if p[1].abs() > MAX_PROFILE_DEPTH_M {
-            return Err(err(
-                i,
-                (
-                    format!("z_m = {}", p[1]),
-                    "|z_m| <= 0.05 m (profiles are in metres: 1 mm = 0.001)",
-                ),
-            ));
-        }
         if i > 0 && p[0] <= points[i - 1][0] {
             return Err(err(
                 i,
                 (
                     format!("x_m = {} after {}", p[0], points[i - 1][0]),
                     "x_m strictly increasing",
+                ),
+            ));
+        }
+    }
+    // The order first (a list out of order is the first thing to mend), then the depth.
+    for (i, p) in points.iter().enumerate() {
+        if p[1].abs() > MAX_PROFILE_DEPTH_M {
+            return Err(err(
+                i,
+                (
+                    format!("z_m = {}", p[1]),
+                    "|z_m| <= 0.05 m (profiles are in metres: 1 mm = 0.001)",
                 ),
             ));
         }
