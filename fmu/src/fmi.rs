@@ -97,26 +97,7 @@ pub fn allowed(call: Call, phase: Phase) -> bool {
     }
 }
 
-/// Log categories of the FMU (declared in modelDescription.xml).
-pub const LOG_CATEGORIES: &[(&str, &str)] = &[
-    (
-        "logEvents",
-        "Initialization, early stops, state save and restore",
-    ),
-    ("logStatusWarning", "Messages with status fmi2Warning"),
-    (
-        "logStatusDiscard",
-        "Messages with status fmi2Discard (the model cannot go on)",
-    ),
-    (
-        "logStatusError",
-        "Messages with status fmi2Error (always passed to the logger)",
-    ),
-    (
-        "logStatusFatal",
-        "Messages with status fmi2Fatal (always passed to the logger)",
-    ),
-];
+pub use crate::variables::LOG_CATEGORIES;
 
 /// Category of a message of status `s`.
 pub fn category_of(s: Status) -> &'static str {

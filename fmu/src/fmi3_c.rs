@@ -57,31 +57,9 @@ pub const fmi3Error: fmi3Status = 3;
 pub type fmi3LogMessageCallback =
     unsafe extern "C" fn(fmi3InstanceEnvironment, fmi3Status, fmi3String, fmi3String);
 
-/// FMI 2.0 names in messages of the shared layer and their FMI 3.0 names, in the order they
-/// are applied (longest first); any other `fmi2` becomes `fmi3`.
-const RENAMES: &[(&str, &str)] = &[
-    ("fmi2SerializedFMUstateSize", "fmi3SerializedFMUStateSize"),
-    ("fmi2DeSerializeFMUstate", "fmi3DeserializeFMUState"),
-    ("fmi2SerializeFMUstate", "fmi3SerializeFMUState"),
-    ("fmi2GetFMUstate", "fmi3GetFMUState"),
-    ("fmi2SetFMUstate", "fmi3SetFMUState"),
-    ("fmi2FreeFMUstate", "fmi3FreeFMUState"),
-    ("fmi2SetupExperiment", "fmi3EnterInitializationMode"),
-    ("fmi2Instantiate", "fmi3InstantiateCoSimulation"),
-    (
-        "fmi2Terminated is true, fmi2LastSuccessfulTime",
-        "terminateSimulation is true, lastSuccessfulTime",
-    ),
-    ("fmuGUID", "instantiationToken"),
-    ("fmuResourceLocation", "resourcePath"),
-    ("fmi2", "fmi3"),
-];
-
 /// A message of the shared FMI layer with FMI 3.0 names.
 pub fn fmi3_message(m: &str) -> String {
-    RENAMES
-        .iter()
-        .fold(m.to_string(), |acc, (a, b)| acc.replace(a, b))
+    crate::text::fmi3_text(m)
 }
 
 /// The host's FMI 3.0 logger.

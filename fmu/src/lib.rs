@@ -13,6 +13,12 @@
 //! - [`fmi2_c`]: the C ABI, the only file with raw pointers and `unsafe`;
 //! - [`model_description`]: `modelDescription.xml` generated from the table.
 //!
+//! The modules depend on each other in one direction (checked by `tests/module_layers.rs`):
+//! [`text`] and [`uri`] (leaves); the variable table ([`variables`], [`variables_fmi3`]); the
+//! descriptions ([`model_description_common`], [`model_description_fmi3`],
+//! [`model_description`]); the FMI state machine and the model glue ([`fmi`], [`model`]); the
+//! library destructor and the C ABI ([`unload`], [`fmi2_c`], [`fmi3_c`]).
+//!
 //! No global mutable state: the table is built once per load of the library, immutable, and
 //! freed by the library destructor ([`unload`]: ELF `.fini_array`, Windows `DllMain`) when the host unloads the FMU (a load/unload loop keeps
 //! its memory flat); each instance owns its model. Many instances may run in many threads.
@@ -22,7 +28,9 @@ pub mod fmi2_c;
 pub mod fmi3_c;
 pub mod model;
 pub mod model_description;
+pub mod model_description_common;
 pub mod model_description_fmi3;
+pub mod text;
 pub mod unload;
 pub mod uri;
 pub mod variables;

@@ -15,10 +15,12 @@ use railtwin_model::{
 use serde::{Deserialize, Serialize};
 
 use crate::fmi::{Model, StepOutcome};
+use crate::text::num;
 use crate::variables::{
     default_sensor_x_m, fastener_positions_m, table, Binding, Causality, Output, Variable,
     N_FASTENER_GAMMAS, N_SENSORS,
 };
+pub use crate::variables_fmi3::ArrayKind;
 
 /// The railtwin model as an FMU model.
 pub struct RailtwinModel {
@@ -47,14 +49,6 @@ pub struct Arrays {
     pub stiffness_factor: Vec<f64>,
     /// `sensor_x_m`: positions of the rail sensors, m.
     pub sensor_x_m: Vec<f64>,
-}
-
-/// One of the arrays of [`Arrays`].
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum ArrayKind {
-    Gamma,
-    StiffnessFactor,
-    SensorX,
 }
 
 impl Arrays {
@@ -317,7 +311,7 @@ pub fn scenario_from(values: &[f64], arrays: &Arrays) -> Result<Scenario, String
              (shorten the track or coarsen the mesh)",
             sc.track.x_start_m,
             sc.track.x_end_m,
-            crate::model_description::num(sc.track.fastener_spacing_m),
+            num(sc.track.fastener_spacing_m),
             sc.track.elements_per_spacing
         ));
     }

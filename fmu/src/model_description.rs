@@ -10,59 +10,16 @@
 
 use quick_xml::events::{BytesDecl, Event};
 use quick_xml::Writer;
-use railtwin_model::Scenario;
 
-use crate::fmi::LOG_CATEGORIES;
-use crate::variables::{
-    table, Causality, Initial, VarType, Variability, Variable, MODEL_IDENTIFIER, MODEL_NAME, UNITS,
+pub use crate::model_description_common::DEFAULT_STEP_SIZE_S;
+use crate::model_description_common::{
+    causality, initial, into_text, variability, write_units_categories_experiment, GENERATION_TOOL,
+    MODEL_DESCRIPTION, W,
 };
-
-/// The model's description in modelDescription.xml (FMI 2.0 and 3.0).
-pub(crate) const MODEL_DESCRIPTION: &str = "Metro vehicle (10 DOF) on a direct-fixation track with failed rail fasteners: Euler-Bernoulli rail of Hermite elements on discrete fasteners, Hertz contact, Newmark-beta (Wang, Mao & Hu 2015, corrected as in docs/model.md)";
-
-/// `generationTool` of modelDescription.xml.
-pub(crate) const GENERATION_TOOL: &str = "railtwin-fmu (generated from fmu/src/variables.rs)";
-
-/// Communication step of the default experiment, s (1 ms: ten internal steps of 0.1 ms).
-pub const DEFAULT_STEP_SIZE_S: f64 = 1e-3;
-
-/// A number as xs:double text that reads back to the same f64: plain decimals, and the
-/// exponent form for magnitudes below 1e-15 or from 1e21 on (the smallest positive f64 as
-/// `2.2250738585072014e-308`, not 300 zeros).
-pub(crate) fn num(x: f64) -> String {
-    let a = x.abs();
-    if a != 0.0 && !(1e-15..1e21).contains(&a) {
-        format!("{x:e}")
-    } else {
-        format!("{x}")
-    }
-}
-
-pub(crate) fn causality(c: Causality) -> &'static str {
-    match c {
-        Causality::Parameter => "parameter",
-        Causality::Input => "input",
-        Causality::Output => "output",
-        Causality::Local => "local",
-    }
-}
-
-pub(crate) fn variability(v: Variability) -> &'static str {
-    match v {
-        Variability::Fixed => "fixed",
-        Variability::Discrete => "discrete",
-        Variability::Continuous => "continuous",
-    }
-}
-
-pub(crate) fn initial(i: Initial) -> &'static str {
-    match i {
-        Initial::Exact => "exact",
-        Initial::Calculated => "calculated",
-    }
-}
-
-pub(crate) type W = Writer<Vec<u8>>;
+use crate::text::num;
+use crate::variables::{
+    table, Causality, Initial, VarType, Variable, MODEL_IDENTIFIER, MODEL_NAME,
+};
 
 fn scalar_variable(w: &mut W, v: &Variable) -> std::io::Result<()> {
     let vr = v.vr.to_string();
@@ -111,63 +68,6 @@ fn scalar_variable(w: &mut W, v: &Variable) -> std::io::Result<()> {
             w.create_element(tag).with_attributes(a).write_empty()?;
             Ok(())
         })?;
-    Ok(())
-}
-
-/// `<UnitDefinitions>`, `<LogCategories>` and `<DefaultExperiment>`: the same in FMI 2.0 and
-/// FMI 3.0.
-pub(crate) fn write_units_categories_experiment(w: &mut W) -> std::io::Result<()> {
-    let sc = Scenario::default();
-    let stop = sc.run.distance_m / sc.run.speed_m_s();
-    w.create_element("UnitDefinitions")
-        .write_inner_content(|w| {
-            for u in UNITS {
-                let el = w.create_element("Unit").with_attribute(("name", u.name));
-                match u.base {
-                    None => {
-                        el.write_empty()?;
-                    }
-                    Some((exp, factor)) => {
-                        el.write_inner_content(|w| {
-                            let names = ["kg", "m", "s", "rad"];
-                            let vals: Vec<(String, String)> = names
-                                .iter()
-                                .zip(exp)
-                                .filter(|(_, e)| *e != 0)
-                                .map(|(n, e)| (n.to_string(), e.to_string()))
-                                .collect();
-                            let mut a: Vec<(&str, &str)> =
-                                vals.iter().map(|(n, e)| (n.as_str(), e.as_str())).collect();
-                            let f = num(factor);
-                            if factor != 1.0 {
-                                a.push(("factor", &f));
-                            }
-                            w.create_element("BaseUnit")
-                                .with_attributes(a)
-                                .write_empty()?;
-                            Ok(())
-                        })?;
-                    }
-                }
-            }
-            Ok(())
-        })?;
-    w.create_element("LogCategories").write_inner_content(|w| {
-        for (name, desc) in LOG_CATEGORIES {
-            w.create_element("Category")
-                .with_attributes([("name", *name), ("description", *desc)])
-                .write_empty()?;
-        }
-        Ok(())
-    })?;
-    let (stop_s, step_s) = (num(stop), num(DEFAULT_STEP_SIZE_S));
-    w.create_element("DefaultExperiment")
-        .with_attributes([
-            ("startTime", "0"),
-            ("stopTime", stop_s.as_str()),
-            ("stepSize", step_s.as_str()),
-        ])
-        .write_empty()?;
     Ok(())
 }
 
@@ -251,7 +151,7 @@ fn build() -> std::io::Result<String> {
                     ("providesDirectionalDerivative", "false"),
                 ])
                 .write_empty()?;
-            write_units_categories_experiment(w)?;
+            write_units_categories_experiment(w, str::to_string)?;
             w.create_element("ModelVariables")
                 .write_inner_content(|w| {
                     for v in &t.vars {
@@ -293,13 +193,6 @@ fn build() -> std::io::Result<String> {
             Ok(())
         })?;
     Ok(into_text(w))
-}
-
-/// The text a writer wrote, with a final newline.
-pub(crate) fn into_text(w: W) -> String {
-    let mut s = String::from_utf8(w.into_inner()).expect("the writer writes UTF-8");
-    s.push('\n');
-    s
 }
 
 fn html_escape(s: &str) -> String {

@@ -14,10 +14,11 @@
 use quick_xml::events::{BytesDecl, Event};
 use quick_xml::Writer;
 
-use crate::model_description::{
-    causality, initial, into_text, num, variability, write_units_categories_experiment,
-    GENERATION_TOOL, MODEL_DESCRIPTION, W,
+use crate::model_description_common::{
+    causality, initial, into_text, variability, write_units_categories_experiment, GENERATION_TOOL,
+    MODEL_DESCRIPTION, W,
 };
+use crate::text::{fmi3_text, num};
 use crate::variables::{
     table, Causality, Initial, VarType, Variable, MODEL_IDENTIFIER, MODEL_NAME,
 };
@@ -80,7 +81,7 @@ fn variable(w: &mut W, v: &Var3) -> std::io::Result<()> {
                 .with_attributes([
                     ("name", s.name()),
                     ("valueReference", vr.as_str()),
-                    ("description", s.description()),
+                    ("description", fmi3_text(s.description()).as_str()),
                     ("causality", "structuralParameter"),
                     ("variability", "fixed"),
                     ("min", "1"),
@@ -109,7 +110,7 @@ fn variable(w: &mut W, v: &Var3) -> std::io::Result<()> {
     let mut attrs: Vec<(&str, String)> = vec![
         ("name", name.to_string()),
         ("valueReference", vr),
-        ("description", description.to_string()),
+        ("description", fmi3_text(description)),
         ("causality", causality(t.causality).to_string()),
         ("variability", variability(t.variability).to_string()),
     ];
@@ -198,7 +199,7 @@ fn build() -> std::io::Result<String> {
                     ("providesEvaluateDiscreteStates", "false"),
                 ])
                 .write_empty()?;
-            write_units_categories_experiment(w)?;
+            write_units_categories_experiment(w, fmi3_text)?;
             w.create_element("ModelVariables")
                 .write_inner_content(|w| {
                     for v in &vars {

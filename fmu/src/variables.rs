@@ -41,6 +41,28 @@ pub fn default_sensor_x_m(i: usize) -> f64 {
     65.2 + i as f64 * 0.3125
 }
 
+/// Log categories of the FMU (declared in modelDescription.xml; the FMI layer files its
+/// messages under them).
+pub const LOG_CATEGORIES: &[(&str, &str)] = &[
+    (
+        "logEvents",
+        "Initialization, early stops, state save and restore",
+    ),
+    ("logStatusWarning", "Messages with status fmi2Warning"),
+    (
+        "logStatusDiscard",
+        "Messages with status fmi2Discard (the model cannot go on)",
+    ),
+    (
+        "logStatusError",
+        "Messages with status fmi2Error (always passed to the logger)",
+    ),
+    (
+        "logStatusFatal",
+        "Messages with status fmi2Fatal (always passed to the logger)",
+    ),
+];
+
 /// FMI base type of a variable.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum VarType {

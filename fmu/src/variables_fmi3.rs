@@ -13,7 +13,6 @@
 //! order. Nothing is declared twice: the FMI 3.0 description and the FMI 3.0 C ABI read the
 //! table through this module.
 
-use crate::model::ArrayKind;
 use crate::variables::{table, Binding, Output, Variable, N_FASTENER_GAMMAS, N_SENSORS};
 
 /// Value reference of `n_fasteners` (outside the table's range, so that the table may grow).
@@ -74,6 +73,14 @@ impl Size {
             Size::Sensors => "Number of rail sensors: the length of sensor_x_m and sensor_rail_displacement_m (structural parameter: set it in Configuration Mode; new sensors start at 65.2 m + i * 0.3125 m)",
         }
     }
+}
+
+/// One of the parameter arrays of FMI 3.0 (the model holds them: `crate::model::Arrays`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ArrayKind {
+    Gamma,
+    StiffnessFactor,
+    SensorX,
 }
 
 /// What an array holds.

@@ -45,10 +45,10 @@
   </UnitDefinitions>
   <LogCategories>
     <Category name="logEvents" description="Initialization, early stops, state save and restore"/>
-    <Category name="logStatusWarning" description="Messages with status fmi2Warning"/>
-    <Category name="logStatusDiscard" description="Messages with status fmi2Discard (the model cannot go on)"/>
-    <Category name="logStatusError" description="Messages with status fmi2Error (always passed to the logger)"/>
-    <Category name="logStatusFatal" description="Messages with status fmi2Fatal (always passed to the logger)"/>
+    <Category name="logStatusWarning" description="Messages with status fmi3Warning"/>
+    <Category name="logStatusDiscard" description="Messages with status fmi3Discard (the model cannot go on)"/>
+    <Category name="logStatusError" description="Messages with status fmi3Error (always passed to the logger)"/>
+    <Category name="logStatusFatal" description="Messages with status fmi3Fatal (always passed to the logger)"/>
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="4.5" stepSize="0.001"/>
   <ModelVariables>
@@ -59,7 +59,7 @@
     <Float64 name="run.x_front_start_m" valueReference="1" description="Position of the leading wheelset at the start time (x = 0 in the paper)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0"/>
     <Float64 name="run.dt_s" valueReference="2" description="Internal Newmark time step: a communication step is sub-stepped with it, landing on the communication point (within 1e-6 of it); no internal step is shorter than 1 % of it (a shorter rest is folded into the last step)" causality="parameter" variability="fixed" initial="exact" unit="s" min="2.2250738585072014e-308" max="0.01" start="0.0001"/>
     <Float64 name="run.tolerance_m" valueReference="3" description="Convergence tolerance of the wheel/rail coupling iteration (paper Eq. 21: 1e-6 m)" causality="parameter" variability="fixed" initial="exact" unit="m" min="2.2250738585072014e-308" start="0.000001"/>
-    <Int32 name="run.max_iterations" valueReference="4" description="Largest number of coupling iterations in one time step; more ends the run (fmi2Discard)" causality="parameter" variability="fixed" initial="exact" min="1" max="10000" start="50"/>
+    <Int32 name="run.max_iterations" valueReference="4" description="Largest number of coupling iterations in one time step; more ends the run (fmi3DoStep returns terminateSimulation = true)" causality="parameter" variability="fixed" initial="exact" min="1" max="10000" start="50"/>
     <Float64 name="run.gravity_m_s2" valueReference="5" description="Gravitational acceleration (docs/model.md: 9.8)" causality="parameter" variability="fixed" initial="exact" unit="m/s2" min="2.2250738585072014e-308" start="9.8"/>
     <Float64 name="vehicle.carbody_mass_kg" valueReference="6" description="Car body mass m_v (Table 1)" causality="parameter" variability="fixed" initial="exact" unit="kg" min="2.2250738585072014e-308" start="21800"/>
     <Float64 name="vehicle.bogie_mass_kg" valueReference="7" description="Mass of one bogie m_t (Table 1)" causality="parameter" variability="fixed" initial="exact" unit="kg" min="2.2250738585072014e-308" start="1300"/>
@@ -73,7 +73,7 @@
     <Float64 name="vehicle.bogie_half_spacing_m" valueReference="15" description="Half the distance between the bogie centres l_t (Table 1)" causality="parameter" variability="fixed" initial="exact" unit="m" min="2.2250738585072014e-308" start="6.3"/>
     <Float64 name="vehicle.axle_half_spacing_m" valueReference="16" description="Half the axle distance of a bogie l_w (Table 1)" causality="parameter" variability="fixed" initial="exact" unit="m" min="2.2250738585072014e-308" start="1.1"/>
     <Float64 name="track.x_start_m" valueReference="17" description="Position of the rail&apos;s first (clamped) end; must lie on the node grid" causality="parameter" variability="fixed" initial="exact" unit="m" start="-39.8"/>
-    <Float64 name="track.x_end_m" valueReference="18" description="Position of the rail&apos;s last (clamped) end; must lie on the node grid. The vehicle reaching it ends the run (fmi2Discard)" causality="parameter" variability="fixed" initial="exact" unit="m" start="125.2"/>
+    <Float64 name="track.x_end_m" valueReference="18" description="Position of the rail&apos;s last (clamped) end; must lie on the node grid. The vehicle reaching it ends the run (fmi3DoStep returns terminateSimulation = true)" causality="parameter" variability="fixed" initial="exact" unit="m" start="125.2"/>
     <Float64 name="track.first_fastener_x_m" valueReference="19" description="Origin of the fastener grid: fasteners sit at first_fastener_x_m + k * fastener_spacing_m" causality="parameter" variability="fixed" initial="exact" unit="m" start="-39.8"/>
     <Int32 name="track.elements_per_spacing" valueReference="20" description="Rail beam elements per fastener spacing (1 = the paper&apos;s mesh)" causality="parameter" variability="fixed" initial="exact" min="1" max="64" start="1"/>
     <Float64 name="track.rail_mass_kg_per_m" valueReference="21" description="Rail mass per unit length m_r (Table 2)" causality="parameter" variability="fixed" initial="exact" unit="kg/m" min="2.2250738585072014e-308" start="60.64"/>
@@ -120,7 +120,7 @@
     <Float64 name="fastener_stiffness_factor" valueReference="597" description="Stiffness factor of each fastener counted from the rail start (k = factor (1 - gamma) k_f; 1 = nominal; a random track bed draws these)" causality="parameter" variability="fixed" initial="exact" min="0" max="100" start="1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1">
       <Dimension valueReference="1000000"/>
     </Float64>
-    <String name="rail_profile_file" valueReference="1109" description="Path of a rail profile CSV (header x_m,z_m; m, downward positive; absolute or relative to the host&apos;s working directory), read at fmi2ExitInitializationMode; each wheel sees it at its position, added to rail_irregularity_m[j]. Empty: a smooth rail" causality="parameter" variability="fixed" initial="exact">
+    <String name="rail_profile_file" valueReference="1109" description="Path of a rail profile CSV (header x_m,z_m; m, downward positive; absolute or relative to the host&apos;s working directory), read at fmi3ExitInitializationMode; each wheel sees it at its position, added to rail_irregularity_m[j]. Empty: a smooth rail" causality="parameter" variability="fixed" initial="exact">
       <Start value=""/>
     </String>
   </ModelVariables>
