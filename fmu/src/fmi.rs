@@ -17,6 +17,7 @@
 
 use serde::{de::DeserializeOwned, Deserialize, Serialize};
 
+use crate::text::num;
 use crate::variables::{Causality, VarType, Variability, Variable};
 
 /// `fmi2Status`.
@@ -42,6 +43,36 @@ pub enum Phase {
     Terminated,
     Error,
     Fatal,
+}
+
+impl Phase {
+    /// The phase as messages name it: its name, and for the states reached by an error or an
+    /// early stop, what brought the instance there and what is still allowed (FMI 2.0.4,
+    /// section 4.2.4; FMI 3.0.2, section 4.2).
+    pub fn words(self) -> String {
+        match self {
+            Phase::Error => "Error (an earlier call returned fmi2Error; only getters, the FMU-state \
+                             functions, fmi2Terminate, fmi2Reset and fmi2FreeInstance are allowed)"
+                .into(),
+            Phase::Fatal => {
+                "Fatal (an earlier call returned fmi2Fatal; only fmi2FreeInstance is allowed)".into()
+            }
+            Phase::StepFailed => "StepFailed (the model stopped early; only getters, the FMU-state \
+                                  functions, fmi2Terminate, fmi2Reset and fmi2FreeInstance are allowed)"
+                .into(),
+            p => format!("{p:?}"),
+        }
+    }
+}
+
+/// A value of a variable of type `ty` as messages print it: integers and booleans as such,
+/// reals in their shortest round-trip form ([`num`]).
+pub fn value_words(ty: VarType, x: f64) -> String {
+    match ty {
+        VarType::Integer if x.is_finite() => format!("{}", x as i64),
+        VarType::Boolean => (x != 0.0).to_string(),
+        _ => num(x),
+    }
 }
 
 /// The calls of the interface, for the state machine.
@@ -304,7 +335,7 @@ impl<M: Model> Instance<M> {
         } else {
             self.fail(
                 Status::Error,
-                &format!("{func}: not allowed in phase {:?}", self.phase),
+                &format!("{func}: not allowed in phase {}", self.phase.words()),
             )
         }
     }
@@ -339,14 +370,21 @@ impl<M: Model> Instance<M> {
         if !start_s.is_finite() {
             return self.fail(
                 Status::Error,
-                &format!("fmi2SetupExperiment: startTime = {start_s} is not finite"),
+                &format!(
+                    "fmi2SetupExperiment: startTime = {} is not finite",
+                    num(start_s)
+                ),
             );
         }
         if let Some(stop) = stop_s {
             if !stop.is_finite() || stop < start_s {
                 return self.fail(
                     Status::Error,
-                    &format!("fmi2SetupExperiment: stopTime = {stop} must be finite and >= startTime = {start_s}"),
+                    &format!(
+                        "fmi2SetupExperiment: stopTime = {} must be finite and >= startTime = {}",
+                        num(stop),
+                        num(start_s)
+                    ),
                 );
             }
         }
@@ -480,7 +518,14 @@ impl<M: Model> Instance<M> {
         } else if v.causality == Causality::Local {
             "it is a computed (local) variable".to_string()
         } else {
-            format!("it is a fixed parameter and the phase is {:?} (set it before fmi2ExitInitializationMode)", self.phase)
+            match self.phase {
+                Phase::Error | Phase::Fatal | Phase::StepFailed => {
+                    format!("the phase is {}", self.phase.words())
+                }
+                p => format!(
+                    "it is a fixed parameter and the phase is {p:?} (set it before fmi2ExitInitializationMode)"
+                ),
+            }
         };
         self.fail(
             Status::Error,
@@ -504,12 +549,15 @@ impl<M: Model> Instance<M> {
         if !in_range {
             let range = format!(
                 "[{}, {}]",
-                v.min.map_or("-inf".into(), |m| m.to_string()),
-                v.max.map_or("inf".into(), |m| m.to_string())
+                v.min.map_or("-inf".into(), |m| value_words(v.ty, m)),
+                v.max.map_or("inf".into(), |m| value_words(v.ty, m))
             );
             return self.fail(
                 Status::Error,
-                &format!("{func}: {name} = {x} is outside its allowed range {range} (finite values only)"),
+                &format!(
+                    "{func}: {name} = {} is outside its allowed range {range} (finite values only)",
+                    value_words(v.ty, x)
+                ),
             );
         }
         Ok(())
@@ -571,13 +619,19 @@ impl<M: Model> Instance<M> {
         if !h_s.is_finite() || h_s <= 0.0 {
             return self.fail(
                 Status::Error,
-                &format!("fmi2DoStep: communicationStepSize = {h_s} must be finite and > 0"),
+                &format!(
+                    "fmi2DoStep: communicationStepSize = {} must be finite and > 0",
+                    num(h_s)
+                ),
             );
         }
         if !t_s.is_finite() {
             return self.fail(
                 Status::Error,
-                &format!("fmi2DoStep: currentCommunicationPoint = {t_s} is not finite"),
+                &format!(
+                    "fmi2DoStep: currentCommunicationPoint = {} is not finite",
+                    num(t_s)
+                ),
             );
         }
         let now = self.host_time_s.unwrap_or_else(|| self.model.time_s());
@@ -590,11 +644,14 @@ impl<M: Model> Instance<M> {
                 return self.fail(
                     Status::Error,
                     &format!(
-                        "fmi2DoStep: currentCommunicationPoint = {t_s} s is {:.4e} s {what} the end of the previous step, {now} s: \
-                         a gap in time (a skipped or repeated step?); this FMU accepts differences up to {:e} s \
-                         ({GAP_FRACTION} of communicationStepSize = {h_s} s); to go back in time, restore a state with fmi2SetFMUstate",
+                        "fmi2DoStep: currentCommunicationPoint = {} s is {:.4e} s {what} the end of the previous step, {} s: \
+                         a gap in time (a skipped or repeated step?); this FMU accepts differences up to {} s \
+                         ({GAP_FRACTION} of communicationStepSize = {} s); to go back in time, restore a state with fmi2SetFMUstate",
+                        num(t_s),
                         mismatch.abs(),
-                        GAP_FRACTION * h_s
+                        num(now),
+                        num(GAP_FRACTION * h_s),
+                        num(h_s)
                     ),
                 );
             }
@@ -602,10 +659,12 @@ impl<M: Model> Instance<M> {
             self.log(
                 Status::Warning,
                 &format!(
-                    "fmi2DoStep: currentCommunicationPoint = {t_s} s is {:.4e} s {what} the end of the previous step, {now} s \
+                    "fmi2DoStep: currentCommunicationPoint = {} s is {:.4e} s {what} the end of the previous step, {} s \
                      (more than rounding, {tol:.4e} s); the FMU steps from its own time to {} s",
+                    num(t_s),
                     mismatch.abs(),
-                    t_s + h_s
+                    num(now),
+                    num(t_s + h_s)
                 ),
             );
         }
@@ -616,12 +675,22 @@ impl<M: Model> Instance<M> {
                 if t_s >= stop - tol {
                     return self.fail(
                         Status::Error,
-                        &format!("fmi2DoStep: the step from {t_s} s to {t_end} s starts at or after stopTime = {stop} s (fmi2SetupExperiment)"),
+                        &format!(
+                            "fmi2DoStep: the step from {} s to {} s starts at or after stopTime = {} s (fmi2SetupExperiment)",
+                            num(t_s),
+                            num(t_end),
+                            num(stop)
+                        ),
                     );
                 }
                 self.log(
                     Status::Ok,
-                    &format!("fmi2DoStep: the step ends at {t_end} s, {:.4e} s after stopTime = {stop} s; computed (the model is defined beyond stopTime)", t_end - stop),
+                    &format!(
+                        "fmi2DoStep: the step ends at {} s, {:.4e} s after stopTime = {} s; computed (the model is defined beyond stopTime)",
+                        num(t_end),
+                        t_end - stop,
+                        num(stop)
+                    ),
                 );
             }
         }
@@ -639,7 +708,11 @@ impl<M: Model> Instance<M> {
                 self.host_time_s = None;
                 self.log(
                     Status::Discard,
-                    &format!("fmi2DoStep: the model stopped at t = {t} s: {reason}; fmi2Terminated is true, fmi2LastSuccessfulTime = {t}"),
+                    &format!(
+                        "fmi2DoStep: the model stopped at t = {} s: {reason}; fmi2Terminated is true, fmi2LastSuccessfulTime = {}",
+                        num(t),
+                        num(t)
+                    ),
                 );
                 Err(Status::Discard)
             }
@@ -721,7 +794,10 @@ impl<M: Model> Instance<M> {
                 self.host_time_s = s.host_time_s;
                 self.log(
                     Status::Ok,
-                    &format!("fmi2SetFMUstate: restored t = {} s", self.model.time_s()),
+                    &format!(
+                        "fmi2SetFMUstate: restored t = {} s",
+                        num(self.model.time_s())
+                    ),
                 );
                 Ok(())
             }

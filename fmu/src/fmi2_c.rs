@@ -1,4 +1,6 @@
-//! The C ABI of the FMU: the 34 `fmi2*` functions of FMI 2.0 Co-Simulation, and nothing else.
+//! The C ABI of the FMU: the 44 `fmi2*` functions of `fmi2Functions.h` (FMI 2.0: 25 common,
+//! 9 Co-Simulation, 10 Model Exchange), and nothing else. The Model Exchange functions are
+//! exported because loaders resolve the whole header; they return fmi2Error with a message.
 //!
 //! Every exported function is a one-line forward into [`guarded`] (or [`instantiate`] /
 //! [`free_instance`]) and a helper of this file. This file is the only place that touches raw
@@ -962,6 +964,44 @@ pub unsafe extern "C" fn fmi2GetStringStatus(
     })
 }
 
+/// `fmi2EventInfo` (FMI 2.0, Model Exchange): only its address travels here, never read.
+pub type fmi2EventInfo = c_void;
+
+/// The ten Model Exchange functions of `fmi2Functions.h` (FMI 2.0.4, section 3.2): exported
+/// because hosts and loaders (fmuloader) resolve every function of the header at load time,
+/// but this FMU is Co-Simulation only (`fmi2Instantiate` refuses `fmi2ModelExchange`), so each
+/// returns fmi2Error with a log message, and never reads its pointers.
+macro_rules! model_exchange_only {
+    ($($f:ident ( $($a:ident : $t:ty),* );)*) => {
+        $(
+            #[no_mangle]
+            pub unsafe extern "C" fn $f(c: fmi2Component, $($a: $t),*) -> fmi2Status {
+                $(let _ = $a;)*
+                guarded(c, stringify!($f), |i| {
+                    i.bad_argument(
+                        stringify!($f),
+                        "not supported: a Model Exchange function, and this FMU is Co-Simulation only \
+                         (modelDescription.xml has no <ModelExchange> element)",
+                    )
+                })
+            }
+        )*
+    };
+}
+
+model_exchange_only! {
+    fmi2EnterEventMode();
+    fmi2NewDiscreteStates(event_info: *mut fmi2EventInfo);
+    fmi2EnterContinuousTimeMode();
+    fmi2CompletedIntegratorStep(no_set_prior: fmi2Boolean, enter_event_mode: *mut fmi2Boolean, terminate: *mut fmi2Boolean);
+    fmi2SetTime(time: fmi2Real);
+    fmi2SetContinuousStates(x: *const fmi2Real, nx: usize);
+    fmi2GetDerivatives(derivatives: *mut fmi2Real, nx: usize);
+    fmi2GetEventIndicators(indicators: *mut fmi2Real, ni: usize);
+    fmi2GetContinuousStates(x: *mut fmi2Real, nx: usize);
+    fmi2GetNominalsOfContinuousStates(x_nominal: *mut fmi2Real, nx: usize);
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -1038,5 +1078,59 @@ mod tests {
             assert_eq!(fmi2Reset(c), fmi2Error);
             fmi2FreeInstance(c);
         }
+    }
+
+    #[test]
+    fn model_exchange_functions_are_errors_with_a_message() {
+        let log: Mutex<Vec<(i32, String)>> = Mutex::new(Vec::new());
+        // SAFETY: see `record`.
+        let logger = unsafe {
+            std::mem::transmute::<
+                extern "C" fn(
+                    *mut c_void,
+                    fmi2String,
+                    fmi2Status,
+                    fmi2String,
+                    fmi2String,
+                    fmi2String,
+                ),
+                fmi2CallbackLogger,
+            >(record)
+        };
+        let cb = fmi2CallbackFunctions {
+            logger: Some(logger),
+            allocateMemory: None,
+            freeMemory: None,
+            stepFinished: None,
+            componentEnvironment: (&log as *const Mutex<Vec<(i32, String)>>).cast_mut().cast(),
+        };
+        let guid = CString::new(crate::guid()).unwrap();
+        let c = instantiate(
+            c"me".as_ptr(),
+            fmi2CoSimulation,
+            guid.as_ptr(),
+            c"file:///tmp".as_ptr(),
+            &cb,
+            0,
+        );
+        assert!(!c.is_null());
+        // SAFETY: `c` is a live component; the Model Exchange stubs never read their
+        // pointers, so NULL ones are fine; a NULL component is an error, not a crash.
+        unsafe {
+            assert_eq!(fmi2EnterEventMode(c), fmi2Error);
+            assert_eq!(fmi2SetTime(std::ptr::null_mut(), 1.0), fmi2Error);
+            assert_eq!(fmi2GetDerivatives(c, std::ptr::null_mut(), 3), fmi2Error);
+        }
+        {
+            let l = log.lock().unwrap();
+            let (st, m) = l.first().unwrap();
+            assert_eq!(*st, 3);
+            assert!(
+                m.starts_with("fmi2EnterEventMode: not supported: a Model Exchange function"),
+                "{m}"
+            );
+        }
+        // SAFETY: `c` is live and freed once.
+        unsafe { fmi2FreeInstance(c) };
     }
 }

@@ -275,27 +275,16 @@ fn set_all(i: &mut Inst, func: &str, ty: Ty3, vrs: &[u32], values: &[f64]) -> Ca
     let mut k = 0;
     for v in &vars {
         match v {
+            // Only fmi3SetUInt64 reaches a structural parameter (`var_of` checks the type),
+            // with the host's integers: see `set_sizes`.
             Var3::Size(s) => {
-                let x = values[k];
-                k += 1;
-                if i.phase() != Phase::ConfigurationMode {
-                    return i.bad_argument(func, &format!("cannot set {} now (phase {:?}): a structural parameter is set in Configuration Mode (fmi3EnterConfigurationMode)", s.name(), i.phase()));
-                }
-                if !(x >= 1.0 && x <= s.max() as f64) {
-                    return i.bad_argument(
-                        func,
-                        &format!(
-                            "{} = {x} is outside its allowed range [1, {}]",
-                            s.name(),
-                            s.max()
-                        ),
-                    );
-                }
-                let n = Some(x as usize);
-                match s {
-                    Size::Fasteners => i.model.resize_arrays(n, None),
-                    Size::Sensors => i.model.resize_arrays(None, n),
-                }
+                return i.bad_argument(
+                    func,
+                    &format!(
+                        "{} is a UInt64 variable (set it with fmi3SetUInt64)",
+                        s.name()
+                    ),
+                )
             }
             Var3::Time => {
                 return i.bad_argument(func, "cannot set time (the independent variable)")
@@ -316,6 +305,56 @@ fn set_all(i: &mut Inst, func: &str, ty: Ty3, vrs: &[u32], values: &[f64]) -> Ca
                 }
                 k += n;
             }
+        }
+    }
+    Ok(())
+}
+
+/// `fmi3SetUInt64`: the structural parameters, with the host's integers as they are (never
+/// through an f64, so that a message prints the value the host passed).
+fn set_sizes(i: &mut Inst, func: &str, vrs: &[u32], values: &[u64]) -> CallResult<()> {
+    let vars = vrs
+        .iter()
+        .map(|vr| var_of(i, func, *vr, Ty3::UInt64))
+        .collect::<CallResult<Vec<_>>>()?;
+    check_count(i, func, &vars, values.len())?;
+    for (v, &x) in vars.iter().zip(values) {
+        let Var3::Size(s) = v else {
+            return i.bad_argument(func, "only the structural parameters are UInt64 variables");
+        };
+        match i.phase() {
+            Phase::ConfigurationMode => {}
+            p @ (Phase::Instantiated | Phase::InitializationMode | Phase::StepComplete) => {
+                return i.bad_argument(
+                    func,
+                    &format!(
+                        "cannot set {} in phase {p:?}: a structural parameter is set in \
+                         Configuration Mode (fmi3EnterConfigurationMode)",
+                        s.name()
+                    ),
+                )
+            }
+            p => {
+                return i.bad_argument(
+                    func,
+                    &format!("cannot set {}: the phase is {}", s.name(), p.words()),
+                )
+            }
+        }
+        if !(1..=s.max()).contains(&x) {
+            return i.bad_argument(
+                func,
+                &format!(
+                    "{} = {x} is outside its allowed range [1, {}]",
+                    s.name(),
+                    s.max()
+                ),
+            );
+        }
+        let n = usize::try_from(x).ok();
+        match s {
+            Size::Fasteners => i.model.resize_arrays(n, None),
+            Size::Sensors => i.model.resize_arrays(None, n),
         }
     }
     Ok(())
@@ -581,14 +620,42 @@ typed_access!(
     |x| x as i32,
     f64::from
 );
-typed_access!(
-    fmi3GetUInt64,
-    fmi3SetUInt64,
-    u64,
-    Ty3::UInt64,
-    |x| x as u64,
-    |x| x as f64
-);
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetUInt64(
+    c: fmi3Instance,
+    vr: *const fmi3ValueReference,
+    nvr: usize,
+    values: *mut u64,
+    n: usize,
+) -> fmi3Status {
+    guarded(c, "fmi3GetUInt64", |i| {
+        let (Some(vrs), Some(out)) = (slice(vr, nvr), slice_mut(values, n)) else {
+            return i.bad_argument("fmi3GetUInt64", NULL_ARRAYS);
+        };
+        // The sizes are at most MAX_FASTENERS: exact as f64.
+        let x = get_all(i, "fmi3GetUInt64", Ty3::UInt64, vrs, n)?;
+        for (o, x) in out.iter_mut().zip(x) {
+            *o = x as u64;
+        }
+        Ok(())
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SetUInt64(
+    c: fmi3Instance,
+    vr: *const fmi3ValueReference,
+    nvr: usize,
+    values: *const u64,
+    n: usize,
+) -> fmi3Status {
+    guarded(c, "fmi3SetUInt64", |i| {
+        let (Some(vrs), Some(vals)) = (slice(vr, nvr), slice(values, n)) else {
+            return i.bad_argument("fmi3SetUInt64", NULL_ARRAYS);
+        };
+        set_sizes(i, "fmi3SetUInt64", vrs, vals)
+    })
+}
 typed_access!(
     fmi3GetBoolean,
     fmi3SetBoolean,

@@ -365,3 +365,54 @@ fn bad_calls_are_errors_naming_what_is_wrong() {
     assert!(me.is_null());
     assert!(log.lock().unwrap()[0].1.contains("Co-Simulation only"));
 }
+
+/// The FMU's words: integers as the host passed them, floats in their shortest round-trip
+/// form, and the state the instance is really in.
+#[test]
+fn messages_print_the_host_values_and_name_the_real_state() {
+    let f = Fmu3::new();
+    // 2^64 - 1 (the largest UInt64) is 18446744073709551615; through an f64 it would read
+    // 18446744073709551616, printed 18446744073709552000.
+    let big = [u64::MAX];
+    // SAFETY: a live instance; the arrays hold one element.
+    unsafe {
+        assert_eq!(fmi3EnterConfigurationMode(f.c), fmi3OK);
+        let s = fmi3SetUInt64(f.c, &VR_N_FASTENERS, 1, big.as_ptr(), 1);
+        assert_eq!(s, fmi3Error);
+    }
+    assert!(
+        f.last_message().contains(
+            "n_fasteners = 18446744073709551615 is outside its allowed range [1, 1000000]"
+        ),
+        "{}",
+        f.last_message()
+    );
+    // The instance is now in the Error state (FMI 3.0.2, 2.3.2: after fmi3Error only
+    // getters, FMU-state functions, fmi3Terminate, fmi3Reset and fmi3FreeInstance), and the
+    // message says so, not that structural parameters belong to Configuration Mode.
+    let ten = [10u64];
+    // SAFETY: as above.
+    let s = unsafe { fmi3SetUInt64(f.c, &VR_N_FASTENERS, 1, ten.as_ptr(), 1) };
+    assert_eq!(s, fmi3Error);
+    let m = f.last_message();
+    assert!(
+        m.contains("the phase is Error (an earlier call returned fmi3Error")
+            && !m.contains("set in Configuration Mode")
+            && !m.contains("fmi2"),
+        "{m}"
+    );
+    // A must-be-positive minimum prints as the smallest positive normal f64,
+    // 2^-1022 = 2.2250738585072014e-308 (17 significant digits identify any f64), not as a
+    // 310-character decimal.
+    // SAFETY: a live instance.
+    assert_eq!(unsafe { fmi3Reset(f.c) }, fmi3OK);
+    f.enter_init();
+    assert_eq!(f.set(&[vr("run.dt_s")], &[0.0]), fmi3Error);
+    let m = f.last_message();
+    assert!(
+        m.contains("run.dt_s = 0 is outside its allowed range [2.2250738585072014e-308, 0.01]"),
+        "{m}"
+    );
+    let longest = m.split_whitespace().map(str::len).max().unwrap();
+    assert!(longest <= 30, "a {longest}-character word in {m}");
+}

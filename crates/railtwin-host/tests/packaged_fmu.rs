@@ -134,8 +134,61 @@ fn windows_dll_exports_only_fmi_functions_and_dllmain() {
     check_fmi_exports(&pe_exports(&path), &["DllMain"]);
 }
 
-/// The exports are the 34 functions of FMI 2.0 CS (fmi2Functions.h), the 75 of FMI 3.0
-/// (fmi3Functions.h, 3.0.2) and `extra`, nothing else.
+/// Every function `fmi2Functions.h` of FMI 2.0 declares: the 25 common to both interface types
+/// (FMI 2.0.4, section 2.1), the 9 of Co-Simulation (section 4.2) and the 10 of Model Exchange
+/// (section 3.2). A loader such as fmuloader resolves all 44, whatever the FMU's type.
+const FMI2_FUNCTIONS: [&str; 44] = [
+    // common
+    "fmi2GetTypesPlatform",
+    "fmi2GetVersion",
+    "fmi2SetDebugLogging",
+    "fmi2Instantiate",
+    "fmi2FreeInstance",
+    "fmi2SetupExperiment",
+    "fmi2EnterInitializationMode",
+    "fmi2ExitInitializationMode",
+    "fmi2Terminate",
+    "fmi2Reset",
+    "fmi2GetReal",
+    "fmi2GetInteger",
+    "fmi2GetBoolean",
+    "fmi2GetString",
+    "fmi2SetReal",
+    "fmi2SetInteger",
+    "fmi2SetBoolean",
+    "fmi2SetString",
+    "fmi2GetFMUstate",
+    "fmi2SetFMUstate",
+    "fmi2FreeFMUstate",
+    "fmi2SerializedFMUstateSize",
+    "fmi2SerializeFMUstate",
+    "fmi2DeSerializeFMUstate",
+    "fmi2GetDirectionalDerivative",
+    // Co-Simulation
+    "fmi2SetRealInputDerivatives",
+    "fmi2GetRealOutputDerivatives",
+    "fmi2DoStep",
+    "fmi2CancelStep",
+    "fmi2GetStatus",
+    "fmi2GetRealStatus",
+    "fmi2GetIntegerStatus",
+    "fmi2GetBooleanStatus",
+    "fmi2GetStringStatus",
+    // Model Exchange
+    "fmi2EnterEventMode",
+    "fmi2NewDiscreteStates",
+    "fmi2EnterContinuousTimeMode",
+    "fmi2CompletedIntegratorStep",
+    "fmi2SetTime",
+    "fmi2SetContinuousStates",
+    "fmi2GetDerivatives",
+    "fmi2GetEventIndicators",
+    "fmi2GetContinuousStates",
+    "fmi2GetNominalsOfContinuousStates",
+];
+
+/// The exports are the 44 functions of fmi2Functions.h ([`FMI2_FUNCTIONS`]), the 75 of
+/// FMI 3.0 (fmi3Functions.h, 3.0.2) and `extra`, nothing else.
 fn check_fmi_exports(names: &[String], extra: &[&str]) {
     let other: Vec<&String> = names
         .iter()
@@ -148,6 +201,14 @@ fn check_fmi_exports(names: &[String], extra: &[&str]) {
         "exports that are not fmi* or {extra:?}: {other:?}"
     );
     let count = |p: &str| names.iter().filter(|n| n.starts_with(p)).count();
-    assert_eq!(count("fmi2"), 34, "FMI 2.0 CS has 34 functions: {names:?}");
+    let mut fmi2: Vec<&str> = names
+        .iter()
+        .map(String::as_str)
+        .filter(|n| n.starts_with("fmi2"))
+        .collect();
+    fmi2.sort_unstable();
+    let mut expected = FMI2_FUNCTIONS.to_vec();
+    expected.sort_unstable();
+    assert_eq!(fmi2, expected, "the functions of fmi2Functions.h");
     assert_eq!(count("fmi3"), 75, "FMI 3.0 has 75 functions: {names:?}");
 }
