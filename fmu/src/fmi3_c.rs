@@ -36,7 +36,7 @@ use crate::fmi2_c::{
     c_str, c_string, free_instance, get_strings, guarded, guarded_component, into_component,
     set_debug_logging, set_strings, slice, slice_mut, write_out, Inst,
 };
-use crate::variables::VarType;
+use crate::variables::{element_name, VarType};
 use crate::variables_fmi3::{array_name, var3, Array, Size, Var3};
 
 /// `fmi3Instance`, `fmi3InstanceEnvironment` and `fmi3FMUState` are `void*`, as in FMI 2.0.
@@ -297,7 +297,7 @@ fn set_all(i: &mut Inst, func: &str, ty: Ty3, vrs: &[u32], values: &[f64]) -> Ca
                 i.check_call(Call::Set, func)?;
                 let n = count(i, v);
                 for (e, x) in values[k..k + n].iter().enumerate() {
-                    let name = format!("{}[{e}]", array_name(t));
+                    let name = element_name(array_name(t), e);
                     i.check_settable(func, t, &name, *x)?;
                     if let Array::Parameter(kind) = a {
                         i.model.set_array_element(*kind, e, *x);

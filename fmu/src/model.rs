@@ -17,8 +17,8 @@ use serde::{Deserialize, Serialize};
 use crate::fmi::{Model, StepOutcome};
 use crate::text::num;
 use crate::variables::{
-    default_sensor_x_m, fastener_positions_m, table, Binding, Causality, Output, Variable,
-    N_FASTENER_GAMMAS, N_SENSORS,
+    default_sensor_x_m, element_name, fastener_positions_m, table, Binding, Causality, Output,
+    Variable, N_FASTENER_GAMMAS, N_SENSORS,
 };
 pub use crate::variables_fmi3::ArrayKind;
 
@@ -198,11 +198,24 @@ impl RailtwinModel {
 }
 
 /// Scenario error messages name scenario keys; name the FMU variables instead where they
-/// differ (`output.rail_sensors_x_m[i]` is `sensor_x_m[i]`; the `k`-th entry of the failed
-/// fastener or stiffness list is the variable `fastener_gamma[i]` or
-/// `fastener_stiffness_factor[i]` it was built from).
-fn rename_keys(msg: &str, gamma_of_entry: &[usize], factor_of_entry: &[usize]) -> String {
-    let mut out = msg.replace("output.rail_sensors_x_m[", "sensor_x_m[");
+/// differ (the scenario's 0-based `output.rail_sensors_x_m[i]` is `sensor_x_m[i + 1]`; the
+/// `k`-th entry of the failed fastener or stiffness list is the variable `fastener_gamma[i + 1]`
+/// or `fastener_stiffness_factor[i + 1]` it was built from: FMI names count from 1).
+fn rename_keys(
+    msg: &str,
+    n_sensors: usize,
+    gamma_of_entry: &[usize],
+    factor_of_entry: &[usize],
+) -> String {
+    let mut out = msg.to_string();
+    for i in 0..n_sensors {
+        // `output.rail_sensors_x_m[i]` with its bracket closed: `[1]` does not match `[10]`,
+        // and a replaced name no longer starts with `output.`, so none is renamed twice.
+        out = out.replace(
+            &format!("output.rail_sensors_x_m[{i}]"),
+            &element_name("sensor_x_m", i),
+        );
+    }
     for (list, var, map) in [
         ("track.failed_fasteners", "fastener_gamma", gamma_of_entry),
         (
@@ -213,7 +226,7 @@ fn rename_keys(msg: &str, gamma_of_entry: &[usize], factor_of_entry: &[usize]) -
     ] {
         for (k, i) in map.iter().enumerate() {
             for field in [".gamma", ".factor", ".x_m"] {
-                out = out.replace(&format!("{list}[{k}]{field}"), &format!("{var}[{i}]"));
+                out = out.replace(&format!("{list}[{k}]{field}"), &element_name(var, *i));
             }
         }
     }
@@ -253,8 +266,10 @@ pub fn scenario_from(values: &[f64], arrays: &Arrays) -> Result<Scenario, String
     let (x0, x_end) = (sc.run.x_front_start_m, sc.track.x_end_m);
     if x0.is_finite() && x_end.is_finite() && x0 >= x_end {
         return Err(format!(
-            "invalid parameter run.x_front_start_m = {x0}: allowed is < track.x_end_m = {x_end} m, \
-             so that the front wheelset starts on the rail"
+            "invalid parameter run.x_front_start_m = {}: allowed is < track.x_end_m = {} m, \
+             so that the front wheelset starts on the rail",
+            num(x0),
+            num(x_end)
         ));
     }
     let positions = fastener_positions_m(&sc);
@@ -266,12 +281,13 @@ pub fn scenario_from(values: &[f64], arrays: &Arrays) -> Result<Scenario, String
         }
         let Some(&x_m) = positions.get(i) else {
             return Err(format!(
-                "fastener_gamma[{i}] = {g}, but the configured rail [{}, {}] m has only {} fasteners \
-                 (fastener_gamma[0] .. fastener_gamma[{}]); set it to 0 or lengthen the track",
-                sc.track.x_start_m,
-                sc.track.x_end_m,
-                positions.len(),
-                positions.len().saturating_sub(1)
+                "{} = {}, but the configured rail [{}, {}] m has only {n} fasteners \
+                 (fastener_gamma[1] .. fastener_gamma[{n}]); set it to 0 or lengthen the track",
+                element_name("fastener_gamma", i),
+                num(g),
+                num(sc.track.x_start_m),
+                num(sc.track.x_end_m),
+                n = positions.len(),
             ));
         };
         sc.track
@@ -286,12 +302,13 @@ pub fn scenario_from(values: &[f64], arrays: &Arrays) -> Result<Scenario, String
         }
         let Some(&x_m) = positions.get(i) else {
             return Err(format!(
-                "fastener_stiffness_factor[{i}] = {f}, but the configured rail [{}, {}] m has only {} fasteners \
-                 (fastener_stiffness_factor[0] .. [{}]); set it to 1 or lengthen the track",
-                sc.track.x_start_m,
-                sc.track.x_end_m,
-                positions.len(),
-                positions.len().saturating_sub(1)
+                "{} = {}, but the configured rail [{}, {}] m has only {n} fasteners \
+                 (fastener_stiffness_factor[1] .. [{n}]); set it to 1 or lengthen the track",
+                element_name("fastener_stiffness_factor", i),
+                num(f),
+                num(sc.track.x_start_m),
+                num(sc.track.x_end_m),
+                n = positions.len(),
             ));
         };
         sc.track.fastener_stiffness.push(FastenerStiffness {
@@ -301,8 +318,14 @@ pub fn scenario_from(values: &[f64], arrays: &Arrays) -> Result<Scenario, String
         });
         factor_of_entry.push(i);
     }
-    sc.validate()
-        .map_err(|e| rename_keys(&e.to_string(), &gamma_of_entry, &factor_of_entry))?;
+    sc.validate().map_err(|e| {
+        rename_keys(
+            &e.to_string(),
+            sensors.len(),
+            &gamma_of_entry,
+            &factor_of_entry,
+        )
+    })?;
     let elements = (sc.track.x_end_m - sc.track.x_start_m) / sc.element_length_m();
     if elements > MAX_RAIL_ELEMENTS as f64 {
         return Err(format!(

@@ -79,7 +79,7 @@ pub fn model_description_xml() -> String {
 /// The FMI version of a generated model description and of its `.fmu`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum FmiVersion {
-    /// FMI 2.0: scalar variables only (`fastener_gamma[i]`, i < 512; 16 sensors).
+    /// FMI 2.0: scalar variables only (`fastener_gamma[k]`, k = 1 .. 512; 16 sensors).
     V2,
     /// FMI 3.0: the fastener and sensor variables as arrays sized by structural parameters.
     V3,
@@ -229,10 +229,10 @@ Euler-Bernoulli rail (Hermite elements) on discrete spring-dashpot fasteners, co
 Newmark-beta from the static equilibrium at the start time. Displacements are positive downward, pitch positive front-down.</p>
 <h2>Use</h2>
 <ul>
-<li>Defaults are the paper's gamma = 1 case at 80 km/h: the fastener at x = 65.2 m (<code>fastener_gamma[168]</code>) has failed.
+<li>Defaults are the paper's gamma = 1 case at 80 km/h: the fastener at x = 65.2 m (<code>fastener_gamma[169]</code>) has failed.
 Start time 0, stop time 4.5 s (100 m), communication step 1 ms.</li>
-<li><code>fastener_gamma[i]</code> is the invalidation factor (0 healthy .. 1 failed) of the i-th fastener counted from the rail start
-<code>track.x_start_m</code>; fasteners sit at <code>track.first_fastener_x_m + k * track.fastener_spacing_m</code>. A nonzero gamma for a
+<li>Indexed names count from 1: <code>fastener_gamma[k]</code> is the invalidation factor (0 healthy .. 1 failed) of the k-th fastener counted from the rail start
+<code>track.x_start_m</code>; fasteners sit at <code>track.first_fastener_x_m + n * track.fastener_spacing_m</code> (n an integer). A nonzero gamma for a
 fastener beyond the configured rail is an error at fmi2ExitInitializationMode.</li>
 <li>All parameters are fixed: set them before fmi2ExitInitializationMode. The inputs <code>rail_irregularity_m[j]</code> (m, downward
 positive) may be set before every step and are held over it.</li>
@@ -240,8 +240,8 @@ positive) may be set before every step and are held over it.</li>
 <li>When the vehicle reaches a rail end or the coupling diverges, fmi2DoStep returns fmi2Discard, fmi2Terminated is true and
 fmi2LastSuccessfulTime gives the last time reached.</li>
 <li>The FMU state can be saved, restored and serialized (a versioned JSON document) and restored in another process.</li>
-<li>FMI 3.0: the variables <code>fastener_gamma[i]</code>, <code>fastener_stiffness_factor[i]</code>, <code>sensor_x_m[i]</code> and
-<code>sensor_rail_displacement_m[i]</code> of the table below are arrays of those names, of lengths <code>n_fasteners</code> (default 512)
+<li>FMI 3.0: the variables <code>fastener_gamma[k]</code>, <code>fastener_stiffness_factor[k]</code>, <code>sensor_x_m[k]</code> and
+<code>sensor_rail_displacement_m[k]</code> of the table below are arrays of those names, of lengths <code>n_fasteners</code> (default 512)
 and <code>n_sensors</code> (default 16), structural parameters set in Configuration Mode; an early stop is
 <code>terminateSimulation</code> with <code>lastSuccessfulTime</code>.</li>
 </ul>

@@ -11,14 +11,21 @@
 //! Naming (structured naming convention):
 //! - scenario parameters carry their scenario key, e.g. `vehicle.carbody_mass_kg`,
 //!   `track.fastener_spacing_m`, `run.speed_kmh` (units in the names, as in scenario files);
-//! - `fastener_gamma[i]`, i = 0 .. 511: the invalidation factor of the i-th fastener counted
-//!   from the rail start (`fastener_gamma[0]` is the first fastener at or after
+//! - one rule for every indexed name: `name[k]` counts from 1 (as Modelica and the hosts that
+//!   map `name[k]` onto arrays do; [`element_name`]);
+//! - `fastener_gamma[k]`, k = 1 .. 512: the invalidation factor of the k-th fastener counted
+//!   from the rail start (`fastener_gamma[1]` is the first fastener at or after
 //!   `track.x_start_m`). With the default track the paper's failed fastener at x = 65.2 m is
-//!   `fastener_gamma[168]` (start 1).
-//! - `sensor_x_m[i]`, i = 0 .. 15: positions of the rail sensors; their displacements are the
-//!   outputs `sensor_rail_displacement_m[i]`.
-//! - wheelsets and bogies are numbered from the front, 1-based, as in the paper:
+//!   `fastener_gamma[169]` (start 1), 168 spacings after the rail start;
+//!   `fastener_stiffness_factor[k]` likewise;
+//! - `sensor_x_m[k]`, k = 1 .. 16: positions of the rail sensors; their displacements are the
+//!   outputs `sensor_rail_displacement_m[k]`;
+//! - wheelsets and bogies are numbered from the front, as in the paper:
 //!   `contact_force_n[1]` is the leading wheelset.
+//!
+//! (Before 0.2.0 the fastener and sensor names counted from 0: old `fastener_gamma[k]` is new
+//! `fastener_gamma[k+1]`.) Inside the crate, indices (`Binding::FastenerGamma(i)`, ...) stay
+//! 0-based; only names add 1.
 
 use std::collections::HashMap;
 use std::sync::{PoisonError, RwLock};
@@ -27,16 +34,16 @@ use railtwin_model::scenario::MAX_STIFFNESS_FACTOR;
 use railtwin_model::Scenario;
 use sha2::{Digest, Sha256};
 
-/// Number of `fastener_gamma[i]` parameters.
+/// Number of `fastener_gamma[k]` parameters.
 pub const N_FASTENER_GAMMAS: usize = 512;
-/// Number of rail sensors (`sensor_x_m[i]` parameters and their outputs).
+/// Number of rail sensors (`sensor_x_m[k]` parameters and their outputs).
 pub const N_SENSORS: usize = 16;
 /// The model identifier: the binary is `binaries/linux64/railtwin.so`.
 pub const MODEL_IDENTIFIER: &str = "railtwin";
 /// Model name in modelDescription.xml.
 pub const MODEL_NAME: &str = "railtwin";
-/// Default sensor positions: sensor 0 on the paper's failed fastener (65.2 m), then every
-/// half fastener spacing ahead of it (fastener, mid-span, fastener, ...), m.
+/// Default sensor positions (`i` 0-based): sensor_x_m[1] on the paper's failed fastener
+/// (65.2 m), then every half fastener spacing ahead of it (fastener, mid-span, ...), m.
 pub fn default_sensor_x_m(i: usize) -> f64 {
     65.2 + i as f64 * 0.3125
 }
@@ -62,6 +69,12 @@ pub const LOG_CATEGORIES: &[(&str, &str)] = &[
         "Messages with status fmi2Fatal (always passed to the logger)",
     ),
 ];
+
+/// The FMI name of element `i` (0-based, as the crate indexes) of the indexed variable
+/// `base`: `base[i + 1]`, names count from 1.
+pub fn element_name(base: &str, i: usize) -> String {
+    format!("{base}[{}]", i + 1)
+}
 
 /// FMI base type of a variable.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -133,11 +146,11 @@ pub enum Binding {
         get: fn(&Scenario) -> u32,
         set: fn(&mut Scenario, u32),
     },
-    /// `fastener_gamma[i]`: the i-th fastener from the rail start.
+    /// `fastener_gamma[i + 1]`: the fastener `i` (0-based) from the rail start.
     FastenerGamma(usize),
-    /// `fastener_stiffness_factor[i]`: the i-th fastener from the rail start.
+    /// `fastener_stiffness_factor[i + 1]`: the fastener `i` (0-based) from the rail start.
     FastenerStiffness(usize),
-    /// `sensor_x_m[i]`.
+    /// `sensor_x_m[i + 1]` (`i` 0-based).
     SensorX(usize),
     /// `rail_irregularity_m[j]`: input, wheelset `j` (0-based).
     Irregularity(usize),
@@ -416,7 +429,7 @@ fn default_fastener_index(sc: &Scenario, x_m: f64) -> Option<usize> {
 
 /// Positions of the fasteners on the rail of a scenario, from the rail start, m: the grid
 /// `first_fastener_x_m + k * fastener_spacing_m` within `[x_start_m, x_end_m]`. Index `i`
-/// of this list is the `i` of `fastener_gamma[i]`.
+/// `i` (0-based) of this list is `fastener_gamma[i + 1]`.
 pub fn fastener_positions_m(sc: &Scenario) -> Vec<f64> {
     let t = &sc.track;
     let tol = 1e-6 * t.fastener_spacing_m;
@@ -659,8 +672,9 @@ fn build() -> Table {
         }
     }
     for (i, g) in default_gamma.iter().enumerate() {
+        let k = i + 1;
         b.push(
-            format!("fastener_gamma[{i}]"),
+            element_name("fastener_gamma", i),
             VarType::Real,
             Causality::Parameter,
             Variability::Fixed,
@@ -669,7 +683,7 @@ fn build() -> Table {
             (Some(0.0), Some(1.0)),
             None,
             format!(
-                "Invalidation factor of fastener {i} counted from the rail start \
+                "Invalidation factor of fastener {k} counted from the rail start (1 = the first) \
                  (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed)"
             ),
             Binding::FastenerGamma(i),
@@ -678,7 +692,7 @@ fn build() -> Table {
     // --- sensors ---
     for i in 0..N_SENSORS {
         b.push(
-            format!("sensor_x_m[{i}]"),
+            element_name("sensor_x_m", i),
             VarType::Real,
             Causality::Parameter,
             Variability::Fixed,
@@ -686,7 +700,10 @@ fn build() -> Table {
             Some(default_sensor_x_m(i)),
             (None, None),
             Some("m"),
-            format!("Position of rail sensor {i} along the track (must lie on the rail)"),
+            format!(
+                "Position of rail sensor {} along the track (must lie on the rail)",
+                i + 1
+            ),
             Binding::SensorX(i),
         );
     }
@@ -786,9 +803,12 @@ fn build() -> Table {
     }
     for i in 0..N_SENSORS {
         b.output(
-            format!("sensor_rail_displacement_m[{i}]"),
+            element_name("sensor_rail_displacement_m", i),
             Some("m"),
-            format!("Rail displacement at sensor {i} (at sensor_x_m[{i}], downward positive)"),
+            format!(
+                "Rail displacement at sensor {k} (at sensor_x_m[{k}], downward positive)",
+                k = i + 1
+            ),
             Output::Sensor(i),
         );
     }
@@ -801,8 +821,9 @@ fn build() -> Table {
     // --- fastener stiffness factors (after every other variable, so that the value
     // references of the variables above stay as they were) ---
     for i in 0..N_FASTENER_GAMMAS {
+        let k = i + 1;
         b.push(
-            format!("fastener_stiffness_factor[{i}]"),
+            element_name("fastener_stiffness_factor", i),
             VarType::Real,
             Causality::Parameter,
             Variability::Fixed,
@@ -811,7 +832,7 @@ fn build() -> Table {
             (Some(0.0), Some(MAX_STIFFNESS_FACTOR)),
             None,
             format!(
-                "Stiffness factor of fastener {i} counted from the rail start \
+                "Stiffness factor of fastener {k} counted from the rail start (1 = the first) \
                  (k = factor (1 - gamma) k_f; 1 = nominal; a random track bed draws these)"
             ),
             Binding::FastenerStiffness(i),
@@ -909,10 +930,11 @@ mod tests {
     }
 
     #[test]
-    fn paper_failed_fastener_is_gamma_168() {
-        // (65.2 - (-39.8)) / 0.625 = 168 spacings from the rail start.
+    fn paper_failed_fastener_is_gamma_169() {
+        // (65.2 - (-39.8)) / 0.625 = 168 spacings from the rail start: the 169th fastener,
+        // counting the one at the rail start as the first.
         let t = table();
-        let v = t.get(t.vr_of("fastener_gamma[168]").unwrap()).unwrap();
+        let v = t.get(t.vr_of("fastener_gamma[169]").unwrap()).unwrap();
         assert_eq!(v.start, Some(1.0));
         let ones = t
             .vars
@@ -920,6 +942,26 @@ mod tests {
             .filter(|v| matches!(v.binding, Binding::FastenerGamma(_)) && v.start != Some(0.0))
             .count();
         assert_eq!(ones, 1);
+    }
+
+    #[test]
+    fn indexed_names_count_from_1() {
+        let t = table();
+        for base in [
+            "fastener_gamma",
+            "fastener_stiffness_factor",
+            "sensor_x_m",
+            "sensor_rail_displacement_m",
+            "contact_force_n",
+            "rail_irregularity_m",
+        ] {
+            assert!(t.vr_of(&format!("{base}[0]")).is_none(), "{base}[0]");
+            assert!(t.vr_of(&format!("{base}[1]")).is_some(), "{base}[1]");
+        }
+        assert!(t.vr_of("fastener_gamma[512]").is_some());
+        assert!(t.vr_of("fastener_gamma[513]").is_none());
+        assert!(t.vr_of("sensor_x_m[16]").is_some());
+        assert!(t.vr_of("sensor_x_m[17]").is_none());
     }
 
     #[test]

@@ -70,7 +70,7 @@ impl Size {
     pub fn description(self) -> &'static str {
         match self {
             Size::Fasteners => "Number of fasteners the arrays fastener_gamma and fastener_stiffness_factor describe, counted from the rail start (structural parameter: set it in Configuration Mode; fasteners beyond the configured rail must keep gamma 0 and factor 1)",
-            Size::Sensors => "Number of rail sensors: the length of sensor_x_m and sensor_rail_displacement_m (structural parameter: set it in Configuration Mode; new sensors start at 65.2 m + i * 0.3125 m)",
+            Size::Sensors => "Number of rail sensors: the length of sensor_x_m and sensor_rail_displacement_m (structural parameter: set it in Configuration Mode; new sensor k, counted from 1, starts at 65.2 m + (k - 1) * 0.3125 m)",
         }
     }
 }
@@ -104,7 +104,7 @@ impl Array {
     /// Description in modelDescription.xml.
     pub fn description(self) -> &'static str {
         match self {
-            Array::Parameter(ArrayKind::Gamma) => "Invalidation factor of each fastener counted from the rail start, element 0 the first fastener at or after track.x_start_m (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed); the paper's failed fastener at 65.2 m is element 168 (0-based)",
+            Array::Parameter(ArrayKind::Gamma) => "Invalidation factor of each fastener counted from the rail start, element 1 the first fastener at or after track.x_start_m (elements count from 1 in messages, as names do: element k is C index k - 1) (k = (1 - gamma) k_f, c = (1 - gamma) c_f; 0 = healthy, 1 = failed); the paper's failed fastener at 65.2 m is element 169 (C index 168)",
             Array::Parameter(ArrayKind::StiffnessFactor) => "Stiffness factor of each fastener counted from the rail start (k = factor (1 - gamma) k_f; 1 = nominal; a random track bed draws these)",
             Array::Parameter(ArrayKind::SensorX) => "Position of each rail sensor along the track (must lie on the rail)",
             Array::SensorDisplacement => "Rail displacement at each sensor (at sensor_x_m, downward positive)",
@@ -175,7 +175,7 @@ pub fn array_starts(a: Array) -> Vec<Option<f64>> {
         .collect()
 }
 
-/// The base name of an array (the table's element name without `[i]`).
+/// The base name of an array (the table's element name without `[k]`).
 pub fn array_name(template: &Variable) -> &str {
     template
         .name
@@ -214,6 +214,6 @@ mod tests {
             array_starts(Array::Parameter(ArrayKind::Gamma))[168],
             Some(1.0)
         );
-        assert!(var3(table().vr_of("fastener_gamma[1]").unwrap()).is_none());
+        assert!(var3(table().vr_of("fastener_gamma[2]").unwrap()).is_none());
     }
 }

@@ -156,12 +156,12 @@ fn arrays_of_2000_fasteners_and_100_sensors_equal_a_scenario_built_by_hand() {
         ),
         fmi3OK
     );
-    assert_eq!(f.set(&[vr("fastener_gamma[0]")], &gamma), fmi3OK);
+    assert_eq!(f.set(&[vr("fastener_gamma[1]")], &gamma), fmi3OK);
     assert_eq!(
-        f.set(&[vr("fastener_stiffness_factor[0]")], &factor),
+        f.set(&[vr("fastener_stiffness_factor[1]")], &factor),
         fmi3OK
     );
-    assert_eq!(f.set(&[vr("sensor_x_m[0]")], &sensors), fmi3OK);
+    assert_eq!(f.set(&[vr("sensor_x_m[1]")], &sensors), fmi3OK);
     f.exit_init();
 
     let mut sc = Scenario::default();
@@ -184,7 +184,7 @@ fn arrays_of_2000_fasteners_and_100_sensors_equal_a_scenario_built_by_hand() {
     let mut sim = Simulation::new(&sc).unwrap();
     let outs = [
         vr("contact_force_n[1]"),
-        vr("sensor_rail_displacement_m[0]"),
+        vr("sensor_rail_displacement_m[1]"),
     ];
     for k in 0..300 {
         assert_eq!(f.step(k), (fmi3OK, false, k as f64 * H + H));
@@ -203,7 +203,7 @@ fn state_get_set_and_serialized_into_a_new_instance_continue_bit_for_bit() {
     f.enter_init();
     let mut gamma = vec![0.0; 300];
     gamma[168] = 1.0;
-    assert_eq!(f.set(&[vr("fastener_gamma[0]")], &gamma), fmi3OK);
+    assert_eq!(f.set(&[vr("fastener_gamma[1]")], &gamma), fmi3OK);
     f.exit_init();
     for k in 0..200 {
         f.step(k);
@@ -223,7 +223,7 @@ fn state_get_set_and_serialized_into_a_new_instance_continue_bit_for_bit() {
     );
     let outs = [
         vr("contact_force_n[1]"),
-        vr("sensor_rail_displacement_m[0]"),
+        vr("sensor_rail_displacement_m[1]"),
     ];
     let run = |f: &Fmu3| -> Vec<Vec<f64>> {
         (200..400)
@@ -307,7 +307,7 @@ fn bad_calls_are_errors_naming_what_is_wrong() {
     // SAFETY: a live instance.
     assert_eq!(unsafe { fmi3Reset(f.c) }, fmi3OK);
     f.enter_init();
-    assert_eq!(f.set(&[vr("fastener_gamma[0]")], &[0.0; 511]), fmi3Error);
+    assert_eq!(f.set(&[vr("fastener_gamma[1]")], &[0.0; 511]), fmi3Error);
     assert!(
         f.last_message()
             .contains("nValues = 511, but the value references hold 512 values"),
@@ -318,7 +318,7 @@ fn bad_calls_are_errors_naming_what_is_wrong() {
     assert_eq!(unsafe { fmi3Reset(f.c) }, fmi3OK);
     f.enter_init();
     // An element of the FMI 2.0 table that is not an FMI 3.0 variable.
-    assert_eq!(f.set(&[vr("fastener_gamma[1]")], &[0.5]), fmi3Error);
+    assert_eq!(f.set(&[vr("fastener_gamma[2]")], &[0.5]), fmi3Error);
     assert!(
         f.last_message().contains("unknown value reference"),
         "{}",
@@ -328,13 +328,13 @@ fn bad_calls_are_errors_naming_what_is_wrong() {
     assert_eq!(unsafe { fmi3Reset(f.c) }, fmi3OK);
     f.enter_init();
     let mut g = [0.0; 512];
-    g[400] = 1.0; // beyond the default rail's 265 fasteners
-    assert_eq!(f.set(&[vr("fastener_gamma[0]")], &g), fmi3OK);
+    g[400] = 1.0; // C index 400: fastener_gamma[401], beyond the default rail's 265 fasteners
+    assert_eq!(f.set(&[vr("fastener_gamma[1]")], &g), fmi3OK);
     // SAFETY: a live instance.
     assert_eq!(unsafe { fmi3ExitInitializationMode(f.c) }, fmi3Error);
     assert!(
         f.last_message()
-            .contains("fastener_gamma[400] = 1, but the configured rail")
+            .contains("fastener_gamma[401] = 1, but the configured rail")
             && f.last_message().starts_with("fmi3ExitInitializationMode"),
         "{}",
         f.last_message()
@@ -415,4 +415,17 @@ fn messages_print_the_host_values_and_name_the_real_state() {
     );
     let longest = m.split_whitespace().map(str::len).max().unwrap();
     assert!(longest <= 30, "a {longest}-character word in {m}");
+    // An array element is named as the FMI 2.0 variable is, counted from 1: the last of the
+    // 512 elements (C index 511) is fastener_gamma[512].
+    // SAFETY: a live instance.
+    assert_eq!(unsafe { fmi3Reset(f.c) }, fmi3OK);
+    f.enter_init();
+    let mut g = [0.0; 512];
+    g[511] = 1.5;
+    assert_eq!(f.set(&[vr("fastener_gamma[1]")], &g), fmi3Error);
+    let m = f.last_message();
+    assert!(
+        m.contains("fastener_gamma[512] = 1.5 is outside its allowed range [0, 1]"),
+        "{m}"
+    );
 }

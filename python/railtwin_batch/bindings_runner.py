@@ -4,7 +4,7 @@ communication step, any number of fasteners, the GIL released while the model ru
 Dask worker threads run in parallel).
 
 The run is the FMU's: the same parameters (a spec's FMU variable names are scenario keys,
-``fastener_gamma[i]`` is the i-th fastener of :class:`TrackGrid`), the output sampled every
+``fastener_gamma[i + 1]`` is fastener ``i`` of :class:`TrackGrid`), the output sampled every
 ``step_s`` (``output.every_n_steps = step_s / dt_s``), the same summary row (see
 :func:`railtwin_batch.fmu_runner.summarise`). A run the model refuses or that fails is a row
 with ``status = "failed"`` and the bindings' message (the CLI's), never an exception.

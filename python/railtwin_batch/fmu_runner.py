@@ -72,10 +72,11 @@ class RunSpec:
         step_s: communication step, s (the internal Newmark step is ``dt_s``).
         dt_s: internal time step, s (None: the FMU's default, the paper's 1e-4 s).
         settle_m: metres of travel left out of the extremes (start-up transient), m.
-        fastener_gamma: optional per-fastener gammas by index ``i`` of ``fastener_gamma[i]``;
+        fastener_gamma: optional per-fastener gammas by 0-based fastener index ``i`` (the FMU's
+            ``fastener_gamma[i + 1]``: its names count from 1);
             overrides ``failed_fasteners`` where both name a fastener.
         fastener_stiffness: optional per-fastener stiffness factors by index ``i`` of
-            ``fastener_stiffness_factor[i]`` (Monte Carlo designs; k_i = s_i (1 - gamma_i) kf).
+            ``fastener_stiffness_factor[i + 1]`` (Monte Carlo designs; k_i = s_i (1 - gamma_i) kf).
         extra: other FMU parameters by FMU variable name (e.g. ``track.elements_per_spacing``).
         rail_profile_file: optional path of a rail profile CSV (header ``x_m,z_m``, m,
             downward positive) for the FMU's String parameter ``rail_profile_file``; it must

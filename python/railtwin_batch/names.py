@@ -1,6 +1,9 @@
 """Names of the railtwin FMU's variables (the variable table in ``fmu/src/variables.rs``;
-``modelDescription/modelDescription.xml`` is generated from it). Wheelsets are 1-based from
-the front, fasteners and sensors 0-based."""
+``modelDescription/modelDescription.xml`` is generated from it). The FMU's indexed names count
+from 1 (wheelsets from the front, fasteners from the rail start, sensors). The functions for
+fasteners and sensors take the 0-based index this package uses (``TrackGrid``'s fastener
+index, the sensor's position in a list) and return the FMU's name: fastener index ``i`` is
+``fastener_gamma[i + 1]``. Before railtwin 0.2.0 those names counted from 0."""
 
 SPEED = "run.speed_kmh"
 X_FRONT_START = "run.x_front_start_m"
@@ -16,23 +19,25 @@ RAIL_PROFILE_FILE = "rail_profile_file"
 
 
 def fastener_gamma(i: int) -> str:
-    """Invalidation factor of the i-th fastener from the rail start."""
-    return f"fastener_gamma[{i}]"
+    """Invalidation factor of fastener ``i`` (0-based) from the rail start: ``fastener_gamma[i + 1]``."""
+    return f"fastener_gamma[{i + 1}]"
 
 
 def fastener_stiffness_factor(i: int) -> str:
-    """Stiffness factor of the i-th fastener from the rail start (k = factor (1 - gamma) kf)."""
-    return f"fastener_stiffness_factor[{i}]"
+    """Stiffness factor of fastener ``i`` (0-based) from the rail start (k = factor (1 - gamma) kf):
+    ``fastener_stiffness_factor[i + 1]``."""
+    return f"fastener_stiffness_factor[{i + 1}]"
 
 
 def sensor_x(i: int) -> str:
-    """Position of rail sensor i, m."""
-    return f"sensor_x_m[{i}]"
+    """Position of rail sensor ``i`` (0-based), m: ``sensor_x_m[i + 1]``."""
+    return f"sensor_x_m[{i + 1}]"
 
 
 def sensor_displacement(i: int) -> str:
-    """Rail displacement at sensor i, m (downward positive)."""
-    return f"sensor_rail_displacement_m[{i}]"
+    """Rail displacement at sensor ``i`` (0-based), m (downward positive):
+    ``sensor_rail_displacement_m[i + 1]``."""
+    return f"sensor_rail_displacement_m[{i + 1}]"
 
 
 def contact_force(j: int) -> str:

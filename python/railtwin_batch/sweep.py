@@ -114,7 +114,7 @@ def monte_carlo_design(
 ) -> Tuple[List[RunSpec], pd.DataFrame]:
     """Random fastener stiffness along the whole rail, one draw of every fastener per run.
 
-    Each fastener's factor s_i goes to the FMU's ``fastener_stiffness_factor[i]``
+    Each fastener's factor s_i goes to the FMU's ``fastener_stiffness_factor[i + 1]``
     (k_i = s_i kf); draws below 0 are clipped to 0 (counted in ``n_clipped_negative``) and
     draws above the FMU's upper limit (100) to it. Run r's draws come from
     ``numpy.random.default_rng([seed, r])``: reproducible whatever the order of execution.

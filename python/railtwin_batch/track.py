@@ -1,4 +1,4 @@
-"""The fastener grid of the FMU's track, as the FMU numbers it (``fastener_gamma[i]``)."""
+"""The fastener grid of the FMU's track: index ``i`` (0-based) is the FMU's ``fastener_gamma[i + 1]``."""
 
 from __future__ import annotations
 
@@ -16,7 +16,7 @@ class BadInput(ValueError):
 @dataclass(frozen=True)
 class TrackGrid:
     """Fasteners at ``first_fastener_x_m + k * spacing_m`` within ``[x_start_m, x_end_m]``;
-    ``fastener_gamma[0]`` is the first at or after ``x_start_m`` (mirrors
+    index 0 (``fastener_gamma[1]``) is the first at or after ``x_start_m`` (mirrors
     ``fastener_positions_m`` in ``fmu/src/variables.rs``)."""
 
     x_start_m: float

@@ -75,7 +75,7 @@ def test_paper_case_equals_the_fmi2_fmu_to_1e_12(fmu3_path, fmu_path):
     for name in r3.dtype.names:
         a = r3[name].reshape(len(r3), -1)
         if name == "sensor_rail_displacement_m":
-            b = np.stack([r2[f"{name}[{i}]"] for i in range(a.shape[1])], axis=1)
+            b = np.stack([r2[f"{name}[{k}]"] for k in range(1, a.shape[1] + 1)], axis=1)
         else:
             b = r2[name].reshape(len(r2), -1)
         scale = np.maximum(np.abs(b).max(axis=0), 1e-300)
@@ -132,13 +132,13 @@ def test_2000_fasteners_and_100_sensors_through_the_arrays(unpacked, fmu_path):
     s.freeInstance()
 
     # The reference: the FMI 2.0 paper case, the failed fastener 65.2 m ahead of the start under
-    # sensor 0 and sensors every 0.3125 m beyond it (the defaults), as sensors 50..65 here. The
+    # sensor 1 and sensors every 0.3125 m beyond it (the defaults), as C indices 50..65 here. The
     # wheels and the failure sit at the same distances from each other; only the far rail ends
     # differ (clamped 20 m or more from the wheels in both), which moves the peaks by 2e-8 of
     # their size (measured; the ends' influence decays like exp(-beta x), beta = (k_f / (4 l_s E I))^(1/4) = 1.0 1/m).
     r2 = simulate_fmu(fmu_path, stop_time=n * H, output_interval=H,
-                      output=[f"sensor_rail_displacement_m[{i}]" for i in range(16)])
-    peak2 = np.array([r2[f"sensor_rail_displacement_m[{i}]"].max() for i in range(16)])
+                      output=[f"sensor_rail_displacement_m[{k}]" for k in range(1, 17)])
+    peak2 = np.array([r2[f"sensor_rail_displacement_m[{k}]"].max() for k in range(1, 17)])
     rel = np.abs(peak3[50:66] - peak2) / peak2.max()
     print(f"2000 fasteners / 100 sensors vs the FMI 2.0 paper case: peaks at the failed fastener "
           f"{peak3[50]:.6e} vs {peak2[0]:.6e} m, largest difference {rel.max():.2e} of the peak")
@@ -174,7 +174,8 @@ def test_structural_parameters_only_in_configuration_mode_and_bad_sizes_are_erro
     s.enterInitializationMode(startTime=0.0)
     with pytest.raises(Exception):
         s.setFloat64([vr["fastener_gamma"]], [0.0] * 9 + [1.5])
-    assert "fastener_gamma[9] = 1.5 is outside its allowed range [0, 1]" in messages[-1], messages
+    # The 10th element (C index 9): names count from 1, in FMI 3.0 messages as in FMI 2.0 names.
+    assert "fastener_gamma[10] = 1.5 is outside its allowed range [0, 1]" in messages[-1], messages
     s.terminate()
     s.freeInstance()
 

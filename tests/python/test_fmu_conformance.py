@@ -29,7 +29,7 @@ def test_interface_names_are_the_documented_ones(fmu_path):
     assert md.coSimulation.canGetAndSetFMUstate and md.coSimulation.canSerializeFMUstate
     assert sum(n.startswith("fastener_gamma[") for n in names) >= 512
     assert sum(n.startswith("sensor_x_m[") for n in names) >= 16
-    assert names["fastener_gamma[168]"].start == "1"
+    assert names["fastener_gamma[169]"].start == "1"
     for j in range(1, 5):
         assert names[f"rail_irregularity_m[{j}]"].causality == "input"
         assert names[f"contact_force_n[{j}]"].causality == "output"

@@ -34,13 +34,13 @@ def test_paper_case_matches_railtwin_simulate_csv(fmu_path, railtwin_cli, tmp_pa
     for fmu_name, cli_name in pairs:
         np.testing.assert_allclose(res[fmu_name], cli[cli_name], rtol=1e-12, atol=1e-300, err_msg=fmu_name)
     # Sensor 0 sits on the failed fastener (65.2 m), like the CLI's failed-fastener column.
-    np.testing.assert_allclose(res["sensor_rail_displacement_m[0]"], cli["rail_u_ff_x65.2_m"], rtol=1e-12)
+    np.testing.assert_allclose(res["sensor_rail_displacement_m[1]"], cli["rail_u_ff_x65.2_m"], rtol=1e-12)
 
 
 def _max_displacement_at(fmu_path, gamma, sensors):
-    start = {"run.x_front_start_m": 40.0, "fastener_gamma[168]": gamma}
-    start.update({f"sensor_x_m[{i}]": x for i, x in enumerate(sensors)})
-    names = [f"sensor_rail_displacement_m[{i}]" for i in range(len(sensors))]
+    start = {"run.x_front_start_m": 40.0, "fastener_gamma[169]": gamma}
+    start.update({f"sensor_x_m[{k}]": x for k, x in enumerate(sensors, start=1)})
+    names = [f"sensor_rail_displacement_m[{k}]" for k in range(1, len(sensors) + 1)]
     # 40 m -> 84 m: every wheelset passes 65.2 m (rear one at 65.2 m after 1.60 s).
     res = simulate_fmu(fmu_path, start_values=start, stop_time=2.0, output_interval=1e-3, output=names)
     return [res[n].max() for n in names]
@@ -64,12 +64,12 @@ def test_failed_fastener_displacement_grows_with_gamma_as_in_the_paper(fmu_path)
 
 def test_setting_gamma_moves_the_failure(fmu_path):
     # Fail fastener 200 (x = -39.8 + 200 * 0.625 = 85.2 m) instead of 168 and put a sensor on it.
-    start = {"fastener_gamma[168]": 0.0, "fastener_gamma[200]": 1.0, "sensor_x_m[0]": 85.2,
-             "sensor_x_m[1]": 65.2, "run.x_front_start_m": 60.0}
+    start = {"fastener_gamma[169]": 0.0, "fastener_gamma[201]": 1.0, "sensor_x_m[1]": 85.2,
+             "sensor_x_m[2]": 65.2, "run.x_front_start_m": 60.0}
     res = simulate_fmu(fmu_path, start_values=start, stop_time=2.0, output_interval=1e-3,
-                       output=["sensor_rail_displacement_m[0]", "sensor_rail_displacement_m[1]"])
-    assert res["sensor_rail_displacement_m[0]"].max() * 1e3 == pytest.approx(2.01, rel=0.02)
-    assert res["sensor_rail_displacement_m[1]"].max() * 1e3 == pytest.approx(1.37, rel=0.02)
+                       output=["sensor_rail_displacement_m[1]", "sensor_rail_displacement_m[2]"])
+    assert res["sensor_rail_displacement_m[1]"].max() * 1e3 == pytest.approx(2.01, rel=0.02)
+    assert res["sensor_rail_displacement_m[2]"].max() * 1e3 == pytest.approx(1.37, rel=0.02)
 
 
 def test_early_stop_at_the_rail_end_ends_the_fmpy_run_cleanly(fmu_path):

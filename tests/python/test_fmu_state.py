@@ -45,7 +45,7 @@ def test_serialized_state_continues_identically_in_another_process(fmu_path, tmp
     s = _slave(d, md, "parent")
     s.setupExperiment(startTime=0.0)
     s.enterInitializationMode()
-    s.setReal([vr["run.x_front_start_m"], vr["fastener_gamma[168]"]], [60.0, 0.6])
+    s.setReal([vr["run.x_front_start_m"], vr["fastener_gamma[169]"]], [60.0, 0.6])
     s.exitInitializationMode()
     for k in range(300):
         s.doStep(currentCommunicationPoint=k * H, communicationStepSize=H)

@@ -34,8 +34,9 @@ def client():
 
 
 def test_fastener_numbering_follows_the_fmu(grid):
-    # variables.rs: with the default track the paper's failed fastener at 65.2 m is
-    # fastener_gamma[168] (fasteners from -39.8 m every 0.625 m: 105 / 0.625 = 168).
+    # variables.rs: with the default track the paper's failed fastener at 65.2 m is index 168
+    # (fasteners from -39.8 m every 0.625 m: 105 / 0.625 = 168), the FMU's fastener_gamma[169]
+    # (names count from 1).
     assert grid.index_of(65.2) == 168
     assert grid.positions_m()[168] == pytest.approx(65.2)
     assert len(grid.positions_m()) == 265  # (125.2 + 39.8) / 0.625 + 1
@@ -89,7 +90,7 @@ def test_invalid_gamma_is_a_failed_run_with_the_fmus_message(fmu_path, grid, cli
     bad = df.set_index("gamma").loc[1.5]
     assert bad["status"] == "failed"
     # The FMU's own log text (fmi2SetReal's range check), not a message made up here.
-    assert "fastener_gamma[168] = 1.5 is outside its allowed range" in bad["message"]
+    assert "fastener_gamma[169] = 1.5 is outside its allowed range" in bad["message"]
     assert np.isnan(bad["contact_force_max_n"])
     good = df[df["gamma"] != 1.5]
     assert (good["status"] == "ok").all(), good[["gamma", "message"]]

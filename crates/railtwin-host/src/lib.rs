@@ -10,7 +10,7 @@
 //! let mut inst = fmu.instantiate("run1")?;
 //! inst.setup_experiment(0.0, Some(1.0))?;
 //! inst.enter_initialization_mode()?;
-//! inst.set_real_by_name("fastener_gamma[168]", 0.5)?;
+//! inst.set_real_by_name("fastener_gamma[169]", 0.5)?;
 //! inst.exit_initialization_mode()?;
 //! let h = 1e-3;
 //! for n in 0..1000 {

@@ -241,21 +241,21 @@ fn gamma_outside_0_1_and_fastener_beyond_the_rail() {
     for g in [1.5, -0.1, f64::NAN, f64::INFINITY] {
         let mut inst = fresh(&fmu);
         expect_error(
-            inst.set_real_by_name("fastener_gamma[10]", g),
+            inst.set_real_by_name("fastener_gamma[11]", g),
             "outside its allowed range [0, 1]",
         );
     }
-    // fastener_gamma[400]: the default rail has 265 fasteners (0 .. 264).
+    // fastener_gamma[401]: the default rail has 265 fasteners (fastener_gamma[1] .. [265]).
     let mut inst = fresh(&fmu);
     inst.enter_initialization_mode().unwrap();
-    inst.set_real_by_name("fastener_gamma[400]", 0.5).unwrap();
-    let e = expect_error(inst.exit_initialization_mode(), "fastener_gamma[400] = 0.5");
+    inst.set_real_by_name("fastener_gamma[401]", 0.5).unwrap();
+    let e = expect_error(inst.exit_initialization_mode(), "fastener_gamma[401] = 0.5");
     logged(&e, "only 265 fasteners");
     // An invalid scenario value names its variable.
     let mut inst = fresh(&fmu);
-    inst.set_real_by_name("sensor_x_m[2]", 500.0).unwrap();
+    inst.set_real_by_name("sensor_x_m[3]", 500.0).unwrap();
     inst.enter_initialization_mode().unwrap();
-    expect_error(inst.exit_initialization_mode(), "sensor_x_m[2]");
+    expect_error(inst.exit_initialization_mode(), "sensor_x_m[3]");
 }
 
 #[test]

@@ -42,7 +42,7 @@ fn two_instances_in_parallel_threads_are_independent_and_correct() {
             std::thread::spawn(move || {
                 // Start 62 m from the failed fastener at 65.2 m, so it is passed in 0.8 s.
                 let mut inst = common::initialized(&fmu, &format!("t{k}"), stop, |i| {
-                    i.set_real_by_name("fastener_gamma[168]", gamma).unwrap();
+                    i.set_real_by_name("fastener_gamma[169]", gamma).unwrap();
                     i.set_real_by_name("run.x_front_start_m", 50.0).unwrap();
                 });
                 let vrs = common::output_vrs(&inst);
@@ -116,8 +116,8 @@ fn serialized_state_continues_identically_in_a_fresh_instance_of_another_copy() 
     let fmu_a = common::open();
     let mut a = common::initialized(&fmu_a, "a", 2.0, |i| {
         i.set_real_by_name("run.x_front_start_m", 60.0).unwrap();
-        i.set_real_by_name("fastener_gamma[168]", 0.7).unwrap();
-        i.set_real_by_name("sensor_x_m[3]", 65.5125).unwrap();
+        i.set_real_by_name("fastener_gamma[169]", 0.7).unwrap();
+        i.set_real_by_name("sensor_x_m[4]", 65.5125).unwrap();
     });
     let h = 1e-3;
     run(&mut a, 0.0, h, 250);
@@ -131,7 +131,7 @@ fn serialized_state_continues_identically_in_a_fresh_instance_of_another_copy() 
     let mut b = fmu_b.instantiate("b").unwrap();
     let sb = b.deserialize_state(&bytes).unwrap();
     b.set_state(&sb).unwrap();
-    assert_eq!(b.get_real_by_name("fastener_gamma[168]").unwrap(), 0.7);
+    assert_eq!(b.get_real_by_name("fastener_gamma[169]").unwrap(), 0.7);
     let got = run(&mut b, 0.25, h, 300);
     assert_eq!(first_bit_difference(&expected, &got), None);
 

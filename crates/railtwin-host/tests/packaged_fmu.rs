@@ -56,7 +56,7 @@ fn fmu_layout_and_committed_model_description() {
     entry(&mut zip, "binaries/linux64/railtwin.so");
     assert!(entry(&mut zip, "binaries/win64/railtwin.dll").starts_with(b"MZ"));
     let doc = String::from_utf8(entry(&mut zip, "documentation/index.html")).unwrap();
-    assert!(doc.contains("fastener_gamma[168]"));
+    assert!(doc.contains("fastener_gamma[169]"));
     for i in 0..zip.len() {
         let name = zip.by_index(i).unwrap().name().to_string();
         assert!(!name.contains('\\'), "zip entry with a backslash: {name}");

@@ -6,11 +6,12 @@
 //! The FMU is driven by names (the railtwin FMU's variable table, structured naming):
 //! - every scalar key of the experiment's scenario (`run.speed_kmh`, `track.x_start_m`, ...)
 //!   that the FMU has as a parameter is set to the scenario's value;
-//! - `fastener_gamma[i]`, i counted from the first fastener at or after `track.x_start_m`
-//!   (the index of result.json): every one is set to 0, then the candidates to their gamma
-//!   (all fasteners outside the search range are healthy);
-//! - wayside rail displacement sensors take the slots `sensor_x_m[s]` and are read from
-//!   `sensor_rail_displacement_m[s]`; unused slots are put on the first sensor;
+//! - `fastener_gamma[i + 1]` for the fastener of index i (counted from 0 from the first
+//!   fastener at or after `track.x_start_m`, the index of result.json; the FMU's names count
+//!   from 1): every one is set to 0, then the candidates to their gamma (all fasteners outside
+//!   the search range are healthy);
+//! - wayside rail displacement sensors take the slots `sensor_x_m[s]` (s = 1, 2, ...) and are
+//!   read from `sensor_rail_displacement_m[s]`; unused slots are put on the first sensor;
 //! - on-board: `contact_force_n[w]`, `rail_displacement_under_wheel_m[w]` (w = 1..4);
 //! - a rail profile of the scenario (`[irregularity]`) is written, as the model samples it,
 //!   to a temporary CSV that the String parameter `rail_profile_file` names.
@@ -52,7 +53,7 @@ pub struct FmuModel {
     fmu: Fmu,
     /// The FMU's parameters, by name.
     parameter_names: std::collections::HashSet<String>,
-    /// Number of `fastener_stiffness_factor[i]` parameters.
+    /// Number of `fastener_stiffness_factor[k]` parameters (k = 1 ..).
     n_factors: usize,
     passes: Vec<FmuPass>,
     candidates: Vec<Candidate>,
@@ -124,11 +125,11 @@ impl FmuModel {
             md.variable(name)
                 .is_some_and(|v| v.causality == "parameter")
         };
-        let n_gammas = (0..)
-            .take_while(|i| md.variable(&format!("fastener_gamma[{i}]")).is_some())
+        let n_gammas = (1..)
+            .take_while(|k| md.variable(&format!("fastener_gamma[{k}]")).is_some())
             .count();
-        let n_factors = (0..)
-            .take_while(|i| has_param(&format!("fastener_stiffness_factor[{i}]")))
+        let n_factors = (1..)
+            .take_while(|k| has_param(&format!("fastener_stiffness_factor[{k}]")))
             .count();
         let parameter_names = md
             .variables
@@ -141,11 +142,11 @@ impl FmuModel {
                 &set.path,
                 "search",
                 format!(
-                    "the FMU {} has fastener_gamma[0 .. {}]; the fastener at {} m is number {}",
+                    "the FMU {} has fastener_gamma[1 .. {n_gammas}]; the fastener at {} m (index {}) is fastener_gamma[{}]",
                     path.display(),
-                    n_gammas.saturating_sub(1),
                     c.x_m,
-                    c.index
+                    c.index,
+                    c.index + 1
                 ),
             ));
         }
@@ -184,7 +185,7 @@ impl FmuModel {
             for s in &e.sensors {
                 let name = match (s.quantity, s.place) {
                     (Quantity::RailDisplacement, Place::Rail { x_m }) => {
-                        let p = format!("sensor_x_m[{slot}]");
+                        let p = format!("sensor_x_m[{}]", slot + 1);
                         if !has_param(&p) {
                             // The experiment does not fit this FMU: bad input, not a failed run.
                             let n_rail = e
@@ -196,9 +197,8 @@ impl FmuModel {
                                 &set.path,
                                 "sensors",
                                 format!(
-                                    "{n_rail} rail displacement sensors, but the FMU {} has {slot} rail sensor slots (sensor_x_m[0..{}]), so sensor {} has none: use at most {slot} rail displacement sensors with --fmu (e.g. railtwin synth with fewer sensors: a larger --wayside-every or a shorter --from/--to stretch), or identify without --fmu (the in-process model takes any number)",
+                                    "{n_rail} rail displacement sensors, but the FMU {} has {slot} rail sensor slots (sensor_x_m[1..{slot}]), so sensor {} has none: use at most {slot} rail displacement sensors with --fmu (e.g. railtwin synth with fewer sensors: a larger --wayside-every or a shorter --from/--to stretch), or identify without --fmu (the in-process model takes any number)",
                                     path.display(),
-                                    slot.saturating_sub(1),
                                     s.column
                                 ),
                             ));
@@ -207,7 +207,7 @@ impl FmuModel {
                         slots.push((p, x_m));
                         first_x.get_or_insert(x_m);
                         slot += 1;
-                        format!("sensor_rail_displacement_m[{}]", slot - 1)
+                        format!("sensor_rail_displacement_m[{slot}]")
                     }
                     (Quantity::ContactForce, Place::Wheelset(w)) => {
                         format!("contact_force_n[{}]", w + 1)
@@ -235,11 +235,11 @@ impl FmuModel {
             }
             let park =
                 first_x.unwrap_or(0.5 * (e.scenario.track.x_start_m + e.scenario.track.x_end_m));
-            let mut i = slot;
-            while has_param(&format!("sensor_x_m[{i}]")) {
-                parameters.push((format!("sensor_x_m[{i}]"), park));
-                slots.push((format!("sensor_x_m[{i}]"), park));
-                i += 1;
+            let mut k = slot + 1;
+            while has_param(&format!("sensor_x_m[{k}]")) {
+                parameters.push((format!("sensor_x_m[{k}]"), park));
+                slots.push((format!("sensor_x_m[{k}]"), park));
+                k += 1;
             }
             n_outputs += outputs.len() * e.times_s.len();
             passes.push(FmuPass {
@@ -303,16 +303,17 @@ impl FmuModel {
         if let Some(f) = &p.profile_file {
             inst.set_string_by_name(PROFILE_FILE, f).map_err(fmu_err)?;
         }
-        for i in 0..self.n_gammas {
-            inst.set_real_by_name(&format!("fastener_gamma[{i}]"), 0.0)
+        // Names count from 1: fastener index i is fastener_gamma[i + 1].
+        for k in 1..=self.n_gammas {
+            inst.set_real_by_name(&format!("fastener_gamma[{k}]"), 0.0)
                 .map_err(fmu_err)?;
         }
         for (i, g) in gammas {
-            inst.set_real_by_name(&format!("fastener_gamma[{i}]"), *g)
+            inst.set_real_by_name(&format!("fastener_gamma[{}]", i + 1), *g)
                 .map_err(fmu_err)?;
         }
         for (i, f) in factors {
-            inst.set_real_by_name(&format!("fastener_stiffness_factor[{i}]"), *f)
+            inst.set_real_by_name(&format!("fastener_stiffness_factor[{}]", i + 1), *f)
                 .map_err(fmu_err)?;
         }
         inst.exit_initialization_mode().map_err(fmu_err)?;
@@ -369,15 +370,17 @@ impl ScenarioRunner for FmuModel {
         for fs in &sc.track.fastener_stiffness {
             let i = index_of(fs.x_m).filter(|&i| i < self.n_factors).ok_or_else(|| {
                 IdentifyError::Fmu(format!(
-                    "the FMU has fastener_stiffness_factor[0 .. {}]: the fastener at {} m is beyond them",
-                    self.n_factors.saturating_sub(1),
+                    "the FMU has fastener_stiffness_factor[1 .. {}]: the fastener at {} m is beyond them",
+                    self.n_factors,
                     fs.x_m
                 ))
             })?;
             if (fs.damping_factor - 1.0).abs() > 1e-12 {
                 return Err(IdentifyError::Fmu(format!(
-                    "the FMU scales a fastener's stiffness only (fastener_stiffness_factor[{i}]); a damping factor of {} at {} m cannot be set",
-                    fs.damping_factor, fs.x_m
+                    "the FMU scales a fastener's stiffness only (fastener_stiffness_factor[{}]); a damping factor of {} at {} m cannot be set",
+                    i + 1,
+                    fs.damping_factor,
+                    fs.x_m
                 )));
             }
             factors.push((i, fs.factor));

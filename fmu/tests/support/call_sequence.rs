@@ -201,11 +201,11 @@ pub fn run(data: &[u8]) -> Stats {
                     let table = railtwin_fmu::variables::table();
                     let (name, v) = match b.u8() % 4 {
                         0 => (
-                            format!("fastener_gamma[{}]", b.u16() % 265),
+                            format!("fastener_gamma[{}]", 1 + b.u16() % 265),
                             f64::from(b.u8()) / 255.0,
                         ),
                         1 => (
-                            format!("sensor_x_m[{}]", b.u8() % 16),
+                            format!("sensor_x_m[{}]", 1 + b.u8() % 16),
                             60.0 + f64::from(b.u8()) / 25.0,
                         ),
                         2 => ("run.x_front_start_m".to_string(), f64::from(b.u8()) / 2.0),
