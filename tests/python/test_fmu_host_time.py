@@ -83,6 +83,41 @@ def test_accumulated_time_gives_the_t_equals_i_h_results(unpacked, h, whole):
     assert 70_000 < fa.max() < 71_000
 
 
+def _run_all(unpacked, calls, stop):
+    """Every Real output (by name) after each (t, h) of `calls`, with its unit."""
+    d, md = unpacked
+    s, vr = _slave(unpacked, "host_time_all", stop)
+    outs = [v for v in md.modelVariables if v.causality == "output" and v.type == "Real"]
+    vrs = [v.valueReference for v in outs]
+    y = np.empty((len(calls), len(vrs)))
+    for k, (t, h) in enumerate(calls):
+        assert s.fmi2DoStep(s.component, t, h, 1) == 0
+        y[k] = s.getReal(vrs)
+    s.terminate()
+    s.freeInstance()
+    return [(v.name, v.unit or v.declaredType and v.declaredType.unit, y[:, i]) for i, v in enumerate(outs)]
+
+
+def test_accumulated_time_output_by_output(unpacked):
+    # docs/fmu.md "Host time arithmetic": at h = 3.3e-4 s the largest difference over the run
+    # relative to the output's largest magnitude is 7.7e-10 for the forces, 8.2e-10 for the
+    # displacements, 2.7e-9 for the pitches and 3.1e-5 for the car body acceleration
+    # (crates/railtwin-host/tests/host_time_arithmetic.rs measures and asserts the same bounds).
+    h = 3.3e-4
+    n = int(round(STOP / h))
+    a = _run_all(unpacked, _accumulated(h, n), STOP + h)
+    b = _run_all(unpacked, [(i * h, h) for i in range(n)], STOP + h)
+    bound = {"N": 1e-9, "m": 1e-9, "rad": 5e-9, "m/s2": 1e-4}
+    worst = {}
+    for (name, unit, ya), (_, _, yb) in zip(a, b):
+        rel = np.max(np.abs(ya - yb)) / np.max(np.abs(yb))
+        worst[unit] = max(worst.get(unit, 0.0), rel)
+        assert rel <= bound[unit], (name, rel)
+    print({u: f"{r:.2e}" for u, r in worst.items()})
+    assert set(worst) == set(bound)
+    assert worst["m/s2"] > 1e-9  # the acceleration does differ: the bound is tested
+
+
 def test_random_steps_follow_the_t_equals_i_dt_run(unpacked):
     rng = np.random.default_rng(10)
     calls, t = [], 0.0

@@ -146,6 +146,97 @@ fn accumulated_time_gives_the_results_of_t_equals_i_h() {
     }
 }
 
+/// Every Real output of one run: `(name, unit, values after each step)`.
+fn run_all_outputs(inst: &mut Instance, calls: &[(f64, f64)]) -> Vec<(String, String, Vec<f64>)> {
+    let outputs: Vec<(String, String, u32)> = inst
+        .description()
+        .variables
+        .iter()
+        .filter(|v| v.causality == "output" && v.ty == railtwin_host::VarType::Real)
+        .map(|v| {
+            let unit = v.unit.clone().unwrap_or_default();
+            (v.name.clone(), unit, v.value_reference)
+        })
+        .collect();
+    let vrs: Vec<u32> = outputs.iter().map(|o| o.2).collect();
+    let mut values = vec![Vec::with_capacity(calls.len()); vrs.len()];
+    let mut y = vec![0.0; vrs.len()];
+    for &(t, h) in calls {
+        let r = inst
+            .do_step(t, h)
+            .unwrap_or_else(|e| panic!("step at {t} s: {e}"));
+        assert_eq!(r, StepResult::Completed, "step at {t} s");
+        inst.get_real_into(&vrs, &mut y).unwrap();
+        for (v, x) in values.iter_mut().zip(&y) {
+            v.push(*x);
+        }
+    }
+    outputs
+        .into_iter()
+        .zip(values)
+        .map(|((name, unit, _), v)| (name, unit, v))
+        .collect()
+}
+
+/// What `t += h` against `t = i h` changes, output by output, for h = 3.3e-4 s (three
+/// internal steps and a rest of 0.3 dt per communication step, so the two hosts' rests differ
+/// by an ulp of t at every step): the largest difference over the 13,636 steps to 4.5 s
+/// relative to the output's largest magnitude over the run (a pointwise relative difference
+/// means nothing for an output that crosses zero).
+///
+/// Measured (docs/fmu.md, "Host time arithmetic"): the contact forces 7.7e-10 of their maxima,
+/// every displacement (car body, bogies, wheelsets, rail under the wheels, sensors)
+/// at most 8.2e-10, x_front_m 1.2e-13, the pitches at most 2.7e-9 (the car body's, the
+/// smallest signal: 7.9e-14 rad of 2.9e-5 rad), and carbody_acceleration_m_s2 3.1e-5: the
+/// acceleration of a Newmark step is its displacement increment divided by beta dt^2, here
+/// over the rest of 0.3 dt, so the rest's ulp-sized differences weigh on it far more than on
+/// the displacements. Asserted with bounds above the measurements: 1e-9 for N and m,
+/// 5e-9 for rad, 1e-4 for m/s2.
+#[test]
+fn accumulated_time_output_by_output() {
+    let fmu = common::open();
+    let h = 3.3e-4;
+    let n = (STOP_S / h).round() as usize;
+    let mut a = instance(&fmu, "accumulated", STOP_S + h, &[]);
+    let ya = run_all_outputs(&mut a, &accumulated(h, n));
+    let mut b = instance(&fmu, "multiplied", STOP_S + h, &[]);
+    let yb = run_all_outputs(&mut b, &multiplied(h, n));
+    assert!(ya.len() >= 36, "{} outputs", ya.len());
+    let bound = |unit: &str| match unit {
+        "N" | "m" => 1e-9,
+        "rad" => 5e-9,
+        "m/s2" => 1e-4,
+        u => panic!("an output in {u}: give it a bound"),
+    };
+    let mut worst: Vec<(String, f64, String)> = Vec::new();
+    for ((name, unit, fa), (_, _, fb)) in ya.iter().zip(&yb) {
+        let peak = fb.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        let diff = fa
+            .iter()
+            .zip(fb)
+            .fold(0.0f64, |m, (x, y)| m.max((x - y).abs()));
+        let rel = diff / peak.max(f64::MIN_POSITIVE);
+        eprintln!(
+            "{name}: largest difference {diff:.3e} {unit}, {rel:.3e} of its maximum {peak:.4e}"
+        );
+        match worst.iter_mut().find(|w| w.0 == *unit) {
+            Some(w) if rel > w.1 => *w = (unit.clone(), rel, name.clone()),
+            Some(_) => {}
+            None => worst.push((unit.clone(), rel, name.clone())),
+        }
+        assert!(rel <= bound(unit), "{name}: {rel:e} of its maximum");
+    }
+    for (unit, rel, name) in &worst {
+        eprintln!("largest in {unit}: {rel:.3e} of its maximum ({name})");
+    }
+    // The acceleration does differ (else the bound would be untested).
+    let acc = worst
+        .iter()
+        .find(|w| w.0 == "m/s2")
+        .expect("an acceleration output");
+    assert!(acc.1 > 1e-9, "{acc:?}");
+}
+
 /// The issue's own case: steps a hair longer than a whole number of internal steps
 /// (h = 1e-3 + 2e-13 s), which used to leave a 2e-13 s Newmark step per communication step.
 /// The host's clock runs ahead of the 1 ms grid by i * 2e-13 s (9e-10 s at the end), so the
