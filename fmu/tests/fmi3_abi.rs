@@ -156,12 +156,12 @@ fn arrays_of_2000_fasteners_and_100_sensors_equal_a_scenario_built_by_hand() {
         ),
         fmi3OK
     );
-    assert_eq!(f.set(&[vr("fastener_gamma[0]")], &gamma), fmi3OK);
+    assert_eq!(f.set(&[vr("fastener_gamma[1]")], &gamma), fmi3OK);
     assert_eq!(
-        f.set(&[vr("fastener_stiffness_factor[0]")], &factor),
+        f.set(&[vr("fastener_stiffness_factor[1]")], &factor),
         fmi3OK
     );
-    assert_eq!(f.set(&[vr("sensor_x_m[0]")], &sensors), fmi3OK);
+    assert_eq!(f.set(&[vr("sensor_x_m[1]")], &sensors), fmi3OK);
     f.exit_init();
 
     let mut sc = Scenario::default();
@@ -184,7 +184,7 @@ fn arrays_of_2000_fasteners_and_100_sensors_equal_a_scenario_built_by_hand() {
     let mut sim = Simulation::new(&sc).unwrap();
     let outs = [
         vr("contact_force_n[1]"),
-        vr("sensor_rail_displacement_m[0]"),
+        vr("sensor_rail_displacement_m[1]"),
     ];
     for k in 0..300 {
         assert_eq!(f.step(k), (fmi3OK, false, k as f64 * H + H));
@@ -203,7 +203,7 @@ fn state_get_set_and_serialized_into_a_new_instance_continue_bit_for_bit() {
     f.enter_init();
     let mut gamma = vec![0.0; 300];
     gamma[168] = 1.0;
-    assert_eq!(f.set(&[vr("fastener_gamma[0]")], &gamma), fmi3OK);
+    assert_eq!(f.set(&[vr("fastener_gamma[1]")], &gamma), fmi3OK);
     f.exit_init();
     for k in 0..200 {
         f.step(k);
@@ -223,7 +223,7 @@ fn state_get_set_and_serialized_into_a_new_instance_continue_bit_for_bit() {
     );
     let outs = [
         vr("contact_force_n[1]"),
-        vr("sensor_rail_displacement_m[0]"),
+        vr("sensor_rail_displacement_m[1]"),
     ];
     let run = |f: &Fmu3| -> Vec<Vec<f64>> {
         (200..400)
@@ -307,7 +307,7 @@ fn bad_calls_are_errors_naming_what_is_wrong() {
     // SAFETY: a live instance.
     assert_eq!(unsafe { fmi3Reset(f.c) }, fmi3OK);
     f.enter_init();
-    assert_eq!(f.set(&[vr("fastener_gamma[0]")], &[0.0; 511]), fmi3Error);
+    assert_eq!(f.set(&[vr("fastener_gamma[1]")], &[0.0; 511]), fmi3Error);
     assert!(
         f.last_message()
             .contains("nValues = 511, but the value references hold 512 values"),
@@ -318,7 +318,7 @@ fn bad_calls_are_errors_naming_what_is_wrong() {
     assert_eq!(unsafe { fmi3Reset(f.c) }, fmi3OK);
     f.enter_init();
     // An element of the FMI 2.0 table that is not an FMI 3.0 variable.
-    assert_eq!(f.set(&[vr("fastener_gamma[1]")], &[0.5]), fmi3Error);
+    assert_eq!(f.set(&[vr("fastener_gamma[2]")], &[0.5]), fmi3Error);
     assert!(
         f.last_message().contains("unknown value reference"),
         "{}",
@@ -328,13 +328,13 @@ fn bad_calls_are_errors_naming_what_is_wrong() {
     assert_eq!(unsafe { fmi3Reset(f.c) }, fmi3OK);
     f.enter_init();
     let mut g = [0.0; 512];
-    g[400] = 1.0; // beyond the default rail's 265 fasteners
-    assert_eq!(f.set(&[vr("fastener_gamma[0]")], &g), fmi3OK);
+    g[400] = 1.0; // C index 400: fastener_gamma[401], beyond the default rail's 265 fasteners
+    assert_eq!(f.set(&[vr("fastener_gamma[1]")], &g), fmi3OK);
     // SAFETY: a live instance.
     assert_eq!(unsafe { fmi3ExitInitializationMode(f.c) }, fmi3Error);
     assert!(
         f.last_message()
-            .contains("fastener_gamma[400] = 1, but the configured rail")
+            .contains("fastener_gamma[401] = 1, but the configured rail")
             && f.last_message().starts_with("fmi3ExitInitializationMode"),
         "{}",
         f.last_message()
@@ -364,4 +364,68 @@ fn bad_calls_are_errors_naming_what_is_wrong() {
     };
     assert!(me.is_null());
     assert!(log.lock().unwrap()[0].1.contains("Co-Simulation only"));
+}
+
+/// The FMU's words: integers as the host passed them, floats in their shortest round-trip
+/// form, and the state the instance is really in.
+#[test]
+fn messages_print_the_host_values_and_name_the_real_state() {
+    let f = Fmu3::new();
+    // 2^64 - 1 (the largest UInt64) is 18446744073709551615; through an f64 it would read
+    // 18446744073709551616, printed 18446744073709552000.
+    let big = [u64::MAX];
+    // SAFETY: a live instance; the arrays hold one element.
+    unsafe {
+        assert_eq!(fmi3EnterConfigurationMode(f.c), fmi3OK);
+        let s = fmi3SetUInt64(f.c, &VR_N_FASTENERS, 1, big.as_ptr(), 1);
+        assert_eq!(s, fmi3Error);
+    }
+    assert!(
+        f.last_message().contains(
+            "n_fasteners = 18446744073709551615 is outside its allowed range [1, 1000000]"
+        ),
+        "{}",
+        f.last_message()
+    );
+    // The instance is now in the Error state (FMI 3.0.2, 2.3.2: after fmi3Error only
+    // getters, FMU-state functions, fmi3Terminate, fmi3Reset and fmi3FreeInstance), and the
+    // message says so, not that structural parameters belong to Configuration Mode.
+    let ten = [10u64];
+    // SAFETY: as above.
+    let s = unsafe { fmi3SetUInt64(f.c, &VR_N_FASTENERS, 1, ten.as_ptr(), 1) };
+    assert_eq!(s, fmi3Error);
+    let m = f.last_message();
+    assert!(
+        m.contains("the phase is Error (an earlier call returned fmi3Error")
+            && !m.contains("set in Configuration Mode")
+            && !m.contains("fmi2"),
+        "{m}"
+    );
+    // A must-be-positive minimum prints as the smallest positive normal f64,
+    // 2^-1022 = 2.2250738585072014e-308 (17 significant digits identify any f64), not as a
+    // 310-character decimal.
+    // SAFETY: a live instance.
+    assert_eq!(unsafe { fmi3Reset(f.c) }, fmi3OK);
+    f.enter_init();
+    assert_eq!(f.set(&[vr("run.dt_s")], &[0.0]), fmi3Error);
+    let m = f.last_message();
+    assert!(
+        m.contains("run.dt_s = 0 is outside its allowed range [2.2250738585072014e-308, 0.01]"),
+        "{m}"
+    );
+    let longest = m.split_whitespace().map(str::len).max().unwrap();
+    assert!(longest <= 30, "a {longest}-character word in {m}");
+    // An array element is named as the FMI 2.0 variable is, counted from 1: the last of the
+    // 512 elements (C index 511) is fastener_gamma[512].
+    // SAFETY: a live instance.
+    assert_eq!(unsafe { fmi3Reset(f.c) }, fmi3OK);
+    f.enter_init();
+    let mut g = [0.0; 512];
+    g[511] = 1.5;
+    assert_eq!(f.set(&[vr("fastener_gamma[1]")], &g), fmi3Error);
+    let m = f.last_message();
+    assert!(
+        m.contains("fastener_gamma[512] = 1.5 is outside its allowed range [0, 1]"),
+        "{m}"
+    );
 }
