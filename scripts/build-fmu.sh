@@ -22,23 +22,33 @@ OUT3=${2:-dist/railtwin-fmi3.fmu}
 if [ ! -x .venv/bin/python ]; then
     python3 -m venv .venv
 fi
+# An install step that fails stops the build with what to install by hand.
+cannot_install() {
+    echo "error: build-fmu.sh: $1 could not be installed; install it by hand and run again: $2" >&2
+    exit 1
+}
 if ! .venv/bin/python -c "import ziglang" 2>/dev/null; then
     echo "== installing ziglang into .venv"
-    .venv/bin/pip install -q ziglang
+    .venv/bin/pip install -q ziglang \
+        || cannot_install "zig (PyPI: ziglang)" ".venv/bin/pip install ziglang"
 fi
 if ! command -v cargo-zigbuild >/dev/null 2>&1; then
     echo "== installing cargo-zigbuild"
-    cargo install cargo-zigbuild --locked
+    cargo install cargo-zigbuild --locked \
+        || cannot_install "cargo-zigbuild (crates.io)" "cargo install cargo-zigbuild --locked"
 fi
 if ! rustup target list --installed | grep -qx x86_64-pc-windows-gnu; then
     echo "== installing the Rust target x86_64-pc-windows-gnu"
-    rustup target add x86_64-pc-windows-gnu
+    rustup target add x86_64-pc-windows-gnu \
+        || cannot_install "the Rust target x86_64-pc-windows-gnu" "rustup target add x86_64-pc-windows-gnu"
 fi
 if ! command -v x86_64-w64-mingw32-gcc >/dev/null 2>&1; then
     echo "== installing mingw-w64 (gcc-mingw-w64-x86-64)"
     export DEBIAN_FRONTEND=noninteractive
-    apt-get install -y -q --no-install-recommends gcc-mingw-w64-x86-64 \
-        || { apt-get update -q && apt-get install -y -q --no-install-recommends gcc-mingw-w64-x86-64; }
+    { apt-get install -y -q --no-install-recommends gcc-mingw-w64-x86-64 \
+        || { apt-get update -q && apt-get install -y -q --no-install-recommends gcc-mingw-w64-x86-64; }; } \
+        || cannot_install "mingw-w64, the Windows linker (apt-get needs root)" \
+            "sudo apt-get install gcc-mingw-w64-x86-64"
 fi
 # cargo-zigbuild runs zig as `python3 -m ziglang` when no `zig` is on PATH: use the venv's.
 export PATH="$PWD/.venv/bin:$PATH"

@@ -307,3 +307,36 @@ def test_no_tracked_file_points_outside_the_repository():
 
 if __name__ == "__main__":
     sys.exit(pytest.main([__file__, "-q"]))
+
+
+def _installed_by_scripts():
+    """What the test command's scripts install: Debian packages (apt-get install), Rust
+    targets (rustup target add), crates (cargo install) and PyPI packages (pip install),
+    read from the scripts themselves."""
+    names = set()
+    for script in ("scripts/test.sh", "scripts/build-fmu.sh", "scripts/wine-setup.sh"):
+        text = (REPO / script).read_text()
+        for m in re.finditer(r"apt-get install ([^\n|;&}]*)", text):
+            names |= {w.strip('"') for w in m.group(1).split()
+                      if not w.startswith("-") and w not in (">/dev/null", "\\")}
+        names |= {w.strip('"') for w in re.findall(r"rustup target add (\S+)", text)}
+        names |= {w.strip('"') for w in re.findall(r"cargo install (\S+)", text)}
+        for m in re.finditer(r"pip install -q ([^\n]*)", text):
+            names |= {w.strip('"') for w in m.group(1).split()
+                      if not w.startswith("-") and not w.startswith("./") and w != "-e"
+                      and not w.startswith("python/") and not w.startswith("$")}
+    return {n for n in names if re.fullmatch(r"[A-Za-z0-9][\w.+<>=,-]*", n)}
+
+
+def test_the_readme_states_what_the_test_command_installs_and_what_it_costs():
+    names = _installed_by_scripts()
+    assert {"gcc-mingw-w64-x86-64", "wine64", "cargo-zigbuild", "ziglang",
+            "x86_64-pc-windows-gnu"} <= names, names
+    setup = README.split("## Set-up", 1)[1].split("\n## ", 1)[0]
+    missing = sorted(n for n in names if n not in setup)
+    assert not missing, f"installed by the scripts, not named in the README's set-up: {missing}"
+    assert "root" in setup, "the set-up says the test command needs root"
+    # the measured wall times and disk use of the two commands, filled in
+    for placeholder in ("WALLTIME_MAIN", "WALLTIME_TEST", "DISK_TARGET", "DISK_VENV"):
+        assert placeholder not in README, f"{placeholder} not filled in"
+    assert re.search(r"\d+ min", setup) and re.search(r"\d+(\.\d+)? GB", setup), setup
