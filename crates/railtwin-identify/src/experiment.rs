@@ -38,8 +38,8 @@ use serde::{Deserialize, Serialize};
 use toml::Spanned;
 
 use crate::error::{line_column, IdentifyError};
-use crate::field::FieldSettings;
 use crate::nuisance::NuisanceSwitches;
+use crate::settings::FieldSettings;
 
 /// A measured quantity.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -303,176 +303,19 @@ impl ExperimentSet {
         Self::parse_from(text, path, Some(tables))
     }
 
+    /// Parses experiment text in stages: the base scenario ([`base_scenario`]), the passes
+    /// the file gives ([`pass_specs`]) loaded with their run overrides ([`load_passes`]),
+    /// the search range's fasteners ([`search_candidates`]), the method and its settings
+    /// ([`search_settings`]); the clean methods check that every sample is usable.
     fn parse_from(text: &str, path: &Path, tables: Option<&Tables>) -> Result<Self, IdentifyError> {
         let src = Src { path, text };
         let dir = path.parent().unwrap_or(Path::new("")).to_path_buf();
-        let table: toml::Table = toml::from_str(text).map_err(|e| src.toml(e))?;
-        let (base, raw): (Scenario, RawFile<()>) = match table.get("scenario") {
-            Some(toml::Value::String(_)) => {
-                let raw: RawFile<Spanned<String>> =
-                    toml::from_str(text).map_err(|e| src.toml(e))?;
-                let sp = raw.scenario.as_ref().expect("scenario is a string");
-                let sc_path = dir.join(sp.get_ref());
-                let sc_text = std::fs::read_to_string(&sc_path).map_err(|e| {
-                    src.at(
-                        sp.span(),
-                        "scenario",
-                        format!("cannot read scenario file {}: {e}", sc_path.display()),
-                    )
-                })?;
-                let sc_src = Src {
-                    path: &sc_path,
-                    text: &sc_text,
-                };
-                let mut sc: Scenario = toml::from_str(&sc_text).map_err(|e| sc_src.toml(e))?;
-                read_profile(&mut sc, &sc_path)?;
-                (sc, raw.without_scenario())
-            }
-            Some(toml::Value::Table(_)) | None => {
-                let raw: RawFile<Scenario> = toml::from_str(text).map_err(|e| src.toml(e))?;
-                let mut sc = raw.scenario.clone().unwrap_or_default();
-                read_profile(&mut sc, path)?;
-                (sc, raw.without_scenario())
-            }
-            Some(_) => {
-                return Err(IdentifyError::bad(
-                    path,
-                    "key scenario",
-                    "must be a path (string) or a [scenario] table",
-                ))
-            }
-        };
-        let mut base = base;
-        base.track.failed_fasteners.clear();
-        base.output.rail_sensors_x_m.clear();
-
-        // the passes: the top-level one (if any) then [[experiments]]
-        let mut passes: Vec<PassSpec> = Vec::new();
-        match (&raw.measurements, raw.sensors.is_empty()) {
-            (Some(m), _) => passes.push(("".into(), m, &raw.sensors, None)),
-            (None, false) => {
-                return Err(src.at(
-                    raw.sensors[0].span(),
-                    "sensors",
-                    "[[sensors]] without [measurements]: add [measurements] file and time_column",
-                ))
-            }
-            (None, true) => {}
-        }
-        for (i, e) in raw.experiments.iter().enumerate() {
-            let e = e.get_ref();
-            passes.push((
-                format!("experiments[{i}]."),
-                &e.measurements,
-                &e.sensors,
-                e.run.as_ref(),
-            ));
-        }
-        if passes.is_empty() {
-            return Err(IdentifyError::bad(
-                path,
-                "key measurements",
-                "no measurements: give [measurements] and [[sensors]], or [[experiments]]",
-            ));
-        }
-
-        let mut experiments = Vec::with_capacity(passes.len());
-        for (prefix, meas, sensors, run) in passes {
-            let mut sc = base.clone();
-            if let Some(r) = run {
-                let rr = &mut sc.run;
-                rr.speed_kmh = r.speed_kmh.unwrap_or(rr.speed_kmh);
-                rr.x_front_start_m = r.x_front_start_m.unwrap_or(rr.x_front_start_m);
-                rr.distance_m = r.distance_m.unwrap_or(rr.distance_m);
-                rr.dt_s = r.dt_s.unwrap_or(rr.dt_s);
-            }
-            sc.validate().map_err(|source| IdentifyError::BadScenario {
-                path: path.to_path_buf(),
-                context: if prefix.is_empty() {
-                    "scenario".into()
-                } else {
-                    format!("{prefix}run")
-                },
-                source,
-            })?;
-            experiments.push(load_pass(&src, &dir, &prefix, &sc, meas, sensors, tables)?);
-        }
-
-        // the search range
+        let (base, raw) = base_scenario(&src, &dir)?;
+        let passes = pass_specs(&src, &raw)?;
+        let experiments = load_passes(&src, &dir, &base, passes, tables)?;
         let s = raw.search.get_ref();
-        let sc0 = &experiments[0].scenario;
-        let (x0, x1) = (*s.x_min_m.get_ref(), *s.x_max_m.get_ref());
-        let (t0, t1) = (sc0.track.x_start_m, sc0.track.x_end_m);
-        if !x0.is_finite() || !x1.is_finite() || x0 > x1 {
-            return Err(src.at(
-                s.x_min_m.span(),
-                "search.x_min_m",
-                format!("empty search range: x_min_m = {x0} m must be <= x_max_m = {x1} m"),
-            ));
-        }
-        if x0 < t0 || x1 > t1 {
-            let (sp, key, v) = if x0 < t0 {
-                (s.x_min_m.span(), "search.x_min_m", x0)
-            } else {
-                (s.x_max_m.span(), "search.x_max_m", x1)
-            };
-            return Err(src.at(
-                sp,
-                key,
-                format!(
-                    "search range {x0} .. {x1} m is wider than the track ({key} = {v}; allowed {t0} <= x <= {t1} m)"
-                ),
-            ));
-        }
-        let rail = RailBeam::new(sc0);
-        let tol = 1e-6 * sc0.track.fastener_spacing_m;
-        let candidates: Vec<Candidate> = rail
-            .fasteners
-            .iter()
-            .enumerate()
-            .filter(|(_, f)| f.x_m >= x0 - tol && f.x_m <= x1 + tol && rail.u_dof(f.node).is_some())
-            .map(|(index, f)| Candidate { index, x_m: f.x_m })
-            .collect();
-        if candidates.is_empty() {
-            return Err(src.at(
-                s.x_min_m.span(),
-                "search.x_min_m",
-                format!(
-                    "empty search range: no fastener (other than at the clamped rail ends) lies in {x0} .. {x1} m; fasteners sit every {} m from {} m",
-                    sc0.track.fastener_spacing_m, sc0.track.first_fastener_x_m
-                ),
-            ));
-        }
-        let threshold = match &s.threshold {
-            Some(t) if !(0.0..=1.0).contains(t.get_ref()) => {
-                return Err(src.at(
-                    t.span(),
-                    "search.threshold",
-                    format!("{} is not allowed: 0 <= threshold <= 1", t.get_ref()),
-                ))
-            }
-            Some(t) => *t.get_ref(),
-            None => 0.2,
-        };
-        let method = s.method.unwrap_or_default();
-        let mut field = FieldSettings {
-            switches: raw.nuisance.unwrap_or_default(),
-            ..FieldSettings::default()
-        };
-        if let Some(a) = &s.false_alarm_rate {
-            let v = *a.get_ref();
-            if !(v > 0.0 && v < 1.0) {
-                return Err(src.at(
-                    a.span(),
-                    "search.false_alarm_rate",
-                    format!("{v} is not allowed: 0 < false_alarm_rate < 1"),
-                ));
-            }
-            field.false_alarm_rate = v;
-        }
-        if s.robust == Some(false) {
-            field.huber = 0.0;
-        }
+        let (x0, x1, candidates) = search_candidates(&src, s, &experiments[0].scenario)?;
+        let (threshold, method, field) = search_settings(&src, s, raw.nuisance)?;
         if method != Method::Field {
             // the clean methods fit the run as it is: every sample inside it, none missing
             for e in &experiments {
@@ -500,6 +343,210 @@ impl ExperimentSet {
             .map(|e| e.sensors.len() * e.times_s.len())
             .sum()
     }
+}
+
+/// The base scenario of an experiment file (a scenario file it names, relative to `dir`,
+/// or its inline `[scenario]` table, the paper's without either; with its rail profile),
+/// without failed fasteners or rail sensors, and the rest of the file.
+fn base_scenario(src: &Src, dir: &Path) -> Result<(Scenario, RawFile<()>), IdentifyError> {
+    let (text, path) = (src.text, src.path);
+    let table: toml::Table = toml::from_str(text).map_err(|e| src.toml(e))?;
+    let (base, raw): (Scenario, RawFile<()>) = match table.get("scenario") {
+        Some(toml::Value::String(_)) => {
+            let raw: RawFile<Spanned<String>> = toml::from_str(text).map_err(|e| src.toml(e))?;
+            let sp = raw.scenario.as_ref().expect("scenario is a string");
+            let sc_path = dir.join(sp.get_ref());
+            let sc_text = std::fs::read_to_string(&sc_path).map_err(|e| {
+                src.at(
+                    sp.span(),
+                    "scenario",
+                    format!("cannot read scenario file {}: {e}", sc_path.display()),
+                )
+            })?;
+            let sc_src = Src {
+                path: &sc_path,
+                text: &sc_text,
+            };
+            let mut sc: Scenario = toml::from_str(&sc_text).map_err(|e| sc_src.toml(e))?;
+            read_profile(&mut sc, &sc_path)?;
+            (sc, raw.without_scenario())
+        }
+        Some(toml::Value::Table(_)) | None => {
+            let raw: RawFile<Scenario> = toml::from_str(text).map_err(|e| src.toml(e))?;
+            let mut sc = raw.scenario.clone().unwrap_or_default();
+            read_profile(&mut sc, path)?;
+            (sc, raw.without_scenario())
+        }
+        Some(_) => {
+            return Err(IdentifyError::bad(
+                path,
+                "key scenario",
+                "must be a path (string) or a [scenario] table",
+            ))
+        }
+    };
+    let mut base = base;
+    base.track.failed_fasteners.clear();
+    base.output.rail_sensors_x_m.clear();
+    Ok((base, raw))
+}
+
+/// The passes of the file: the top-level one (if any) then `[[experiments]]`; an error if
+/// there are sensors without measurements, or no pass.
+fn pass_specs<'a>(src: &Src, raw: &'a RawFile<()>) -> Result<Vec<PassSpec<'a>>, IdentifyError> {
+    let mut passes: Vec<PassSpec> = Vec::new();
+    match (&raw.measurements, raw.sensors.is_empty()) {
+        (Some(m), _) => passes.push(("".into(), m, &raw.sensors, None)),
+        (None, false) => {
+            return Err(src.at(
+                raw.sensors[0].span(),
+                "sensors",
+                "[[sensors]] without [measurements]: add [measurements] file and time_column",
+            ))
+        }
+        (None, true) => {}
+    }
+    for (i, e) in raw.experiments.iter().enumerate() {
+        let e = e.get_ref();
+        passes.push((
+            format!("experiments[{i}]."),
+            &e.measurements,
+            &e.sensors,
+            e.run.as_ref(),
+        ));
+    }
+    if passes.is_empty() {
+        return Err(IdentifyError::bad(
+            src.path,
+            "key measurements",
+            "no measurements: give [measurements] and [[sensors]], or [[experiments]]",
+        ));
+    }
+    Ok(passes)
+}
+
+/// Each pass loaded ([`load_pass`]) on the base scenario with its run overrides, checked.
+fn load_passes(
+    src: &Src,
+    dir: &Path,
+    base: &Scenario,
+    passes: Vec<PassSpec>,
+    tables: Option<&Tables>,
+) -> Result<Vec<Experiment>, IdentifyError> {
+    let mut experiments = Vec::with_capacity(passes.len());
+    for (prefix, meas, sensors, run) in passes {
+        let mut sc = base.clone();
+        if let Some(r) = run {
+            let rr = &mut sc.run;
+            rr.speed_kmh = r.speed_kmh.unwrap_or(rr.speed_kmh);
+            rr.x_front_start_m = r.x_front_start_m.unwrap_or(rr.x_front_start_m);
+            rr.distance_m = r.distance_m.unwrap_or(rr.distance_m);
+            rr.dt_s = r.dt_s.unwrap_or(rr.dt_s);
+        }
+        sc.validate().map_err(|source| IdentifyError::BadScenario {
+            path: src.path.to_path_buf(),
+            context: if prefix.is_empty() {
+                "scenario".into()
+            } else {
+                format!("{prefix}run")
+            },
+            source,
+        })?;
+        experiments.push(load_pass(src, dir, &prefix, &sc, meas, sensors, tables)?);
+    }
+    Ok(experiments)
+}
+
+/// The search range `x_min_m .. x_max_m` (m, checked to lie on the track of `sc0`) and its
+/// fasteners (those at the clamped rail ends left out); an error if it holds none.
+fn search_candidates(
+    src: &Src,
+    s: &RawSearch,
+    sc0: &Scenario,
+) -> Result<(f64, f64, Vec<Candidate>), IdentifyError> {
+    let (x0, x1) = (*s.x_min_m.get_ref(), *s.x_max_m.get_ref());
+    let (t0, t1) = (sc0.track.x_start_m, sc0.track.x_end_m);
+    if !x0.is_finite() || !x1.is_finite() || x0 > x1 {
+        return Err(src.at(
+            s.x_min_m.span(),
+            "search.x_min_m",
+            format!("empty search range: x_min_m = {x0} m must be <= x_max_m = {x1} m"),
+        ));
+    }
+    if x0 < t0 || x1 > t1 {
+        let (sp, key, v) = if x0 < t0 {
+            (s.x_min_m.span(), "search.x_min_m", x0)
+        } else {
+            (s.x_max_m.span(), "search.x_max_m", x1)
+        };
+        return Err(src.at(
+            sp,
+            key,
+            format!(
+                "search range {x0} .. {x1} m is wider than the track ({key} = {v}; allowed {t0} <= x <= {t1} m)"
+            ),
+        ));
+    }
+    let rail = RailBeam::new(sc0);
+    let tol = 1e-6 * sc0.track.fastener_spacing_m;
+    let candidates: Vec<Candidate> = rail
+        .fasteners
+        .iter()
+        .enumerate()
+        .filter(|(_, f)| f.x_m >= x0 - tol && f.x_m <= x1 + tol && rail.u_dof(f.node).is_some())
+        .map(|(index, f)| Candidate { index, x_m: f.x_m })
+        .collect();
+    if candidates.is_empty() {
+        return Err(src.at(
+            s.x_min_m.span(),
+            "search.x_min_m",
+            format!(
+                "empty search range: no fastener (other than at the clamped rail ends) lies in {x0} .. {x1} m; fasteners sit every {} m from {} m",
+                sc0.track.fastener_spacing_m, sc0.track.first_fastener_x_m
+            ),
+        ));
+    }
+    Ok((x0, x1, candidates))
+}
+
+/// The detection threshold on gamma (default 0.2), the method, and the field method's
+/// settings (the `[nuisance]` switches, the false-alarm rate, robust weights or not).
+fn search_settings(
+    src: &Src,
+    s: &RawSearch,
+    nuisance: Option<NuisanceSwitches>,
+) -> Result<(f64, Method, FieldSettings), IdentifyError> {
+    let threshold = match &s.threshold {
+        Some(t) if !(0.0..=1.0).contains(t.get_ref()) => {
+            return Err(src.at(
+                t.span(),
+                "search.threshold",
+                format!("{} is not allowed: 0 <= threshold <= 1", t.get_ref()),
+            ))
+        }
+        Some(t) => *t.get_ref(),
+        None => 0.2,
+    };
+    let method = s.method.unwrap_or_default();
+    let mut field = FieldSettings {
+        switches: nuisance.unwrap_or_default(),
+        ..FieldSettings::default()
+    };
+    if let Some(a) = &s.false_alarm_rate {
+        let v = *a.get_ref();
+        if !(v > 0.0 && v < 1.0) {
+            return Err(src.at(
+                a.span(),
+                "search.false_alarm_rate",
+                format!("{v} is not allowed: 0 < false_alarm_rate < 1"),
+            ));
+        }
+        field.false_alarm_rate = v;
+    }
+    if s.robust == Some(false) {
+        field.huber = 0.0;
+    }
+    Ok((threshold, method, field))
 }
 
 impl<S> RawFile<S> {

@@ -12,10 +12,14 @@
 //! - [`fmu_model`]: an FMI 2.0 co-simulation FMU (via `railtwin-host`) as a black box;
 //! - [`solver`]: the least-squares problem and a projected Levenberg-Marquardt solver for
 //!   argmin (gamma stays in [0, 1]);
-//! - [`identify`]: locate-then-fit using the sparsity of failures, covariance, the result;
+//! - [`settings`], [`options`], [`result`]: the field method's settings, the options of an
+//!   identification, and what it gives (shared by every method);
+//! - [`identify`]: the identification by the method the options name;
+//! - [`sparse`]: locate-then-fit using the sparsity of failures (and the full fit),
+//!   covariance, the result;
 //! - [`field`]: field data: supports both ways against an estimated healthy population, a
 //!   test at a stated false-alarm rate, nuisances ([`nuisance`]) fitted jointly, the mesh's
-//!   error corrected, masks, robust weights and sensor flags;
+//!   error corrected, masks, robust weights and sensor flags, in stages;
 //! - [`line`]: whole lines: a long on-board record in overlapping segments of constant
 //!   cost, the pass's nuisances shared, the fastener map stitched;
 //! - [`synth`]: synthetic measurements from a scenario with known gammas.
@@ -28,13 +32,23 @@ pub mod forward;
 pub mod identify;
 pub mod line;
 pub mod nuisance;
+pub mod options;
+pub mod result;
+pub mod settings;
 pub mod solver;
+pub mod sparse;
 pub mod synth;
 
 pub use error::IdentifyError;
 pub use experiment::{ExperimentSet, Method, Quantity};
-pub use field::{identify_field, FieldReport, FieldSettings};
+pub use field::identify_field;
 pub use fmu_model::FmuModel;
 pub use forward::{ForwardModel, InProcessModel};
-pub use identify::{identify, Identification, IdentifyResult, Options};
+pub use identify::identify;
 pub use nuisance::NuisanceSwitches;
+pub use options::Options;
+pub use result::{
+    Detection, FastenerEstimate, FieldReport, Identification, IdentifyResult, NuisanceEstimate,
+    SensorFit,
+};
+pub use settings::FieldSettings;

@@ -37,9 +37,10 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::IdentifyError;
 use crate::experiment::{Candidate, Experiment, ExperimentSet, Place};
-use crate::field::{identify_field, NuisanceEstimate};
-use crate::identify::{Detection, FastenerEstimate, Options};
+use crate::field::identify_field;
 use crate::nuisance::{self, NuisanceSwitches};
+use crate::options::Options;
+use crate::result::{Detection, FastenerEstimate, NuisanceEstimate};
 
 /// How a line is split.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]

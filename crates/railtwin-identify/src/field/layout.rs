@@ -1,0 +1,387 @@
+//! The parameter vector: where each parameter sits ([`Layout`]: the support `g` of the
+//! candidates and the guards, the global fastener factors, per pass the speed, clock and
+//! mass, per sensor a gain and an offset), its bounds and names, the start values, and the
+//! Gaussian priors of a round (the healthy population on `g`, the global factors, the
+//! gains).
+
+use nalgebra::{DMatrix, DVector};
+use railtwin_model::rail::RailBeam;
+use railtwin_model::Scenario;
+
+use crate::experiment::{Candidate, ExperimentSet};
+use crate::nuisance::{self, NuisanceSwitches, PassPhysics};
+
+use super::passes::PassData;
+
+/// Gaussian priors: `(index, mean, sd)`.
+pub(super) type Priors = Vec<(usize, f64, f64)>;
+
+/// Positions of the parameters in the parameter vector.
+#[derive(Debug, Clone)]
+pub(super) struct Layout {
+    /// Support parameters: the search range's candidates (tested and reported), then the
+    /// guards (fitted as healthy).
+    pub(super) nc: usize,
+    pub(super) stiffness: Option<usize>,
+    pub(super) damping: Option<usize>,
+    pub(super) speed: Vec<Option<usize>>,
+    pub(super) clock: Vec<Option<usize>>,
+    pub(super) mass: Vec<Option<usize>>,
+    /// Per pass: first index of the gain basis coefficients and the active sensors.
+    pub(super) gains: Vec<Option<(usize, Vec<usize>)>>,
+    pub(super) offsets: Vec<Vec<Option<usize>>>,
+    pub(super) n: usize,
+    pub(super) bounds: Vec<(f64, f64)>,
+    pub(super) names: Vec<String>,
+    /// Whether `g` scales the damping of a fastener as well as its stiffness.
+    pub(super) support_damping: bool,
+}
+
+/// Orthonormal basis of the zero-sum vectors of length `n` (Helmert): `n x (n - 1)`.
+pub(super) fn helmert(n: usize) -> DMatrix<f64> {
+    DMatrix::from_fn(n, n.saturating_sub(1), |i, j| {
+        let j1 = (j + 1) as f64;
+        let s = (j1 * (j1 + 1.0)).sqrt();
+        if i <= j {
+            1.0 / s
+        } else if i == j + 1 {
+            -j1 / s
+        } else {
+            0.0
+        }
+    })
+}
+
+impl Layout {
+    /// `on_board_clock`: a pass's clock is estimated without wayside sensors too.
+    pub(super) fn new(
+        cands: &[Candidate],
+        n_test: usize,
+        passes: &[PassData],
+        sw: &NuisanceSwitches,
+        on_board_clock: bool,
+    ) -> Self {
+        let nc = cands.len();
+        let mut bounds = vec![(-1.0, 1.0); nc];
+        let mut names: Vec<String> = cands
+            .iter()
+            .enumerate()
+            .map(|(k, c)| {
+                let guard = if k >= n_test { " guard" } else { "" };
+                format!("g[{:.3} m{guard}]", c.x_m)
+            })
+            .collect();
+        let mut push = |b: (f64, f64), name: String| {
+            bounds.push(b);
+            names.push(name);
+            bounds.len() - 1
+        };
+        let stiffness = sw.fastener_stiffness.then(|| {
+            push(
+                nuisance::STIFFNESS_FACTOR_RANGE,
+                "fastener stiffness factor".into(),
+            )
+        });
+        let damping = sw.fastener_damping.then(|| {
+            push(
+                nuisance::DAMPING_FACTOR_RANGE,
+                "fastener damping factor".into(),
+            )
+        });
+        let (mut speed, mut clock, mut mass, mut gains, mut offsets) =
+            (vec![], vec![], vec![], vec![], vec![]);
+        for (p, pd) in passes.iter().enumerate() {
+            let wayside = pd
+                .sensors
+                .iter()
+                .zip(&pd.active)
+                .filter(|(s, a)| **a && s.quantity.is_wayside())
+                .count();
+            speed.push(
+                sw.speed
+                    .then(|| push(nuisance::SPEED_FACTOR_RANGE, format!("speed factor [{p}]"))),
+            );
+            clock.push((sw.clock && (wayside > 0 || on_board_clock)).then(|| {
+                push(
+                    nuisance::CLOCK_OFFSET_RANGE_S,
+                    format!("clock offset [{p}]"),
+                )
+            }));
+            mass.push(
+                sw.carbody_mass
+                    .then(|| push(nuisance::MASS_FACTOR_RANGE, format!("mass factor [{p}]"))),
+            );
+            let act: Vec<usize> = (0..pd.sensors.len()).filter(|&s| pd.active[s]).collect();
+            gains.push(if sw.gains && act.len() >= 2 {
+                let idx: Vec<usize> = (0..act.len() - 1)
+                    .map(|j| push((-0.5, 0.5), format!("gain basis {j} [{p}]")))
+                    .collect();
+                Some((idx[0], act))
+            } else {
+                None
+            });
+            offsets.push(
+                (0..pd.sensors.len())
+                    .map(|s| {
+                        (sw.offsets && pd.active[s]).then(|| {
+                            push(
+                                (f64::NEG_INFINITY, f64::INFINITY),
+                                format!("offset[{}] [{p}]", pd.sensors[s].column),
+                            )
+                        })
+                    })
+                    .collect(),
+            );
+        }
+        let n = bounds.len();
+        Self {
+            nc,
+            stiffness,
+            damping,
+            speed,
+            clock,
+            mass,
+            gains,
+            offsets,
+            n,
+            bounds,
+            names,
+            support_damping: true,
+        }
+    }
+
+    pub(super) fn physics(&self, theta: &DVector<f64>, p: usize) -> PassPhysics {
+        let get = |i: Option<usize>| i.map_or(1.0, |i| theta[i]);
+        PassPhysics {
+            speed_factor: get(self.speed[p]),
+            mass_factor: get(self.mass[p]),
+            stiffness_factor: get(self.stiffness),
+            damping_factor: get(self.damping),
+        }
+    }
+
+    /// Gain of each sensor of pass `p`.
+    pub(super) fn gains_of(&self, theta: &DVector<f64>, p: usize, n_sensors: usize) -> Vec<f64> {
+        let mut g = vec![1.0; n_sensors];
+        if let Some((first, act)) = &self.gains[p] {
+            let b = helmert(act.len());
+            let z = theta.rows(*first, act.len() - 1);
+            let e = &b * z;
+            for (k, &s) in act.iter().enumerate() {
+                g[s] = 1.0 + e[k];
+            }
+        }
+        g
+    }
+}
+
+impl Layout {
+    /// The start vector: `g` = 0, the global factors and the masses 1, each pass's speed
+    /// factor and clock offset (s) from `speed0` and `clock0`.
+    pub(super) fn start(&self, speed0: &[f64], clock0: &[f64]) -> DVector<f64> {
+        let mut theta = DVector::zeros(self.n);
+        for i in self.stiffness.iter().chain(self.damping.iter()) {
+            theta[*i] = 1.0;
+        }
+        for p in 0..speed0.len() {
+            if let Some(i) = self.speed[p] {
+                theta[i] = speed0[p];
+            }
+            if let Some(i) = self.clock[p] {
+                theta[i] = clock0[p];
+            }
+            if let Some(i) = self.mass[p] {
+                theta[i] = 1.0;
+            }
+        }
+        theta
+    }
+
+    /// The priors of a round: the fasteners not taken as `failed` are members of the healthy
+    /// population `N(0, tau_h^2)`; the global factors `N(1, GLOBAL_FACTOR_PRIOR_SD^2)`; the
+    /// gain basis coefficients `N(0, GAIN_PRIOR_SD^2)`.
+    pub(super) fn priors(&self, failed: &[bool], tau_h: f64) -> Priors {
+        let mut priors: Priors = Vec::new();
+        for (k, f) in failed.iter().enumerate() {
+            if !f {
+                priors.push((k, 0.0, tau_h));
+            }
+        }
+        for i in self.stiffness.iter().chain(self.damping.iter()) {
+            priors.push((*i, 1.0, nuisance::GLOBAL_FACTOR_PRIOR_SD));
+        }
+        for (first, act) in self.gains.iter().flatten() {
+            for q in 0..act.len() - 1 {
+                priors.push((first + q, 0.0, nuisance::GAIN_PRIOR_SD));
+            }
+        }
+        priors
+    }
+}
+
+/// The prior standard deviation of parameter `i` in the last round (infinite: none).
+pub(super) fn cov_prior_sd(lay: &Layout, i: usize, tau_h: f64, failed: &[bool]) -> f64 {
+    if i < lay.nc {
+        return if failed[i] { f64::INFINITY } else { tau_h };
+    }
+    if Some(i) == lay.stiffness || Some(i) == lay.damping {
+        return nuisance::GLOBAL_FACTOR_PRIOR_SD;
+    }
+    if lay
+        .gains
+        .iter()
+        .flatten()
+        .any(|(first, act)| i >= *first && i < first + act.len() - 1)
+    {
+        return nuisance::GAIN_PRIOR_SD;
+    }
+    f64::INFINITY
+}
+
+/// How far beside the search range a fastener still moves the fitted data: `pi / beta`, the
+/// first zero of a Winkler beam's static deflection, with `beta = (k_f / (l_s 4 E I))^(1/4)`
+/// (the fasteners smeared over their spacing), m. About 3.2 m on the paper's track.
+pub(crate) fn guard_length_m(sc: &Scenario) -> f64 {
+    let t = &sc.track;
+    let ei = t.rail_youngs_modulus_pa * t.rail_second_moment_m4;
+    let beta = (t.fastener_stiffness_n_per_m / t.fastener_spacing_m / (4.0 * ei)).powf(0.25);
+    std::f64::consts::PI / beta
+}
+
+/// The guards: fasteners within [`guard_length_m`] beside the search range. Healthy fasteners
+/// scatter there too, and a sensor near the range's ends sees them: fitted as members of the
+/// healthy population (never tested, never reported as fasteners of the range), they keep
+/// their scatter out of the candidates' estimates.
+pub(super) fn guard_fasteners(set: &ExperimentSet) -> Vec<Candidate> {
+    let Some(sc) = set.experiments.first().map(|e| &e.scenario) else {
+        return Vec::new();
+    };
+    let (Some(first), Some(last)) = (set.candidates.first(), set.candidates.last()) else {
+        return Vec::new();
+    };
+    let (x0, x1) = (first.x_m, last.x_m);
+    let reach = guard_length_m(sc);
+    let tol = 1e-6 * sc.track.fastener_spacing_m;
+    let rail = RailBeam::new(sc);
+    rail.fasteners
+        .iter()
+        .enumerate()
+        .filter(|(_, f)| {
+            let outside = f.x_m < x0 - tol || f.x_m > x1 + tol;
+            let near = f.x_m >= x0 - reach - tol && f.x_m <= x1 + reach + tol;
+            outside && near && rail.u_dof(f.node).is_some()
+        })
+        .map(|(index, f)| Candidate { index, x_m: f.x_m })
+        .collect()
+}
+
+/// The support parameters' fasteners: the search range's candidates (tested and
+/// reported), then the guards ([`guard_fasteners`]).
+pub(super) fn with_guards(set: &ExperimentSet, say: &dyn Fn(&str)) -> Vec<Candidate> {
+    let mut cands = set.candidates.clone();
+    let guards = guard_fasteners(set);
+    if !guards.is_empty() {
+        say(&format!(
+            "{} guard fasteners beside the search range (within {:.2} m of it) fitted as healthy",
+            guards.len(),
+            guard_length_m(&set.experiments[0].scenario)
+        ));
+    }
+    cands.extend(guards);
+    cands
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::field::passes::testing::pass;
+
+    fn cands(n: usize) -> Vec<Candidate> {
+        (0..n)
+            .map(|k| Candidate {
+                index: k,
+                x_m: 40.0 + 0.625 * k as f64,
+            })
+            .collect()
+    }
+
+    /// The Helmert basis: orthonormal columns, each summing to zero.
+    #[test]
+    fn helmert_is_an_orthonormal_zero_sum_basis() {
+        let b = helmert(4);
+        assert_eq!(b.shape(), (4, 3));
+        let btb = b.transpose() * &b;
+        assert!((btb - DMatrix::identity(3, 3)).amax() < 1e-15);
+        for c in b.column_iter() {
+            assert!(c.sum().abs() < 1e-15);
+        }
+    }
+
+    /// With every nuisance on: the supports first (the guard named so), then the global
+    /// factors, the pass's speed, clock (two wayside sensors), mass, one gain coefficient for
+    /// the two used sensors and their offsets; the start and the priors follow the layout;
+    /// the gains multiply to a zero-sum change.
+    #[test]
+    fn layout_start_and_priors_of_one_pass() {
+        let passes = [pass(
+            vec![vec![1.0; 3], vec![1.0; 3], vec![1.0; 3]],
+            vec![true, false, true],
+            0,
+        )];
+        let lay = Layout::new(&cands(3), 2, &passes, &NuisanceSwitches::all(true), false);
+        assert_eq!(lay.nc, 3);
+        assert_eq!((lay.stiffness, lay.damping), (Some(3), Some(4)));
+        assert_eq!(
+            (lay.speed[0], lay.clock[0], lay.mass[0]),
+            (Some(5), Some(6), Some(7))
+        );
+        assert_eq!(lay.gains[0], Some((8, vec![0, 2])));
+        assert_eq!(lay.offsets[0], [Some(9), None, Some(10)]);
+        assert_eq!(lay.n, 11);
+        assert_eq!(lay.names[2], "g[41.250 m guard]");
+        assert_eq!(lay.bounds[5], nuisance::SPEED_FACTOR_RANGE);
+        let theta = lay.start(&[1.02], &[0.05]);
+        assert_eq!(
+            theta.as_slice(),
+            [0., 0., 0., 1., 1., 1.02, 0.05, 1., 0., 0., 0.]
+        );
+        let priors = lay.priors(&[false, true, false], 0.1);
+        assert_eq!(
+            priors,
+            [
+                (0, 0.0, 0.1),
+                (2, 0.0, 0.1),
+                (3, 1.0, nuisance::GLOBAL_FACTOR_PRIOR_SD),
+                (4, 1.0, nuisance::GLOBAL_FACTOR_PRIOR_SD),
+                (8, 0.0, nuisance::GAIN_PRIOR_SD)
+            ]
+        );
+        let mut t = theta.clone();
+        t[8] = 0.2;
+        let g = lay.gains_of(&t, 0, 3);
+        assert_eq!(g[1], 1.0);
+        assert!(
+            (g[0] + g[2] - 2.0).abs() < 1e-15 && (g[0] - g[2] - 0.2 * 2f64.sqrt()).abs() < 1e-15
+        );
+        assert_eq!(
+            cov_prior_sd(&lay, 1, 0.1, &[false, true, false]),
+            f64::INFINITY
+        );
+        assert_eq!(
+            cov_prior_sd(&lay, 8, 0.1, &[false; 3]),
+            nuisance::GAIN_PRIOR_SD
+        );
+        assert_eq!(cov_prior_sd(&lay, 5, 0.1, &[false; 3]), f64::INFINITY);
+    }
+
+    /// The guard length on the paper's track is about 3.2 m (five fastener spacings), and
+    /// shrinks as a stiffer support shortens the beam's reach (`k^(-1/4)`).
+    #[test]
+    fn guard_length_of_the_paper_track() {
+        let mut sc = Scenario::default();
+        let l = guard_length_m(&sc);
+        assert!((l - 3.2).abs() < 0.15, "{l} m");
+        sc.track.fastener_stiffness_n_per_m *= 16.0;
+        assert!((guard_length_m(&sc) - l / 2.0).abs() < 1e-12);
+    }
+}

@@ -1,0 +1,636 @@
+//! The model side of the field fit ([`FieldModel`]): the prediction of every row and its
+//! Jacobian over the parameter vector. A pass's scenario carries the candidates' support
+//! and the physical nuisances ([`pass_scenario`]); its runs are split into tasks
+//! ([`Task`]): the prediction with chunks of the support columns (exact sensitivities of
+//! the in-process model), and central differences of the speed and the mass. The clock
+//! column is the model's time derivative, the gains' and offsets' are analytic; with a
+//! black box the support columns are forward differences.
+
+use std::sync::atomic::{AtomicU64, Ordering};
+
+use nalgebra::{DMatrix, DVector};
+use railtwin_model::rail::RailBeam;
+use railtwin_model::{FastenerStiffness, FastenerTerm, Scenario, SupportParam};
+use rayon::prelude::*;
+
+use crate::error::IdentifyError;
+use crate::experiment::Candidate;
+use crate::forward::{
+    contributions, sample_run, sample_run_reach, Columns, ScenarioRunner, Truncation,
+};
+use crate::nuisance::{self, PassPhysics};
+use crate::settings::FieldSettings;
+
+use super::layout::{helmert, Layout};
+use super::passes::{PassData, Prepared};
+
+/// Least number of Jacobian columns per parallel chunk.
+const MIN_CHUNK: usize = 4;
+/// Relative central-difference steps of the speed and the mass factors.
+const FD_SPEED: f64 = 1e-4;
+const FD_MASS: f64 = 1e-3;
+/// Forward-difference step of a support parameter (and of the global stiffness and damping
+/// factors) with a black-box model.
+const FD_SUPPORT: f64 = 1e-3;
+
+/// The scenario of a pass with the candidates' support `g` and the physical nuisances.
+/// `g` scales each candidate's stiffness, and its damping too when `with_damping`.
+pub(super) fn pass_scenario(
+    base: &Scenario,
+    cands: &[Candidate],
+    g: &[f64],
+    ph: &PassPhysics,
+    with_damping: bool,
+) -> Scenario {
+    let mut sc = nuisance::apply(base, ph);
+    sc.track.failed_fasteners.clear();
+    let tol = 1e-6 * sc.track.fastener_spacing_m;
+    for (c, &gk) in cands.iter().zip(g) {
+        let (bf, bd) = match sc
+            .track
+            .fastener_stiffness
+            .iter()
+            .position(|fs| (fs.x_m - c.x_m).abs() <= tol)
+        {
+            Some(i) => {
+                let fs = sc.track.fastener_stiffness.remove(i);
+                (fs.factor, fs.damping_factor)
+            }
+            None => (1.0, 1.0),
+        };
+        let s = (1.0 - gk).max(0.0);
+        sc.track.fastener_stiffness.push(FastenerStiffness {
+            x_m: c.x_m,
+            factor: bf * s,
+            damping_factor: if with_damping { bd * s } else { bd },
+        });
+    }
+    sc
+}
+
+/// The support parameters of the Jacobian: the candidates' `g`, then the global stiffness
+/// and damping factors when estimated.
+fn support_params(
+    sc: &Scenario,
+    base: &Scenario,
+    cands: &[Candidate],
+    lay: &Layout,
+    ph: &PassPhysics,
+) -> Vec<SupportParam> {
+    let tol = 1e-6 * sc.track.fastener_spacing_m;
+    let base_factor = |x: f64| {
+        base.track
+            .fastener_stiffness
+            .iter()
+            .find(|fs| (fs.x_m - x).abs() <= tol)
+            .map_or((1.0, 1.0), |fs| (fs.factor, fs.damping_factor))
+    };
+    let mut out: Vec<SupportParam> = cands
+        .iter()
+        .map(|c| {
+            let (bf, bd) = base_factor(c.x_m);
+            SupportParam {
+                terms: vec![FastenerTerm {
+                    fastener: c.index,
+                    dk_n_per_m: -bf * sc.track.fastener_stiffness_n_per_m,
+                    dc_n_s_per_m: if lay.support_damping {
+                        -bd * sc.track.fastener_damping_n_s_per_m
+                    } else {
+                        0.0
+                    },
+                }],
+            }
+        })
+        .collect();
+    if lay.stiffness.is_some() || lay.damping.is_some() {
+        let rail = RailBeam::new(sc);
+        if lay.stiffness.is_some() {
+            out.push(SupportParam::stiffness_scale(&rail, ph.stiffness_factor));
+        }
+        if lay.damping.is_some() {
+            out.push(SupportParam::damping_scale(&rail, ph.damping_factor));
+        }
+    }
+    out
+}
+
+/// The model side of the field fit: predictions and Jacobians over the parameter vector.
+pub(super) struct FieldModel<'a> {
+    /// The support parameters' fasteners: the candidates, then the guards.
+    pub(super) cands: &'a [Candidate],
+    /// A black box that runs the passes (an FMU), or `None` for the in-process model with
+    /// its sensitivities; with a black box the support columns are finite differences.
+    pub(super) runner: Option<&'a dyn ScenarioRunner>,
+    pub(super) passes: &'a [PassData],
+    pub(super) lay: &'a Layout,
+    /// Fixed clock offsets of passes whose clock is not estimated, s.
+    pub(super) clock_fixed: Vec<f64>,
+    pub(super) n_rows: usize,
+    /// (pass, sensor) of every row.
+    pub(super) row_sensor: Vec<(usize, usize)>,
+    /// Factor on the rail mesh (1: the experiment's mesh; 2: the mesh-error check).
+    pub(super) refine: u32,
+    /// How the sensitivities are truncated ([`crate::FieldSettings::sensitivity_reach_m`] and
+    /// [`crate::FieldSettings::sensitivity_row_margin_m`]).
+    pub(super) trunc: Truncation,
+    /// Parallel chunks of the support columns ([`crate::Options::jacobian_chunks`]).
+    pub(super) chunks: Option<usize>,
+    pub(super) runs: AtomicU64,
+    pub(super) columns: AtomicU64,
+}
+
+/// One run's outputs for a pass.
+enum Task {
+    /// The run with these support parameters' sensitivities (the first task's run gives
+    /// the prediction).
+    Main(Vec<SupportParam>),
+    /// The run with the speed (`which` = 0) or the mass (1) factor stepped by `sign` times
+    /// its relative step.
+    Fd { which: usize, sign: f64 },
+}
+
+/// Per task of a pass: the values (sensor by sensor) and the sensitivities.
+type TaskOutputs = Vec<(Vec<f64>, Vec<f64>)>;
+
+/// One pass's evaluation: its scenario at `theta` and the recorder times of its runs.
+struct PassEval<'s> {
+    p: usize,
+    pd: &'s PassData,
+    ph: PassPhysics,
+    g: &'s [f64],
+    sc: Scenario,
+    /// Fitted samples.
+    nu: usize,
+    /// Model time step, s.
+    dt: f64,
+    /// Clock offset, s.
+    tau: f64,
+    /// Model times of the samples, and of the samples `dt` later and earlier (for the
+    /// clock's column), s.
+    tm: Vec<f64>,
+}
+
+impl<'a> FieldModel<'a> {
+    /// The model of `passes` with the parameters of `lay` (on the experiment's mesh).
+    #[allow(clippy::too_many_arguments)]
+    pub(super) fn new(
+        cands: &'a [Candidate],
+        runner: Option<&'a dyn ScenarioRunner>,
+        passes: &'a [PassData],
+        lay: &'a Layout,
+        clock_fixed: Vec<f64>,
+        row_sensor: Vec<(usize, usize)>,
+        trunc: Truncation,
+        chunks: Option<usize>,
+        runs: u64,
+    ) -> Self {
+        Self {
+            cands,
+            runner,
+            passes,
+            lay,
+            clock_fixed,
+            n_rows: row_sensor.len(),
+            row_sensor,
+            refine: 1,
+            trunc,
+            chunks,
+            runs: AtomicU64::new(runs),
+            columns: AtomicU64::new(0),
+        }
+    }
+
+    /// The model of the prepared passes: the clock offsets fixed at their start values
+    /// where not estimated, the sensitivities truncated as `settings` say, the support
+    /// columns in `chunks` parallel chunks; the nominal runs of the preparation counted.
+    #[allow(clippy::too_many_arguments)]
+    pub(super) fn of_settings(
+        cands: &'a [Candidate],
+        runner: Option<&'a dyn ScenarioRunner>,
+        prep: &'a Prepared,
+        lay: &'a Layout,
+        row_sensor: Vec<(usize, usize)>,
+        settings: &FieldSettings,
+        chunks: Option<usize>,
+    ) -> Self {
+        let clock_fixed = if settings.switches.clock {
+            vec![0.0; prep.passes.len()]
+        } else {
+            prep.clock0.clone()
+        };
+        let trunc = Truncation {
+            reach_m: settings.sensitivity_reach_m,
+            row_margin_m: settings.sensitivity_row_margin_m,
+        };
+        let passes = &prep.passes;
+        let runs = prep.init_runs;
+        Self::new(
+            cands,
+            runner,
+            passes,
+            lay,
+            clock_fixed,
+            row_sensor,
+            trunc,
+            chunks,
+            runs,
+        )
+    }
+
+    /// The same model on a rail mesh `refine` times finer (its own run counts).
+    pub(super) fn refined(&self, refine: u32) -> FieldModel<'a> {
+        FieldModel {
+            refine,
+            runs: AtomicU64::new(0),
+            columns: AtomicU64::new(0),
+            row_sensor: self.row_sensor.clone(),
+            clock_fixed: self.clock_fixed.clone(),
+            ..*self
+        }
+    }
+
+    /// Forward runs so far.
+    pub(super) fn runs(&self) -> u64 {
+        self.runs.load(Ordering::Relaxed)
+    }
+
+    /// Sensitivity columns carried so far.
+    pub(super) fn columns(&self) -> u64 {
+        self.columns.load(Ordering::Relaxed)
+    }
+
+    /// The clock offset of pass `p` at `theta`, s.
+    pub(super) fn clock(&self, theta: &DVector<f64>, p: usize) -> f64 {
+        self.lay.clock[p].map_or(self.clock_fixed[p], |i| theta[i])
+    }
+
+    /// Indices of the support columns.
+    pub(super) fn support_indices(&self) -> Vec<usize> {
+        (0..self.lay.nc)
+            .chain(self.lay.stiffness)
+            .chain(self.lay.damping)
+            .collect()
+    }
+
+    /// The fastener spacing, m.
+    pub(super) fn spacing_m(&self) -> f64 {
+        self.passes
+            .first()
+            .map_or(1.0, |pd| pd.scenario.track.fastener_spacing_m)
+    }
+
+    /// Prediction (rows of every pass) and, if asked, the Jacobian `d pred / d theta`.
+    /// Of the support columns (fasteners and the global stiffness and damping factors, the
+    /// expensive ones) only those of `fresh` (parameter indices) are computed; the others
+    /// are left at zero.
+    pub(super) fn eval(
+        &self,
+        theta: &DVector<f64>,
+        want_jac: bool,
+        fresh: &[usize],
+    ) -> Result<(DVector<f64>, Option<DMatrix<f64>>), IdentifyError> {
+        let lay = self.lay;
+        let g: Vec<f64> = theta.rows(0, lay.nc).iter().copied().collect();
+        let mut pred = DVector::zeros(self.n_rows);
+        let mut jac = want_jac.then(|| DMatrix::zeros(self.n_rows, lay.n));
+        for p in 0..self.passes.len() {
+            let pe = self.pass_eval(theta, p, &g);
+            let (dests, tasks) = self.tasks(&pe, want_jac, fresh);
+            let results = self.run_tasks(&pe, &tasks)?;
+            let y = &results[0].0;
+            let gains = lay.gains_of(theta, p, pe.pd.sensors.len());
+            self.write_prediction(&pe, y, &gains, theta, &mut pred);
+            if let Some(jac) = jac.as_mut() {
+                self.write_jacobian(&pe, &tasks, &results, &dests, &gains, jac);
+            }
+        }
+        // a black box: the support columns by forward differences, the runs in parallel
+        if let (Some(jac), true) = (jac.as_mut(), self.runner.is_some()) {
+            self.black_box_support_columns(theta, fresh, &pred, jac)?;
+        }
+        Ok((pred, jac))
+    }
+
+    /// Pass `p`'s scenario at `theta` (support `g` of the candidates, the physical
+    /// nuisances, the mesh refined) and the model times of its runs.
+    fn pass_eval<'s>(&'s self, theta: &DVector<f64>, p: usize, g: &'s [f64]) -> PassEval<'s> {
+        let lay = self.lay;
+        let pd = &self.passes[p];
+        let ph = lay.physics(theta, p);
+        let mut sc = pass_scenario(&pd.scenario, self.cands, g, &ph, lay.support_damping);
+        sc.track.elements_per_spacing *= self.refine;
+        let dt = sc.run.dt_s;
+        let tau = self.clock(theta, p);
+        let nu = pd.times_s.len();
+        let mut tm = Vec::with_capacity(3 * nu);
+        for d in [0.0, dt, -dt] {
+            tm.extend(pd.times_s.iter().map(|t| t + tau + d));
+        }
+        PassEval {
+            p,
+            pd,
+            ph,
+            g,
+            sc,
+            nu,
+            dt,
+            tau,
+            tm,
+        }
+    }
+
+    /// The runs of one pass: the prediction with the support columns of `fresh` in
+    /// parallel chunks ([`crate::Options::jacobian_chunks`], at least [`MIN_CHUNK`]
+    /// columns each; none with a black box), then the central differences of the speed and
+    /// the mass if a Jacobian is asked for. With the Jacobian columns of the support tasks
+    /// in order (`dests`).
+    fn tasks(&self, pe: &PassEval, want_jac: bool, fresh: &[usize]) -> (Vec<usize>, Vec<Task>) {
+        let lay = self.lay;
+        let mut tasks: Vec<Task> = Vec::new();
+        // the support parameters asked for, and their columns in the Jacobian
+        let (dests, support): (Vec<usize>, Vec<SupportParam>) =
+            if want_jac && !fresh.is_empty() && self.runner.is_none() {
+                self.support_indices()
+                    .into_iter()
+                    .zip(support_params(
+                        &pe.sc,
+                        &pe.pd.scenario,
+                        self.cands,
+                        lay,
+                        &pe.ph,
+                    ))
+                    .filter(|(i, _)| fresh.contains(i))
+                    .unzip()
+            } else {
+                (Vec::new(), Vec::new())
+            };
+        let m = support.len();
+        if m == 0 {
+            tasks.push(Task::Main(Vec::new()));
+        } else {
+            let threads = self
+                .chunks
+                .unwrap_or_else(rayon::current_num_threads)
+                .max(1);
+            let chunk = m.div_ceil(threads).max(MIN_CHUNK);
+            for c in support.chunks(chunk) {
+                tasks.push(Task::Main(c.to_vec()));
+            }
+        }
+        if want_jac {
+            for (which, idx) in [(0usize, lay.speed[pe.p]), (1, lay.mass[pe.p])] {
+                if idx.is_some() {
+                    tasks.push(Task::Fd { which, sign: 1.0 });
+                    tasks.push(Task::Fd { which, sign: -1.0 });
+                }
+            }
+        }
+        (dests, tasks)
+    }
+
+    /// Runs the tasks of a pass in parallel: per task the values (sensor by sensor; the
+    /// main tasks at the three time sets of [`PassEval::tm`]) and the sensitivities.
+    fn run_tasks(&self, pe: &PassEval, tasks: &[Task]) -> Result<TaskOutputs, IdentifyError> {
+        let (p, pd, nu, dt) = (pe.p, pe.pd, pe.nu, pe.dt);
+        let err = |source| IdentifyError::Forward {
+            experiment: p,
+            source,
+        };
+        let contrib = contributions(&pe.tm, dt);
+        tasks
+            .par_iter()
+            .enumerate()
+            .map(|(ti, t)| match t {
+                Task::Main(_) if self.runner.is_some() => {
+                    self.runs.fetch_add(1, Ordering::Relaxed);
+                    let r = self.runner.expect("checked");
+                    Ok((r.run_scenario(p, &pe.sc, &pe.tm)?, Vec::new()))
+                }
+                Task::Main(cols) => {
+                    self.runs.fetch_add(1, Ordering::Relaxed);
+                    self.columns.fetch_add(cols.len() as u64, Ordering::Relaxed);
+                    // the first task gives the prediction; the others stop once their
+                    // columns are out of the vehicle's reach
+                    sample_run_reach(
+                        &pe.sc,
+                        &pd.sensors,
+                        3 * nu,
+                        &contrib,
+                        Columns::Support(cols),
+                        self.trunc,
+                        ti == 0,
+                    )
+                    .map_err(err)
+                }
+                Task::Fd { which, sign } => {
+                    self.runs.fetch_add(1, Ordering::Relaxed);
+                    let mut q = pe.ph;
+                    if *which == 0 {
+                        q.speed_factor *= 1.0 + sign * FD_SPEED;
+                    } else {
+                        q.mass_factor *= 1.0 + sign * FD_MASS;
+                    }
+                    let mut s2 =
+                        pass_scenario(&pd.scenario, self.cands, pe.g, &q, self.lay.support_damping);
+                    s2.track.elements_per_spacing *= self.refine;
+                    let tm1: Vec<f64> = pd.times_s.iter().map(|t| t + pe.tau).collect();
+                    match self.runner {
+                        Some(r) => Ok((r.run_scenario(p, &s2, &tm1)?, Vec::new())),
+                        None => sample_run(
+                            &s2,
+                            &pd.sensors,
+                            nu,
+                            &contributions(&tm1, dt),
+                            Columns::Support(&[]),
+                        )
+                        .map_err(err),
+                    }
+                }
+            })
+            .collect::<Result<_, IdentifyError>>()
+    }
+
+    /// The prediction of a pass's rows: `gain_s y_s(t + clock) + offset_s` from the main
+    /// run's values `y`.
+    fn write_prediction(
+        &self,
+        pe: &PassEval,
+        y: &[f64],
+        gains: &[f64],
+        theta: &DVector<f64>,
+        pred: &mut DVector<f64>,
+    ) {
+        let (pd, nu) = (pe.pd, pe.nu);
+        let ns3 = 3 * nu;
+        for (s, gain) in gains.iter().enumerate() {
+            let off = self.lay.offsets[pe.p][s].map_or(0.0, |i| theta[i]);
+            for j in 0..nu {
+                let row = pd.offset + s * nu + j;
+                pred[row] = gain * y[s * ns3 + j] + off;
+            }
+        }
+    }
+
+    /// A pass's rows of the Jacobian: the support columns of the main tasks (in order, to
+    /// `dests`), the central differences of speed and mass, the clock (the model's time
+    /// derivative), the gain basis and the offsets.
+    // rows are addressed by (sensor, sample) arithmetic over several buffers
+    #[allow(clippy::needless_range_loop)]
+    fn write_jacobian(
+        &self,
+        pe: &PassEval,
+        tasks: &[Task],
+        results: &[(Vec<f64>, Vec<f64>)],
+        dests: &[usize],
+        gains: &[f64],
+        jac: &mut DMatrix<f64>,
+    ) {
+        let (lay, p, pd, nu, dt, ph) = (self.lay, pe.p, pe.pd, pe.nu, pe.dt, pe.ph);
+        let y = &results[0].0;
+        let ns3 = 3 * nu;
+        // support columns (chunks in order)
+        let mut col = 0;
+        for (t, (_, jr)) in tasks.iter().zip(results) {
+            if let Task::Main(cols) = t {
+                let mc = cols.len();
+                for s in 0..pd.sensors.len() {
+                    for j in 0..nu {
+                        let row = pd.offset + s * nu + j;
+                        let src = (s * ns3 + j) * mc;
+                        for k in 0..mc {
+                            jac[(row, dests[col + k])] = gains[s] * jr[src + k];
+                        }
+                    }
+                }
+                col += mc;
+            }
+        }
+        let n_main = tasks.iter().filter(|t| matches!(t, Task::Main(_))).count();
+        // finite differences of speed and mass
+        let mut k = n_main;
+        for (which, idx) in [(0usize, lay.speed[p]), (1, lay.mass[p])] {
+            let Some(i) = idx else { continue };
+            let (up, down) = (&results[k].0, &results[k + 1].0);
+            k += 2;
+            let base_v = if which == 0 {
+                ph.speed_factor
+            } else {
+                ph.mass_factor
+            };
+            let h = 2.0 * base_v * if which == 0 { FD_SPEED } else { FD_MASS };
+            for s in 0..pd.sensors.len() {
+                for j in 0..nu {
+                    let row = pd.offset + s * nu + j;
+                    jac[(row, i)] = gains[s] * (up[s * nu + j] - down[s * nu + j]) / h;
+                }
+            }
+        }
+        // clock: the model's time derivative
+        if let Some(i) = lay.clock[p] {
+            for s in 0..pd.sensors.len() {
+                for j in 0..nu {
+                    let row = pd.offset + s * nu + j;
+                    let d = (y[s * ns3 + nu + j] - y[s * ns3 + 2 * nu + j]) / (2.0 * dt);
+                    jac[(row, i)] = gains[s] * d;
+                }
+            }
+        }
+        // gains (basis) and offsets
+        if let Some((first, act)) = &lay.gains[p] {
+            let b = helmert(act.len());
+            for (a, &s) in act.iter().enumerate() {
+                for j in 0..nu {
+                    let row = pd.offset + s * nu + j;
+                    for q in 0..act.len() - 1 {
+                        jac[(row, first + q)] = b[(a, q)] * y[s * ns3 + j];
+                    }
+                }
+            }
+        }
+        for s in 0..pd.sensors.len() {
+            if let Some(i) = lay.offsets[p][s] {
+                for j in 0..nu {
+                    jac[(pd.offset + s * nu + j, i)] = 1.0;
+                }
+            }
+        }
+    }
+
+    /// A black box: the support columns of `fresh` by forward differences from `pred`
+    /// (backward at an upper bound), the runs in parallel.
+    fn black_box_support_columns(
+        &self,
+        theta: &DVector<f64>,
+        fresh: &[usize],
+        pred: &DVector<f64>,
+        jac: &mut DMatrix<f64>,
+    ) -> Result<(), IdentifyError> {
+        let lay = self.lay;
+        let cols: Vec<DVector<f64>> = fresh
+            .par_iter()
+            .map(|&i| {
+                let mut t = theta.clone();
+                let h = if t[i] + FD_SUPPORT <= lay.bounds[i].1 {
+                    FD_SUPPORT
+                } else {
+                    -FD_SUPPORT
+                };
+                t[i] += h;
+                let (up, _) = self.eval(&t, false, &[])?;
+                Ok((up - pred) / h)
+            })
+            .collect::<Result<_, IdentifyError>>()?;
+        for (&i, c) in fresh.iter().zip(&cols) {
+            jac.set_column(i, c);
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A candidate's support scales its stiffness (and damping, if asked) on top of a factor
+    /// the scenario already gives it; the scenario's failures are replaced by the supports.
+    #[test]
+    fn pass_scenario_scales_the_candidates_support() {
+        let mut base = Scenario::default();
+        let x: Vec<f64> = RailBeam::new(&base).fasteners[10..12]
+            .iter()
+            .map(|f| f.x_m)
+            .collect();
+        base.track.fastener_stiffness.push(FastenerStiffness {
+            x_m: x[0],
+            factor: 0.8,
+            damping_factor: 0.9,
+        });
+        base.track
+            .failed_fasteners
+            .push(railtwin_model::FailedFastener {
+                x_m: x[1],
+                gamma: 1.0,
+            });
+        let cands: Vec<Candidate> = x
+            .iter()
+            .enumerate()
+            .map(|(k, &x_m)| Candidate { index: 10 + k, x_m })
+            .collect();
+        let ph = PassPhysics::default();
+        let get = |sc: &Scenario| -> Vec<(f64, f64, f64)> {
+            let mut v: Vec<(f64, f64, f64)> = sc
+                .track
+                .fastener_stiffness
+                .iter()
+                .map(|f| (f.x_m, f.factor, f.damping_factor))
+                .collect();
+            v.sort_by(|a, b| a.0.total_cmp(&b.0));
+            v
+        };
+        let sc = pass_scenario(&base, &cands, &[0.5, 1.5], &ph, true);
+        assert!(sc.track.failed_fasteners.is_empty());
+        assert_eq!(get(&sc), [(x[0], 0.4, 0.45), (x[1], 0.0, 0.0)]);
+        let sc = pass_scenario(&base, &cands, &[-0.5, 0.25], &ph, false);
+        assert_eq!(get(&sc), [(x[0], 0.8 * 1.5, 0.9), (x[1], 0.75, 1.0)]);
+    }
+}

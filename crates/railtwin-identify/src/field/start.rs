@@ -1,0 +1,495 @@
+//! Start values of a pass's speed factor and clock offset, from its record alone (the fit is
+//! local: a start more than a sleeper period off ends on the wrong sleeper).
+//!
+//! Wayside: each sensor's axle passages lag the nominal run by `(x - x_eff)(1/v - 1/v0) -
+//! clock` ([`wayside_start`]). On board: the sleeper-passing frequency `v / l_s`, refined by
+//! the front-to-rear wheelset delay ([`on_board_speed_start`]); with a clock that is a
+//! position along the rail, the drift of the lag to the nominal run along the record
+//! ([`windowed_lag_start`]). [`start_values`] takes what applies.
+
+use crate::experiment::{Experiment, Place, Quantity};
+use crate::nuisance::{self, NuisanceSwitches};
+use crate::settings::FieldSettings;
+use railtwin_model::Scenario;
+
+use super::passes::Screening;
+use super::signal::{lag_correlations, parabolic_peak, resample};
+
+/// Wayside: the speed factor and the clock offset (s) from the lags of the axle passages at
+/// the sensors, `(x_m, lag_s, |correlation|)`, to the nominal run (speed `v0` m/s): the
+/// least-squares line `lag = a + b (x - x_eff)` gives `1/v = 1/v0 + b` and `clock = -a`
+/// (`x_eff`, m: the vehicle's mean wheelset position at the start), each clamped to its
+/// range and left at 1 / 0 s when switched off.
+pub(super) fn wayside_start(
+    lags: &[(f64, f64, f64)],
+    x_eff: f64,
+    v0: f64,
+    sw: &NuisanceSwitches,
+) -> (f64, f64) {
+    let (mut vf, mut tau) = (1.0, 0.0);
+    let n = lags.len() as f64;
+    let xm = lags.iter().map(|l| l.0 - x_eff).sum::<f64>() / n;
+    let lm = lags.iter().map(|l| l.1).sum::<f64>() / n;
+    let sxx: f64 = lags.iter().map(|l| (l.0 - x_eff - xm).powi(2)).sum();
+    let sxy: f64 = lags.iter().map(|l| (l.0 - x_eff - xm) * (l.1 - lm)).sum();
+    let b = if sw.speed && sxx > 0.0 {
+        sxy / sxx
+    } else {
+        0.0
+    };
+    let a = lm - b * xm;
+    if sw.speed {
+        vf = (1.0 / (1.0 / v0 + b)) / v0;
+        vf = vf.clamp(
+            nuisance::SPEED_FACTOR_RANGE.0,
+            nuisance::SPEED_FACTOR_RANGE.1,
+        );
+    }
+    if sw.clock {
+        tau = (-a).clamp(
+            nuisance::CLOCK_OFFSET_RANGE_S.0,
+            nuisance::CLOCK_OFFSET_RANGE_S.1,
+        );
+    }
+    (vf, tau)
+}
+
+/// The start values `(speed factor, clock offset s)` of pass `p` (record `e`, its fitted
+/// scenario `sc`, the sensors screened in `scr` on a grid of step `h` s, samples `present`):
+/// from the wayside lags with two wayside sensors or more; without any, on board, from the
+/// sleeper frequency and the wheelset delay, then (with `on_board_clock`) the drift of the
+/// lag along the record. Progress goes to `say`, what cannot be estimated to `warnings`.
+#[allow(clippy::too_many_arguments)]
+pub(super) fn start_values(
+    p: usize,
+    e: &Experiment,
+    sc: &Scenario,
+    scr: &Screening,
+    present: &[Vec<bool>],
+    settings: &FieldSettings,
+    h: f64,
+    say: &dyn Fn(&str),
+    warnings: &mut Vec<String>,
+) -> (f64, f64) {
+    let sw = settings.switches;
+    let (lags, active) = (&scr.lags, &scr.active);
+    let v0 = sc.run.speed_m_s();
+    let offs = sc.vehicle.wheelset_offsets_m();
+    let x_eff = sc.run.x_front_start_m + offs.iter().sum::<f64>() / 4.0;
+    let (mut vf, mut tau) = (1.0, 0.0);
+    if lags.len() >= 2 && (sw.speed || sw.clock) {
+        (vf, tau) = wayside_start(lags, x_eff, v0, &sw);
+        say(&format!(
+            "experiment {p}: start values from the axle passages: speed {:.3} km/h, clock offset {:.4} s",
+            sc.run.speed_kmh * vf,
+            tau
+        ));
+    } else if lags.is_empty() {
+        if sw.clock && !settings.on_board_clock {
+            warnings.push(format!(
+                "experiment {p}: clock offset not estimated: on-board signals alone cannot tell it from the position of the vehicle (0 s assumed: give position-referenced times)"
+            ));
+        }
+        // on board: the speed from the sleeper-passing frequency v / l_s
+        if let Some(start) = on_board_speed_start(e, active, present).filter(|_| sw.speed) {
+            let range = nuisance::SPEED_FACTOR_RANGE;
+            vf = (start.sleeper_m_s / v0).clamp(range.0, range.1);
+            say(&format!(
+                "experiment {p}: start value from the sleeper-passing frequency {:.3} Hz: speed {:.3} km/h",
+                start.sleeper_hz,
+                sc.run.speed_kmh * vf
+            ));
+            // refined by the time between the front and the rear wheelset
+            if let Some((v, c)) = start.delay {
+                let refined = v / v0;
+                if refined >= range.0 && refined <= range.1 {
+                    vf = refined;
+                    say(&format!(
+                        "experiment {p}: refined by the front-to-rear wheelset delay (correlation {c:.2}): speed {:.3} km/h",
+                        sc.run.speed_kmh * vf
+                    ));
+                }
+            }
+        }
+        // a clock that is a position along the rail: speed and clock from the drift of
+        // the lag between the data and the nominal run along the record
+        if settings.on_board_clock && (sw.speed || sw.clock) {
+            let max_lag =
+                (0.45 * sc.track.fastener_spacing_m / v0).max(settings.on_board_lag_search_s);
+            if let Some((vl, cl, cmin)) = windowed_lag_start(&scr.on_board_series, h, max_lag) {
+                let vl = if sw.speed { vl } else { 1.0 };
+                // accepted near the speed the record gives (a lag of another sleeper
+                // would move the speed by a sleeper period over the record)
+                if cmin > 0.3 && (!sw.speed || (vl - vf).abs() < 3e-3) {
+                    if sw.speed {
+                        vf = vl.clamp(
+                            nuisance::SPEED_FACTOR_RANGE.0,
+                            nuisance::SPEED_FACTOR_RANGE.1,
+                        );
+                    }
+                    if sw.clock {
+                        tau = cl.clamp(
+                            nuisance::CLOCK_OFFSET_RANGE_S.0,
+                            nuisance::CLOCK_OFFSET_RANGE_S.1,
+                        );
+                    }
+                    say(&format!(
+                        "experiment {p}: start values from the lag to the nominal run along the record (least correlation {cmin:.2}): speed {:.3} km/h, clock offset {:.5} s",
+                        sc.run.speed_kmh * vf,
+                        tau
+                    ));
+                }
+            }
+        }
+    }
+    (vf, tau)
+}
+
+/// Windows of the record over which [`windowed_lag_start`] measures the lag.
+const LAG_WINDOWS: usize = 4;
+
+/// On board with a clock that is a position along the rail: the speed factor and the clock
+/// offset (s) from the lag between the data `a` and the nominal run `b` (pairs per sensor,
+/// de-meaned, on a grid of step `h` s, `a` zero where there are no data), measured in
+/// [`LAG_WINDOWS`] windows of the recorded part within `max_lag_s` and summed over the
+/// sensors. At recorder time `t` the data read what the nominal run (speed `v0`) reads at
+/// model time `vf (t + c)`: the lag `t - vf (t + c)` is a straight line in `t`, fitted by
+/// least squares. With the least correlation of the windows; `None` if there is too little
+/// record.
+fn windowed_lag_start(
+    series: &[(Vec<f64>, Vec<f64>)],
+    h: f64,
+    max_lag_s: f64,
+) -> Option<(f64, f64, f64)> {
+    let n = series.iter().map(|(a, b)| a.len().min(b.len())).min()?;
+    let (first, last) = series.iter().fold((n, 0), |(f, l), (a, _)| {
+        let f2 = a[..n].iter().position(|v| *v != 0.0).unwrap_or(n);
+        let l2 = a[..n].iter().rposition(|v| *v != 0.0).unwrap_or(0);
+        (f.min(f2), l.max(l2))
+    });
+    let lmax = (max_lag_s / h).round() as i64;
+    let width = (last + 1).saturating_sub(first) / LAG_WINDOWS;
+    if width < 4 * lmax.max(1) as usize {
+        return None;
+    }
+    let mut pts = Vec::new();
+    let mut cmin = f64::INFINITY;
+    for w in 0..LAG_WINDOWS {
+        let r = first + w * width..first + (w + 1) * width;
+        let mut cs = vec![0.0; (2 * lmax + 1) as usize];
+        for (a, b) in series {
+            for (acc, c) in
+                cs.iter_mut()
+                    .zip(lag_correlations(&a[r.clone()], &b[r.clone()], -lmax..=lmax))
+            {
+                *acc += c / series.len() as f64;
+            }
+        }
+        let (i, c) = parabolic_peak(&cs, |v| v);
+        cmin = cmin.min(c);
+        let t_mid = (r.start + r.end) as f64 * 0.5 * h;
+        pts.push((t_mid, (i - lmax as f64) * h));
+    }
+    // lag = t - vf (t + c) = (1 - vf) t - vf c
+    let k = pts.len() as f64;
+    let tm = pts.iter().map(|p| p.0).sum::<f64>() / k;
+    let lm = pts.iter().map(|p| p.1).sum::<f64>() / k;
+    let stt: f64 = pts.iter().map(|p| (p.0 - tm).powi(2)).sum();
+    let stl: f64 = pts.iter().map(|p| (p.0 - tm) * (p.1 - lm)).sum();
+    let slope = stl / stt;
+    let vf = 1.0 - slope;
+    let c = -(lm - slope * tm) / vf;
+    Some((vf, c, cmin))
+}
+
+/// On board: the speed (m/s) from the time a rear wheelset takes to reach where a front one
+/// was. The same quantity on two wheelsets `d` apart reads the same fasteners (their healthy
+/// scatter, failures, the sleeper ripple) `d / v` later. The signals, resampled at step `h`
+/// and less their moving average over two sleeper periods, are cross-correlated (summed
+/// over the quantities measured on two wheelsets) within half a sleeper period of `d /
+/// v_guess` (the ripple repeats every sleeper period: `v_guess` must be within a few tenths
+/// of a per cent, as the sleeper-passing frequency gives). `None` without such a pair.
+fn wheelset_lag_speed(
+    e: &Experiment,
+    active: &[bool],
+    present: &[Vec<bool>],
+    offsets_m: &[f64; 4],
+    spacing_m: f64,
+    v_guess: f64,
+) -> Option<(f64, f64)> {
+    let h = 1e-3;
+    let (t0, t1) = (*e.times_s.first()?, *e.times_s.last()?);
+    let n = ((t1 - t0) / h).floor() as usize + 1;
+    let period = spacing_m / v_guess;
+    let win = ((2.0 * period / h).round() as usize).max(1);
+    let prepared = |s: usize| -> Vec<f64> {
+        let y: Vec<f64> = (0..n)
+            .map(|k| resample(&e.times_s, &e.values[s], &present[s], t0 + k as f64 * h))
+            .collect();
+        // less the centred moving average (a running sum)
+        let mut cum = vec![0.0; n + 1];
+        for k in 0..n {
+            cum[k + 1] = cum[k] + y[k];
+        }
+        (0..n)
+            .map(|k| {
+                let (a, b) = (k.saturating_sub(win / 2), (k + win / 2 + 1).min(n));
+                y[k] - (cum[b] - cum[a]) / (b - a) as f64
+            })
+            .collect()
+    };
+    let mut total: Option<(f64, Vec<f64>)> = None;
+    let mut quantities: Vec<Quantity> = Vec::new();
+    for sensor in &e.sensors {
+        if !quantities.contains(&sensor.quantity) && !sensor.quantity.is_wayside() {
+            quantities.push(sensor.quantity);
+        }
+    }
+    for q in quantities {
+        let on: Vec<(usize, usize)> = e
+            .sensors
+            .iter()
+            .enumerate()
+            .filter(|(s, sn)| active[*s] && sn.quantity == q)
+            .filter_map(|(s, sn)| match sn.place {
+                Place::Wheelset(w) => Some((s, w)),
+                Place::Rail { .. } => None,
+            })
+            .collect();
+        let front = on.iter().min_by_key(|x| x.1);
+        let rear = on.iter().max_by_key(|x| x.1);
+        let (Some(&(sf, wf)), Some(&(sr, wr))) = (front, rear) else {
+            continue;
+        };
+        if wf == wr {
+            continue;
+        }
+        let d = offsets_m[wf] - offsets_m[wr];
+        let lag0 = d / v_guess / h;
+        let half = 0.5 * period / h;
+        let (lo, hi) = ((lag0 - half).floor() as i64, (lag0 + half).ceil() as i64);
+        let cs = lag_correlations(&prepared(sr), &prepared(sf), lo..=hi);
+        match &mut total {
+            None => total = Some((d, cs)),
+            Some((d0, acc)) if (*d0 - d).abs() < 1e-9 => {
+                for (a, c) in acc.iter_mut().zip(&cs) {
+                    *a += c;
+                }
+            }
+            Some(_) => {}
+        }
+    }
+    let (d, cs) = total?;
+    let lag0 = d / v_guess / h;
+    let lo = (lag0 - 0.5 * period / h).floor();
+    let (i, c) = parabolic_peak(&cs, |v| v);
+    let lag = (lo + i) * h;
+    (lag > 0.0).then(|| (d / lag, c))
+}
+
+/// On board: where the speed of a pass starts from, from its record alone.
+struct SpeedStart {
+    /// The sleeper-passing frequency of the sensor that shows it best, Hz, and the speed it
+    /// gives, m/s.
+    sleeper_hz: f64,
+    sleeper_m_s: f64,
+    /// The speed refined by the front-to-rear wheelset delay, m/s, and the correlation
+    /// there (if the delay gives one within 1 % of the sleeper speed).
+    delay: Option<(f64, f64)>,
+}
+
+impl SpeedStart {
+    /// The refined speed if there is one, else the sleeper speed, m/s.
+    fn best_m_s(&self) -> f64 {
+        self.delay.map_or(self.sleeper_m_s, |d| d.0)
+    }
+}
+
+/// On board: the speed start of the pass `e` from the sensors `active` (their samples
+/// `present`); `None` without an active sensor.
+fn on_board_speed_start(
+    e: &Experiment,
+    active: &[bool],
+    present: &[Vec<bool>],
+) -> Option<SpeedStart> {
+    let sc = &e.scenario;
+    let ls = sc.track.fastener_spacing_m;
+    let v0 = sc.run.speed_m_s();
+    let (f, _) = e
+        .sensors
+        .iter()
+        .enumerate()
+        .filter(|(s, _)| active[*s])
+        .map(|(s, _)| sleeper_frequency(&e.times_s, &e.values[s], &present[s], v0 / ls))
+        .max_by(|a, b| a.1.total_cmp(&b.1))?;
+    let v = f * ls;
+    let offs = sc.vehicle.wheelset_offsets_m();
+    let delay = wheelset_lag_speed(e, active, present, &offs, ls, v)
+        .filter(|&(vr, c)| c > 0.0 && (vr / v - 1.0).abs() < 0.01);
+    Some(SpeedStart {
+        sleeper_hz: f,
+        sleeper_m_s: v,
+        delay,
+    })
+}
+
+/// On board: the speed (m/s) of the pass `e` from its record alone, as the field method
+/// starts from it ([`on_board_speed_start`] over its on-board sensors); `None` without
+/// on-board sensors.
+pub(crate) fn on_board_speed_m_s(e: &Experiment) -> Option<f64> {
+    let present: Vec<Vec<bool>> = e
+        .values
+        .iter()
+        .map(|v| v.iter().map(|x| x.is_finite()).collect())
+        .collect();
+    let active: Vec<bool> = e.sensors.iter().map(|s| !s.quantity.is_wayside()).collect();
+    on_board_speed_start(e, &active, &present).map(|s| s.best_m_s())
+}
+
+/// The frequency (Hz) within +-5 % of `f0` at which the de-meaned signal has the most power
+/// at it and its second and third harmonics (a scan in steps of 0.02 % of `f0`, refined by
+/// a parabola), and that power relative to the signal's variance.
+fn sleeper_frequency(t: &[f64], v: &[f64], present: &[bool], f0: f64) -> (f64, f64) {
+    let pts: Vec<(f64, f64)> = t
+        .iter()
+        .zip(v)
+        .zip(present)
+        .filter(|(_, p)| **p)
+        .map(|((t, v), _)| (*t, *v))
+        .collect();
+    let n = pts.len().max(1) as f64;
+    let mean = pts.iter().map(|p| p.1).sum::<f64>() / n;
+    let var = pts.iter().map(|p| (p.1 - mean).powi(2)).sum::<f64>() / n;
+    let power = |f: f64| {
+        let w = 2.0 * std::f64::consts::PI * f;
+        let (mut c, mut s) = (0.0, 0.0);
+        for (t, y) in &pts {
+            c += (y - mean) * (w * t).cos();
+            s += (y - mean) * (w * t).sin();
+        }
+        (c * c + s * s) / (n * n)
+    };
+    let steps = 500;
+    let fs: Vec<f64> = (0..=steps)
+        .map(|k| f0 * (0.95 + 0.1 * k as f64 / steps as f64))
+        .collect();
+    // the ripple is rich in harmonics: their powers summed sharpen the peak
+    let ps: Vec<f64> = fs
+        .iter()
+        .map(|&f| power(f) + power(2.0 * f) + power(3.0 * f))
+        .collect();
+    let (i, pb) = parabolic_peak(&ps, |v| v);
+    let f = fs[0] + i * (fs[1] - fs[0]);
+    (f, pb / var.max(f64::MIN_POSITIVE))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::experiment::Sensor;
+    use rand::{rngs::StdRng, SeedableRng};
+    use rand_distr::Distribution;
+
+    /// Lags made from a speed 2 % above the nominal and a clock offset of 0.05 s give them
+    /// back; with the speed switched off, the clock alone from the mean lag.
+    #[test]
+    fn wayside_lags_give_speed_and_clock() {
+        let (v0, vf, clock, x_eff) = (22.0, 1.02, 0.05, 20.0);
+        let lags: Vec<(f64, f64, f64)> = [40.0, 52.5, 65.0, 77.5, 90.0]
+            .iter()
+            .map(|&x| (x, (x - x_eff) * (1.0 / (vf * v0) - 1.0 / v0) - clock, 1.0))
+            .collect();
+        let (f, c) = wayside_start(&lags, x_eff, v0, &NuisanceSwitches::all(true));
+        assert!(
+            (f - vf).abs() < 1e-12 && (c - clock).abs() < 1e-12,
+            "{f} {c}"
+        );
+        let clock_only = NuisanceSwitches {
+            speed: false,
+            ..NuisanceSwitches::all(true)
+        };
+        let mean_lag = lags.iter().map(|l| l.1).sum::<f64>() / lags.len() as f64;
+        let (f, c) = wayside_start(&lags, x_eff, v0, &clock_only);
+        assert_eq!(f, 1.0);
+        assert!((c + mean_lag).abs() < 1e-12, "{c}");
+    }
+
+    /// A signal along the track: a sleeper ripple of period `ls` plus a random fingerprint
+    /// (the healthy scatter), read by a wheelset passing `x` at time `(x - x0) / v`.
+    fn along(x: f64, ls: f64, bumps: &[(f64, f64)]) -> f64 {
+        let ripple = (2.0 * std::f64::consts::PI * x / ls).cos();
+        let print: f64 = bumps
+            .iter()
+            .map(|(xb, a)| a * (-((x - xb) / 0.3).powi(2)).exp())
+            .sum();
+        1.0 + 0.3 * ripple + print
+    }
+
+    /// The front-to-rear delay gives the speed that made the signals (constructed, not
+    /// simulated), to 0.02 %, from a guess 0.4 % off, with the ripple (period 28 ms here)
+    /// repeating far inside the +-3 % of a stated speed.
+    #[test]
+    fn wheelset_delay_gives_the_speed() {
+        let (v, ls) = (22.6, 0.625);
+        let offs = [0.0, -2.5, -15.7, -18.2];
+        let mut rng = StdRng::seed_from_u64(3);
+        let unit = rand_distr::Normal::new(0.0, 1.0).unwrap();
+        let bumps: Vec<(f64, f64)> = (0..200)
+            .map(|k| (k as f64 * ls, 0.1 * unit.sample(&mut rng)))
+            .collect();
+        let times: Vec<f64> = (0..3000).map(|k| k as f64 * 1e-3).collect();
+        let sensor = |w: usize| Sensor {
+            column: format!("w{w}"),
+            quantity: Quantity::RailDeflectionUnderWheel,
+            place: Place::Wheelset(w),
+            noise_sigma: None,
+        };
+        let x_front0 = 30.0;
+        let values: Vec<Vec<f64>> = [0usize, 3]
+            .iter()
+            .map(|&w| {
+                times
+                    .iter()
+                    .map(|t| {
+                        along(x_front0 + offs[w] + v * t, ls, &bumps) + 0.01 * unit.sample(&mut rng)
+                    })
+                    .collect()
+            })
+            .collect();
+        let e = Experiment {
+            scenario: Scenario::default(),
+            sensors: vec![sensor(0), sensor(3)],
+            times_s: times.clone(),
+            values,
+            file: "test.csv".into(),
+            lines: Vec::new(),
+            time_column: "time_s".into(),
+        };
+        let present = vec![vec![true; times.len()]; 2];
+        let (got, c) =
+            wheelset_lag_speed(&e, &[true, true], &present, &offs, ls, v * 1.004).unwrap();
+        assert!((got / v - 1.0).abs() < 2e-4, "speed {got} m/s for {v}");
+        assert!(c > 0.5, "correlation {c}");
+        // one wheelset only: no estimate
+        let e1 = Experiment {
+            sensors: vec![sensor(0), sensor(0)],
+            ..e
+        };
+        assert!(wheelset_lag_speed(&e1, &[true, true], &present, &offs, ls, v).is_none());
+    }
+
+    /// A ripple at 35.2 Hz with its harmonics is found within 0.05 % from a guess 3 % off.
+    #[test]
+    fn sleeper_frequency_of_a_ripple() {
+        let f = 35.2;
+        let t: Vec<f64> = (0..2000).map(|k| k as f64 * 1e-3).collect();
+        let w = 2.0 * std::f64::consts::PI * f;
+        let v: Vec<f64> = t
+            .iter()
+            .map(|t| (w * t).cos() + 0.3 * (2.0 * w * t).cos())
+            .collect();
+        let (got, rel) = sleeper_frequency(&t, &v, &vec![true; t.len()], f * 1.03);
+        assert!((got / f - 1.0).abs() < 5e-4, "{got} Hz");
+        assert!(rel > 0.1, "relative power {rel}");
+    }
+}

@@ -1,0 +1,76 @@
+//! Settings of the field method ([`crate::Method::Field`]): the experiment file's
+//! `[nuisance]` switches and `[search]` keys, and the method's fixed choices (rounds, mesh
+//! check, truncation of the sensitivities). The experiment file fills them
+//! ([`crate::experiment`]); the field method ([`crate::field`]) and the line
+//! ([`crate::line`]) read them.
+
+use crate::nuisance::NuisanceSwitches;
+
+/// Settings of the field method (the experiment file's `[nuisance]` and `[search]` keys).
+#[derive(Debug, Clone, PartialEq)]
+pub struct FieldSettings {
+    pub switches: NuisanceSwitches,
+    /// Probability of one or more false detections on a healthy stretch.
+    pub false_alarm_rate: f64,
+    /// Huber threshold in noise standard deviations (0: plain least squares).
+    pub huber: f64,
+    /// Fit / test / spread rounds at most.
+    pub max_rounds: u32,
+    /// Correct the estimates for the rail mesh's error, estimated from a finer mesh.
+    pub mesh_check: bool,
+    /// How many times finer that mesh is (2: elements of half the length).
+    pub mesh_refine: u32,
+    /// Least number of beam elements per fastener spacing of the fit's rail when on-board
+    /// signals are fitted (in-process model). They are read under the moving wheel, between
+    /// the rail's nodes, where the paper's mesh of one element per spacing is least exact:
+    /// on field-like data its error there is larger than the mesh correction can settle
+    /// (one failure of two found), with two elements it settles in two rounds.
+    pub on_board_elements_per_spacing: u32,
+    /// Reach of a fastener's sensitivity beyond the vehicle, m (`None`: carried through
+    /// the whole run). A fastener's Jacobian column is computed only while the vehicle is
+    /// within this distance of it, and taken as zero before and after
+    /// ([`railtwin_model::Sensitivities::set_reach`]): 12 m leaves 1.6e-3 of the column
+    /// (the car body's response after the vehicle has passed) and carries about 40 % of
+    /// the columns of a stretch at a time.
+    pub sensitivity_reach_m: Option<f64>,
+    /// Rail rows of the sensitivities carried only within this distance of the outer
+    /// wheelsets, m (`None`: the whole rail; [`railtwin_model::Sensitivities::set_row_window`]).
+    /// 20 m leaves 2e-2 of the contact force's and wheelset acceleration's columns (waves
+    /// reflected at the window's edges) and carries a fixed length of rail whatever the
+    /// rail's length: the segments of a line use it; a stretch carries the whole rail.
+    pub sensitivity_row_margin_m: Option<f64>,
+    /// Estimate the clock offset of a pass with on-board signals alone (if `clock` is
+    /// switched on). On board a clock offset is a shift of the vehicle along the rail: the
+    /// sleeper ripple fixes it modulo a fastener spacing, failures and a given rail profile
+    /// absolutely, so a small offset (within a few tenths of a spacing) can be fitted. Off
+    /// for a stretch (give position-referenced times); the segments of a line use it to
+    /// absorb what the pass's speed leaves of their position.
+    pub on_board_clock: bool,
+    /// How far the lag between the data and the nominal run is searched for the start of
+    /// speed and clock with `on_board_clock`, s (at least 0.45 sleeper periods, which is
+    /// what the sleeper ripple alone can tell apart; further only where a rail profile makes
+    /// the response a unique pattern along the rail: a line's pilot far down the line).
+    pub on_board_lag_search_s: f64,
+    /// Whether a fastener's support parameter scales its damping with its stiffness (as
+    /// gamma does) or its stiffness only (as the scatter of pads does).
+    pub support_damping: bool,
+}
+
+impl Default for FieldSettings {
+    fn default() -> Self {
+        Self {
+            switches: NuisanceSwitches::default(),
+            false_alarm_rate: 0.01,
+            huber: 3.0,
+            max_rounds: 8,
+            mesh_check: true,
+            mesh_refine: 2,
+            on_board_elements_per_spacing: 2,
+            sensitivity_reach_m: Some(12.0),
+            sensitivity_row_margin_m: None,
+            on_board_clock: false,
+            on_board_lag_search_s: 0.0,
+            support_damping: true,
+        }
+    }
+}
