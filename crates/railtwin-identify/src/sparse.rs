@@ -562,3 +562,57 @@ fn sensor_fits(
     }
     sensors
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn opts() -> Options {
+        Options {
+            threshold: 0.2,
+            method: crate::Method::Sparse,
+            score_threshold: 25.0,
+            max_active: 12,
+            max_iterations: 30,
+            field: Default::default(),
+            progress: None,
+            jacobian_chunks: None,
+        }
+    }
+
+    /// Beside the best, the significant local maxima at least SEPARATION fasteners from
+    /// those taken and the active ones join; a maximum too close or not significant does not.
+    #[test]
+    fn far_significant_maxima_join_the_best() {
+        let mut sc = vec![(0.0, 0.1, 1.0); 40];
+        for (k, s) in [(5, 100.0), (9, 60.0), (20, 80.0), (30, 10.0), (36, 50.0)] {
+            sc[k].0 = s;
+        }
+        assert_eq!(far_maxima(&sc, 5, &[], &opts()), [5, 20, 36]);
+        // an active fastener near 36 keeps it out
+        assert_eq!(far_maxima(&sc, 5, &[33], &opts()), [5, 20]);
+    }
+
+    /// The score of a fastener is the chi-square decrease of freeing it next to the active
+    /// ones: `(J_k'^T r)^2 / (J_k'^T J_k')` with `J_k'` orthogonal to the active columns;
+    /// an active fastener scores 0, a step that would lower gamma too.
+    #[test]
+    fn scores_are_the_conditional_chi_square_decrease() {
+        // J = [j0 j1 j2], r: the residual (prediction - measured)
+        let jac = DMatrix::from_row_slice(3, 3, &[1.0, 1.0, 0.0, 0.0, 1.0, 1.0, 0.0, 0.0, 1.0]);
+        let r = DVector::from_row_slice(&[-1.0, -2.0, 0.5]);
+        let (g, b) = normal_equations(&jac, &DVector::from_element(3, 1.0), &r);
+        let sc = scores(&g, &b, &[0]);
+        assert_eq!(sc[0].0, 0.0);
+        // j1 less its projection on j0: (0, 1, 0)
+        let (jj, jr) = (1.0, -2.0);
+        assert!((sc[1].0 - jr * jr / jj).abs() < 1e-12 && (sc[1].1 - 2.0).abs() < 1e-12);
+        assert!((sc[1].2 - 1.0 / jj).abs() < 1e-12);
+        // j2 is orthogonal to j0; J_2^T r = -2 + 0.5 < 0 would raise gamma: it scores
+        let jr2: f64 = -1.5;
+        assert!((sc[2].0 - jr2 * jr2 / 2.0).abs() < 1e-12);
+        // with the residual's sign flipped the steps would lower gamma: no score
+        let (_, b) = normal_equations(&jac, &DVector::from_element(3, 1.0), &(-&r));
+        assert!(scores(&g, &b, &[0]).iter().all(|s| s.0 == 0.0));
+    }
+}
