@@ -562,6 +562,8 @@ impl<S> RawFile<S> {
     }
 }
 
+/// One pass: its sensors checked against the scenario `sc` (keys under `prefix`), its
+/// measurements read from the CSV file (relative to `dir`) or from `tables`.
 fn load_pass(
     src: &Src,
     dir: &Path,

@@ -46,6 +46,7 @@ use crate::solver::{best_param, FitState, LeastSquares, ProjectedLevenbergMarqua
 /// Least distance, in fasteners, between two fasteners added in one locate round.
 const SEPARATION: usize = 8;
 
+/// Reports each iteration of a fit (labelled) to the progress callback.
 struct ProgressObserver(Progress, String);
 
 impl Observe<FitState> for ProgressObserver {
@@ -67,6 +68,7 @@ struct Block {
     given_sigma: Option<f64>,
 }
 
+/// The sensor blocks of the measurement vector, pass by pass.
 fn blocks(set: &ExperimentSet) -> Vec<Block> {
     let mut out = Vec::new();
     let mut offset = 0;
@@ -102,12 +104,15 @@ fn noise(blocks: &[Block], resid: &DVector<f64>, p: usize) -> (Vec<f64>, DVector
     (sigmas, w)
 }
 
+/// A progress message, if the options ask for them.
 fn say(opts: &Options, msg: &str) {
     if let Some(p) = &opts.progress {
         p(msg);
     }
 }
 
+/// Fits the gamma of `free` (the others fixed at `gamma`) by projected Levenberg-Marquardt
+/// with the weights `weights`, gamma clamped to [0, 1]; returns the iterations.
 fn fit<M: ForwardModel + ?Sized>(
     model: &M,
     measured: &DVector<f64>,

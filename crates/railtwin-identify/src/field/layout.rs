@@ -150,6 +150,7 @@ impl Layout {
         }
     }
 
+    /// The physical nuisances of pass `p` at `theta` (1 where not estimated).
     pub(super) fn physics(&self, theta: &DVector<f64>, p: usize) -> PassPhysics {
         let get = |i: Option<usize>| i.map_or(1.0, |i| theta[i]);
         PassPhysics {

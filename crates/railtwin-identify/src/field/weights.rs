@@ -56,6 +56,7 @@ impl Weights {
         self.of(rows, true)
     }
 
+    /// `robust / sigma`, divided by `sqrt(tau_int)` `with_corr`; 0 where not fitted.
     fn of(&self, rows: &Rows, with_corr: bool) -> DVector<f64> {
         DVector::from_fn(rows.present.len(), |row, _| {
             if !rows.present[row] {
