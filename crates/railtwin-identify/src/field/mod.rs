@@ -272,12 +272,12 @@ fn say_round(
     for (p, pd) in model.passes.iter().enumerate() {
         let ph = model.lay.physics(theta, p);
         say(&format!(
-            "round {rounds}, experiment {p}: speed {:.3} km/h, clock offset {:.5} s, car body {:.0} kg, fastener stiffness x {:.3}, damping x {:.3}",
+            "round {rounds}, pass {pass_no}: speed {:.3} km/h, clock offset {:.5} s, car body {:.0} kg, fastener stiffness x {:.3}, damping x {:.3}",
             pd.scenario.run.speed_kmh * ph.speed_factor,
             model.clock(theta, p),
             pd.scenario.vehicle.carbody_mass_kg * ph.mass_factor,
             ph.stiffness_factor,
-            ph.damping_factor
+            ph.damping_factor, pass_no = p + 1
         ));
     }
 }

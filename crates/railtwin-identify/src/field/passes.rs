@@ -238,9 +238,9 @@ pub(super) fn screen_sensors(
         if n_present < 10 || data_range < 0.1 * model_range.max(f64::MIN_POSITIVE) {
             out.active[s] = false;
             out.flagged.push(format!(
-                "{} (experiment {p}): dead: its signal ({data_range:.3e} {u}) is below a tenth of the model's ({model_range:.3e} {u}); left out",
+                "{} (pass {pass_no}): dead: its signal ({data_range:.3e} {u}) is below a tenth of the model's ({model_range:.3e} {u}); left out",
                 sensor.column,
-                u = sensor.quantity.unit()
+                u = sensor.quantity.unit(), pass_no = p + 1
             ));
             continue;
         }
@@ -261,8 +261,8 @@ pub(super) fn screen_sensors(
         if c < -0.5 {
             out.active[s] = false;
             out.flagged.push(format!(
-                "{} (experiment {p}): reversed: its correlation with the model is {c:.2} (a sign error in the wiring or the calibration?); left out",
-                sensor.column
+                "{} (pass {pass_no}): reversed: its correlation with the model is {c:.2} (a sign error in the wiring or the calibration?); left out",
+                sensor.column, pass_no = p + 1
             ));
             continue;
         }
@@ -310,11 +310,11 @@ fn fitted_samples(
         .collect();
     if keep.len() < e.times_s.len() {
         warnings.push(format!(
-            "experiment {p}: {} of {} samples lie outside the model run (recorder time + clock offset outside 0 .. {:.3} s): fitted the overlap, {} samples",
+            "pass {pass_no}: {} of {} samples lie outside the model run (recorder time + clock offset outside 0 .. {:.3} s): fitted the overlap, {} samples",
             e.times_s.len() - keep.len(),
             e.times_s.len(),
             dur_v - margin,
-            keep.len()
+            keep.len(), pass_no = p + 1
         ));
     }
     let mut masked = Vec::new();
@@ -329,9 +329,10 @@ fn fitted_samples(
         let nm = present[s].iter().filter(|p| !**p).count();
         if nm > 0 {
             warnings.push(format!(
-                "experiment {p}, {}: {nm} of {} values missing (NaN or empty): masked",
+                "pass {pass_no}, {}: {nm} of {} values missing (NaN or empty): masked",
                 e.sensors[s].column,
-                present[s].len()
+                present[s].len(),
+                pass_no = p + 1
             ));
         }
         masked.push(nm);

@@ -287,10 +287,10 @@ pub(super) fn sensor_fits(
                 // fewer than 1 % down-weighted: ordinary
             } else if down > 0 {
                 warnings.push(format!(
-                    "experiment {p}, {}: {down} of {} samples down-weighted as outliers (Huber, beyond {} sigma)",
+                    "pass {pass_no}, {}: {down} of {} samples down-weighted as outliers (Huber, beyond {} sigma)",
                     sensor.column,
                     rs.len(),
-                    huber
+                    huber, pass_no = p + 1
                 ));
             }
             let sigma = wts.sigma[p][s];

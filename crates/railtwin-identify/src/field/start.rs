@@ -80,14 +80,14 @@ pub(super) fn start_values(
     if lags.len() >= 2 && (sw.speed || sw.clock) {
         (vf, tau) = wayside_start(lags, x_eff, v0, &sw);
         say(&format!(
-            "experiment {p}: start values from the axle passages: speed {:.3} km/h, clock offset {:.4} s",
+            "pass {pass_no}: start values from the axle passages: speed {:.3} km/h, clock offset {:.4} s",
             sc.run.speed_kmh * vf,
-            tau
+            tau, pass_no = p + 1
         ));
     } else if lags.is_empty() {
         if sw.clock && !settings.on_board_clock {
             warnings.push(format!(
-                "experiment {p}: clock offset not estimated: on-board signals alone cannot tell it from the position of the vehicle (0 s assumed: give position-referenced times)"
+                "pass {pass_no}: clock offset not estimated: on-board signals alone cannot tell it from the position of the vehicle (0 s assumed: give position-referenced times)", pass_no = p + 1
             ));
         }
         // on board: the speed from the sleeper-passing frequency v / l_s
@@ -95,9 +95,9 @@ pub(super) fn start_values(
             let range = nuisance::SPEED_FACTOR_RANGE;
             vf = (start.sleeper_m_s / v0).clamp(range.0, range.1);
             say(&format!(
-                "experiment {p}: start value from the sleeper-passing frequency {:.3} Hz: speed {:.3} km/h",
+                "pass {pass_no}: start value from the sleeper-passing frequency {:.3} Hz: speed {:.3} km/h",
                 start.sleeper_hz,
-                sc.run.speed_kmh * vf
+                sc.run.speed_kmh * vf, pass_no = p + 1
             ));
             // refined by the time between the front and the rear wheelset
             if let Some((v, c)) = start.delay {
@@ -105,8 +105,8 @@ pub(super) fn start_values(
                 if refined >= range.0 && refined <= range.1 {
                     vf = refined;
                     say(&format!(
-                        "experiment {p}: refined by the front-to-rear wheelset delay (correlation {c:.2}): speed {:.3} km/h",
-                        sc.run.speed_kmh * vf
+                        "pass {pass_no}: refined by the front-to-rear wheelset delay (correlation {c:.2}): speed {:.3} km/h",
+                        sc.run.speed_kmh * vf, pass_no = p + 1
                     ));
                 }
             }
@@ -134,9 +134,9 @@ pub(super) fn start_values(
                         );
                     }
                     say(&format!(
-                        "experiment {p}: start values from the lag to the nominal run along the record (least correlation {cmin:.2}): speed {:.3} km/h, clock offset {:.5} s",
+                        "pass {pass_no}: start values from the lag to the nominal run along the record (least correlation {cmin:.2}): speed {:.3} km/h, clock offset {:.5} s",
                         sc.run.speed_kmh * vf,
-                        tau
+                        tau, pass_no = p + 1
                     ));
                 }
             }
