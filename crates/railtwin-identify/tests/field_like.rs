@@ -498,6 +498,15 @@ fn dirty_data_are_flagged_masked_and_still_fitted() {
     );
     let warnings = f.warnings.join("\n");
     assert!(warnings.contains("outside the model run"), "{warnings}");
+    // One name for a pass, counted from 1 as the nuisances count it ("pass 1").
+    assert!(
+        flagged.contains("(pass 1)") && warnings.contains("pass 1"),
+        "{flagged}\n{warnings}"
+    );
+    assert!(
+        !flagged.contains("experiment 0") && !warnings.contains("experiment 0"),
+        "{flagged}\n{warnings}"
+    );
     assert!(
         warnings.contains("missing (NaN or empty): masked"),
         "{warnings}"
