@@ -18,6 +18,8 @@
 //!   error corrected, masks, robust weights and sensor flags;
 //! - [`line`]: whole lines: a long on-board record in overlapping segments of constant
 //!   cost, the pass's nuisances shared, the fastener map stitched;
+//! - [`monitor`]: a line over time: two maps compared fastener by fastener, deterioration
+//!   tested at a false-alarm rate per km, the work list;
 //! - [`synth`]: synthetic measurements from a scenario with known gammas.
 
 pub mod error;
@@ -27,6 +29,7 @@ pub mod fmu_model;
 pub mod forward;
 pub mod identify;
 pub mod line;
+pub mod monitor;
 pub mod nuisance;
 pub mod solver;
 pub mod synth;
