@@ -5,8 +5,8 @@ use std::process::ExitCode;
 use clap::{Parser, Subcommand};
 
 use railtwin_cli::{
-    cmd_bench, cmd_fmu, cmd_identify, cmd_identify_line, cmd_paper, cmd_profile, cmd_simulate,
-    cmd_synth, cmd_verify, scenario_file, CliError,
+    cmd_bench, cmd_fmu, cmd_identify, cmd_identify_line, cmd_monitor, cmd_paper, cmd_profile,
+    cmd_simulate, cmd_synth, cmd_verify, scenario_file, CliError,
 };
 
 /// Simulate a metro vehicle running over a direct-fixation track whose rail fasteners may
@@ -70,6 +70,12 @@ enum Command {
     /// Map every fastener of a whole line from one long on-board pass, in segments.
     #[command(allow_negative_numbers = true)]
     IdentifyLine(cmd_identify_line::IdentifyLineArgs),
+    /// Compare a line's fastener map with a baseline's: changes, deteriorations, work list, page.
+    #[command(allow_negative_numbers = true)]
+    CompareMaps(cmd_monitor::CompareMapsArgs),
+    /// Write a campaign's report page (report.html) from a line's result directory.
+    #[command(allow_negative_numbers = true)]
+    Report(cmd_monitor::ReportArgs),
     /// Make synthetic measurements (and a matching experiment file) from a scenario.
     #[command(allow_negative_numbers = true)]
     Synth(Box<cmd_synth::SynthArgs>),
@@ -109,6 +115,8 @@ fn run(cli: Cli) -> Result<(), CliError> {
         Command::Bench(args) => cmd_bench::run(args),
         Command::Identify(args) => cmd_identify::run(args),
         Command::IdentifyLine(args) => cmd_identify_line::run(args),
+        Command::CompareMaps(args) => cmd_monitor::run_compare(args),
+        Command::Report(args) => cmd_monitor::run_report(args),
         Command::Synth(args) => cmd_synth::run(*args),
         Command::Verify(args) => cmd_verify::run(args),
     }
