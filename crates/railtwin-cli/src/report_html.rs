@@ -676,7 +676,11 @@ pub fn render(input: &ReportInput) -> Result<String, CliError> {
                         .collect()
                 })
                 .collect();
-            h.push_str(&table("nuisances", &head, &rows, "nuisance"));
+            if rows.is_empty() {
+                h.push_str("<p>None estimated: the stated values were used.</p>");
+            } else {
+                h.push_str(&table("nuisances", &head, &rows, "nuisance"));
+            }
         }
     }
     h.push_str("<h2>Settings</h2>");
@@ -690,7 +694,7 @@ pub fn render(input: &ReportInput) -> Result<String, CliError> {
             if let Some(s) = json_scalar(v) {
                 rows.push(vec![format!("summary.json: {k}"), s]);
             } else if let Some(a) = v.as_array() {
-                if a.iter().all(|x| json_scalar(x).is_some()) && k != "warnings" {
+                if !a.is_empty() && a.iter().all(|x| json_scalar(x).is_some()) && k != "warnings" {
                     let s: Vec<String> = a.iter().filter_map(json_scalar).collect();
                     rows.push(vec![format!("summary.json: {k}"), s.join(", ")]);
                 }
