@@ -177,6 +177,16 @@ pub fn read_map(path: &Path) -> Result<FastenerMap, IdentifyError> {
         });
     }
     fasteners.sort_by(|a, b| a.x_m.total_cmp(&b.x_m));
+    if let Some(w) = fasteners.windows(2).find(|w| w[1].x_m - w[0].x_m <= 1e-9) {
+        return Err(IdentifyError::bad(
+            &file,
+            "x_m",
+            format!(
+                "{} m is given twice: a map has one row per fastener",
+                w[0].x_m
+            ),
+        ));
+    }
     let spacing_m = spacing_of(&fasteners).ok_or_else(|| {
         IdentifyError::bad(
             &file,

@@ -232,6 +232,13 @@ fn bad_input_names_the_file_line_and_value() {
     std::fs::write(&p, "x_m,support\n0,1\n").unwrap();
     let msg = read_map(&p).unwrap_err().to_string();
     assert!(msg.contains("no column 'support_std'"), "{msg}");
+    std::fs::write(
+        &p,
+        "x_m,segment,support,support_std,gamma,gamma_std,z,p_fail,detected\n0,0,1,0.1,0,0.1,0,0,false\n0.6,0,1,0.1,0,0.1,0,0,false\n0.6,0,1,0.1,0,0.1,0,0,false\n",
+    )
+    .unwrap();
+    let msg = read_map(&p).unwrap_err().to_string();
+    assert!(msg.contains("0.6 m is given twice"), "{msg}");
     // Different spacings: not the same line.
     let q = dir.path().join("g.csv");
     let head = "x_m,segment,support,support_std,gamma,gamma_std,z,p_fail,detected\n";
