@@ -258,3 +258,16 @@ def test_page_in_headless_chromium(compared, tmp_path):
     assert near((0x1f, 0x77, 0xb4)) > 500, "the support's blue is missing"
     assert near((0xd6, 0x27, 0x28)) > 50, "the detections' red is missing"
     assert near((0xff, 0x7f, 0x0e)) > 50, "the deteriorations' orange is missing"
+
+
+def test_report_with_baseline_gives_the_compare_maps_work_list(maps, compared, railtwin_cli,
+                                                              tmp_path):
+    wl = tmp_path / "w.csv"
+    r = subprocess.run([railtwin_cli, "report", "--line", str(maps / "cur"),
+                        "--baseline", str(maps / "base" / "fasteners.csv"),
+                        "--out", str(tmp_path / "r.html"), "--worklist", str(wl),
+                        "--campaign", "2026-12", "--line-origin-m", "0.2",
+                        "--chainage-offset-m", "12000"], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    assert "4 deteriorated" in r.stdout
+    assert wl.read_text() == (compared / "worklist.csv").read_text()
