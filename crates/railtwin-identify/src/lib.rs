@@ -22,6 +22,8 @@
 //!   error corrected, masks, robust weights and sensor flags, in stages;
 //! - [`line`]: whole lines: a long on-board record in overlapping segments of constant
 //!   cost, the pass's nuisances shared, the fastener map stitched;
+//! - [`monitor`]: a line over time: two maps compared fastener by fastener, deterioration
+//!   tested at a false-alarm rate per km, the work list;
 //! - [`synth`]: synthetic measurements from a scenario with known gammas.
 
 pub mod error;
@@ -31,6 +33,7 @@ pub mod fmu_model;
 pub mod forward;
 pub mod identify;
 pub mod line;
+pub mod monitor;
 pub mod nuisance;
 pub mod options;
 pub mod result;
