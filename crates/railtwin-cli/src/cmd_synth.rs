@@ -4,6 +4,7 @@ use std::path::PathBuf;
 
 use railtwin_identify::experiment::{Place, Quantity, Sensor};
 use railtwin_identify::synth::{self, SynthSpec};
+use railtwin_model::scenario::RailBeamTheory;
 use railtwin_model::FailedFastener;
 
 use crate::cmd_identify::cli_error;
@@ -83,6 +84,118 @@ pub struct SynthArgs {
         help_heading = "Field effects (the data differ from the model written to experiment.toml)"
     )]
     pub field_like: bool,
+    /// Model-form error of the data in one flag: a Timoshenko rail (kappa 0.4, A 7.67e-3
+    /// m^2, G 7.92e10 Pa, rotary inertia) on rail pads of 0.156 m, 8 elements per fastener
+    /// spacing, primary stiffness +10 %, primary damping -20 %, bogie mass +8 %, wheelset
+    /// mass +5 %, Hertz constant -8 %, car body mass +12 % (each overridable; combines with
+    /// --field-like). The experiment file keeps the scenario's (the paper's) model.
+    #[arg(
+        long,
+        help_heading = "Field effects (the data differ from the model written to experiment.toml)"
+    )]
+    pub model_form_error: bool,
+    /// Beam theory of the data's rail: euler-bernoulli or timoshenko.
+    #[arg(
+        long,
+        value_name = "THEORY",
+        value_parser = parse_rail_beam,
+        help_heading = "Field effects (the data differ from the model written to experiment.toml)"
+    )]
+    pub data_rail_beam: Option<RailBeamTheory>,
+    /// Timoshenko shear coefficient of the data's rail, dimensionless (0.1 ..= 1).
+    #[arg(
+        long,
+        value_name = "KAPPA",
+        help_heading = "Field effects (the data differ from the model written to experiment.toml)"
+    )]
+    pub data_rail_shear_coefficient: Option<f64>,
+    /// Cross-section area of the data's rail, m^2 (1e-4 ..= 5e-2).
+    #[arg(
+        long,
+        value_name = "M2",
+        help_heading = "Field effects (the data differ from the model written to experiment.toml)"
+    )]
+    pub data_rail_area_m2: Option<f64>,
+    /// Shear modulus of the data's rail, Pa (E/3 ..= E/2 of the scenario's E).
+    #[arg(
+        long,
+        value_name = "PA",
+        help_heading = "Field effects (the data differ from the model written to experiment.toml)"
+    )]
+    pub data_rail_shear_modulus_pa: Option<f64>,
+    /// Whether the data's Timoshenko rail carries rotary inertia (true or false).
+    #[arg(
+        long,
+        value_name = "BOOL",
+        help_heading = "Field effects (the data differ from the model written to experiment.toml)"
+    )]
+    pub data_rail_rotary_inertia: Option<bool>,
+    /// Rail pad length of the data's track, m (0 = point fasteners ..= the fastener spacing).
+    #[arg(
+        long,
+        value_name = "M",
+        help_heading = "Field effects (the data differ from the model written to experiment.toml)"
+    )]
+    pub data_pad_length_m: Option<f64>,
+    /// True primary suspension stiffness / stated (1.10 = 10 % stiffer).
+    #[arg(
+        long,
+        value_name = "FACTOR",
+        help_heading = "Field effects (the data differ from the model written to experiment.toml)"
+    )]
+    pub primary_stiffness_factor: Option<f64>,
+    /// True primary suspension damping / stated (0.8 = 20 % less).
+    #[arg(
+        long,
+        value_name = "FACTOR",
+        help_heading = "Field effects (the data differ from the model written to experiment.toml)"
+    )]
+    pub primary_damping_factor: Option<f64>,
+    /// True bogie mass and pitch inertia / stated.
+    #[arg(
+        long,
+        value_name = "FACTOR",
+        help_heading = "Field effects (the data differ from the model written to experiment.toml)"
+    )]
+    pub bogie_mass_factor: Option<f64>,
+    /// True wheelset mass / stated.
+    #[arg(
+        long,
+        value_name = "FACTOR",
+        help_heading = "Field effects (the data differ from the model written to experiment.toml)"
+    )]
+    pub wheelset_mass_factor: Option<f64>,
+    /// True Hertz constant / stated (0.92 = 8 % softer contact).
+    #[arg(
+        long,
+        value_name = "FACTOR",
+        help_heading = "Field effects (the data differ from the model written to experiment.toml)"
+    )]
+    pub hertz_factor: Option<f64>,
+    /// White noise of this standard deviation, m, on the rail profile given to the fit (the
+    /// experiment file's, as points every 0.25 m for a generated profile, at a given
+    /// profile's own points); the data use the true profile.
+    #[arg(
+        long,
+        value_name = "M",
+        help_heading = "Field effects (the data differ from the model written to experiment.toml)"
+    )]
+    pub profile_noise_m: Option<f64>,
+    /// Amplitude error of the 1-3 m wavelength band of the profile given to the fit (0.2:
+    /// 0.2 x the true band added; needs --spectrum).
+    #[arg(
+        long,
+        value_name = "FRACTION",
+        help_heading = "Field effects (the data differ from the model written to experiment.toml)"
+    )]
+    pub profile_short_wave_error: Option<f64>,
+    /// Shift along the rail of the profile given to the fit, m (given(x) = true(x - shift)).
+    #[arg(
+        long,
+        value_name = "M",
+        help_heading = "Field effects (the data differ from the model written to experiment.toml)"
+    )]
+    pub profile_shift_m: Option<f64>,
     /// Beam elements per fastener spacing of the data's rail (the experiment file keeps the
     /// scenario's mesh).
     #[arg(
@@ -164,7 +277,11 @@ pub struct SynthArgs {
 }
 
 /// The field effects the flags ask for, checked.
-fn field_effects(args: &SynthArgs, sensors: &[Sensor]) -> Result<synth::FieldEffects, CliError> {
+fn field_effects(
+    args: &SynthArgs,
+    sensors: &[Sensor],
+    sc: &railtwin_model::Scenario,
+) -> Result<synth::FieldEffects, CliError> {
     let bad = |key: &str, v: f64, allowed: &str| CliError::BadFile {
         path: PathBuf::from("command line"),
         message: format!("{key}: {v}: allowed {allowed}"),
@@ -174,6 +291,9 @@ fn field_effects(args: &SynthArgs, sensors: &[Sensor]) -> Result<synth::FieldEff
     } else {
         synth::FieldEffects::default()
     };
+    if args.model_form_error {
+        f = f.with_model_form_error();
+    }
     let check = |key: &str, v: Option<f64>, ok: fn(f64) -> bool, allowed: &str| match v {
         Some(x) if !(x.is_finite() && ok(x)) => Err(bad(key, x, allowed)),
         other => Ok(other),
@@ -248,6 +368,124 @@ fn field_effects(args: &SynthArgs, sensors: &[Sensor]) -> Result<synth::FieldEff
     )? {
         f.spike_fraction = v;
     }
+    if let Some(b) = args.data_rail_beam {
+        f.rail_beam = Some(b);
+    }
+    if let Some(v) = check(
+        "--data-rail-shear-coefficient",
+        args.data_rail_shear_coefficient,
+        |x| (0.1..=1.0).contains(&x),
+        "0.1 ..= 1",
+    )? {
+        f.rail_shear_coefficient = Some(v);
+    }
+    if let Some(v) = check(
+        "--data-rail-area-m2",
+        args.data_rail_area_m2,
+        |x| (1e-4..=5e-2).contains(&x),
+        "1e-4 ..= 5e-2 m^2",
+    )? {
+        f.rail_area_m2 = Some(v);
+    }
+    let e = sc.track.rail_youngs_modulus_pa;
+    if let Some(g) = args.data_rail_shear_modulus_pa {
+        // Poisson's ratio 0 ..= 0.5
+        if !(g.is_finite() && g >= e / 3.0 && g <= e / 2.0) {
+            return Err(bad(
+                "--data-rail-shear-modulus-pa",
+                g,
+                &format!("{} ..= {} Pa (E/3 ..= E/2)", e / 3.0, e / 2.0),
+            ));
+        }
+        f.rail_shear_modulus_pa = Some(g);
+    }
+    if let Some(b) = args.data_rail_rotary_inertia {
+        f.rail_rotary_inertia = Some(b);
+    }
+    let ls = sc.track.fastener_spacing_m;
+    if let Some(a) = args.data_pad_length_m {
+        if !(a.is_finite() && (0.0..=ls).contains(&a)) {
+            return Err(bad(
+                "--data-pad-length-m",
+                a,
+                &format!("0 ..= {ls} m (the fastener spacing)"),
+            ));
+        }
+        f.pad_length_m = Some(a);
+    }
+    for (key, v, slot) in [
+        (
+            "--primary-stiffness-factor",
+            args.primary_stiffness_factor,
+            &mut f.primary_stiffness_factor,
+        ),
+        (
+            "--primary-damping-factor",
+            args.primary_damping_factor,
+            &mut f.primary_damping_factor,
+        ),
+        (
+            "--bogie-mass-factor",
+            args.bogie_mass_factor,
+            &mut f.bogie_mass_factor,
+        ),
+        (
+            "--wheelset-mass-factor",
+            args.wheelset_mass_factor,
+            &mut f.wheelset_mass_factor,
+        ),
+        ("--hertz-factor", args.hertz_factor, &mut f.hertz_factor),
+    ] {
+        if let Some(x) = check(key, v, |x| (0.5..=2.0).contains(&x), "0.5 ..= 2")? {
+            *slot = x;
+        }
+    }
+    let pe = &mut f.profile_error;
+    if let Some(v) = check(
+        "--profile-noise-m",
+        args.profile_noise_m,
+        |x| (0.0..=1e-2).contains(&x),
+        "0 ..= 0.01 m",
+    )? {
+        pe.noise_m = v;
+    }
+    if let Some(v) = check(
+        "--profile-short-wave-error",
+        args.profile_short_wave_error,
+        |x| (-1.0..=1.0).contains(&x),
+        "-1 ..= 1",
+    )? {
+        pe.short_wave_error = v;
+    }
+    if let Some(v) = check(
+        "--profile-shift-m",
+        args.profile_shift_m,
+        |x| x.abs() <= 10.0,
+        "-10 ..= 10 m",
+    )? {
+        pe.shift_m = v;
+    }
+    if !pe.is_none() {
+        match &sc.irregularity {
+            None => {
+                return Err(CliError::BadFile {
+                    path: PathBuf::from("command line"),
+                    message: "--profile-noise-m/--profile-short-wave-error/--profile-shift-m: \
+                              the data have no rail profile: give --spectrum NAME or a \
+                              scenario with [irregularity]"
+                        .into(),
+                })
+            }
+            Some(irr) if irr.spectrum.is_none() && pe.short_wave_error != 0.0 => {
+                return Err(bad(
+                    "--profile-short-wave-error",
+                    pe.short_wave_error,
+                    "0 for a profile given as points (the 1-3 m band is known for --spectrum)",
+                ))
+            }
+            Some(_) => {}
+        }
+    }
     for (key, list) in [("--dead", &args.dead), ("--reversed", &args.reversed)] {
         for c in list {
             if !sensors.iter().any(|s| &s.column == c) {
@@ -284,6 +522,15 @@ pub fn parse_failed(s: &str) -> Result<FailedFastener, String> {
         x_m: num(x)?,
         gamma: num(g)?,
     })
+}
+
+/// Parses a rail beam theory (`--data-rail-beam`).
+pub fn parse_rail_beam(s: &str) -> Result<RailBeamTheory, String> {
+    match s {
+        "euler-bernoulli" => Ok(RailBeamTheory::EulerBernoulli),
+        "timoshenko" => Ok(RailBeamTheory::Timoshenko),
+        _ => Err(format!("'{s}': allowed euler-bernoulli, timoshenko")),
+    }
 }
 
 /// Parses a quantity name (`rail_displacement`, ...).
@@ -467,7 +714,7 @@ pub fn spec(args: &SynthArgs, mut sc: railtwin_model::Scenario) -> Result<SynthS
             }
         }
     }
-    let field = field_effects(args, &sensors)?;
+    let field = field_effects(args, &sensors, &sc)?;
     Ok(SynthSpec {
         scenario: sc,
         sensors,

@@ -6,6 +6,7 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 
 use railtwin_model::rail::RailBeam;
+use railtwin_model::scenario::RailBeamTheory;
 use railtwin_model::Scenario;
 use rand::rngs::StdRng;
 use rand::SeedableRng;
@@ -160,6 +161,107 @@ pub struct FieldEffects {
     pub dead: Vec<String>,
     /// Columns of sensors wired with the wrong sign.
     pub reversed: Vec<String>,
+    /// Beam theory of the data's rail (None: the scenario's).
+    pub rail_beam: Option<RailBeamTheory>,
+    /// Timoshenko shear coefficient kappa of the data's rail, dimensionless (None: the
+    /// scenario's).
+    pub rail_shear_coefficient: Option<f64>,
+    /// Cross-section area of the data's rail, m^2 (None: the scenario's).
+    pub rail_area_m2: Option<f64>,
+    /// Shear modulus of the data's rail, Pa (None: the scenario's).
+    pub rail_shear_modulus_pa: Option<f64>,
+    /// Whether the data's Timoshenko rail carries rotary inertia (None: the scenario's).
+    pub rail_rotary_inertia: Option<bool>,
+    /// Rail pad length of the data's track, m (None: the scenario's).
+    pub pad_length_m: Option<f64>,
+    /// True primary suspension stiffness / stated, dimensionless.
+    pub primary_stiffness_factor: f64,
+    /// True primary suspension damping / stated, dimensionless.
+    pub primary_damping_factor: f64,
+    /// True bogie mass / stated (mass and pitch inertia), dimensionless.
+    pub bogie_mass_factor: f64,
+    /// True wheelset mass / stated, dimensionless.
+    pub wheelset_mass_factor: f64,
+    /// True Hertz constant / stated, dimensionless.
+    pub hertz_factor: f64,
+    /// The rail profile given to the fit (the experiment file's) differs from the data's by
+    /// these errors (all 0: the experiment file states the data's profile as it is).
+    pub profile_error: ProfileError,
+}
+
+/// Errors of the rail profile the experiment file gives the fit, as points: the true profile
+/// shifted by `shift_m` along the rail, plus `short_wave_error` times its 1-3 m wavelength
+/// band, plus white noise of standard deviation `noise_m` at each point. The points are
+/// those of a profile given as points, else every [`PROFILE_ERROR_SPACING_M`] over the rail.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct ProfileError {
+    /// Standard deviation of the white noise at each point, m.
+    pub noise_m: f64,
+    /// Fraction of the true 1-3 m band added to the profile, dimensionless.
+    pub short_wave_error: f64,
+    /// Shift of the given profile along the rail, m: given(x) = true(x - shift).
+    pub shift_m: f64,
+}
+
+/// Spacing of the points of an erroneous generated profile, m.
+pub const PROFILE_ERROR_SPACING_M: f64 = 0.25;
+
+impl ProfileError {
+    /// Whether the given profile is the true one.
+    pub fn is_none(&self) -> bool {
+        *self == Self::default()
+    }
+
+    /// The profile points the fit is given in place of `irr`'s profile over the rail
+    /// `[x_start_m, x_end_m]`; the noise from `seed`. Errors (a message) if the short-wave
+    /// error is asked of a profile given as points (its band is known only for a spectrum).
+    pub fn points(
+        &self,
+        irr: &railtwin_model::IrregularityParams,
+        x_start_m: f64,
+        x_end_m: f64,
+        seed: u64,
+    ) -> Result<Vec<[f64; 2]>, String> {
+        let truth = irr.profile(x_start_m, x_end_m);
+        let xs: Vec<f64> = if irr.spectrum.is_some() {
+            let n = ((x_end_m - x_start_m) / PROFILE_ERROR_SPACING_M)
+                .ceil()
+                .max(1.0) as usize;
+            (0..=n)
+                .map(|i| (x_start_m + i as f64 * PROFILE_ERROR_SPACING_M).min(x_end_m))
+                .collect()
+        } else {
+            truth.x_m.clone()
+        };
+        let band: Vec<(f64, f64, f64)> = match irr.spectrum {
+            Some(sp) => railtwin_model::irregularity::harmonics(sp, irr)
+                .into_iter()
+                .filter(|&(w, _, _)| {
+                    let lambda = std::f64::consts::TAU / w;
+                    (1.0..=3.0).contains(&lambda)
+                })
+                .collect(),
+            None if self.short_wave_error != 0.0 => {
+                return Err(
+                    "a short-wave profile error needs a generated profile (--spectrum)".into(),
+                )
+            }
+            None => Vec::new(),
+        };
+        // a stream of its own: the data's draws stay those without a profile error
+        let mut rng = StdRng::seed_from_u64(seed ^ 0x5052_4f46_494c_4531);
+        let unit = Normal::new(0.0, 1.0).expect("unit normal");
+        let mut pts: Vec<[f64; 2]> = Vec::with_capacity(xs.len());
+        for &x in &xs {
+            let xt = x - self.shift_m;
+            let b: f64 = band.iter().map(|&(w, a, ph)| a * (w * xt + ph).cos()).sum();
+            let z = truth.at(xt) + self.short_wave_error * b + self.noise_m * unit.sample(&mut rng);
+            if pts.last().is_none_or(|p| x > p[0]) {
+                pts.push([x, z]);
+            }
+        }
+        Ok(pts)
+    }
 }
 
 impl Default for FieldEffects {
@@ -177,6 +279,18 @@ impl Default for FieldEffects {
             spike_fraction: 0.0,
             dead: Vec::new(),
             reversed: Vec::new(),
+            rail_beam: None,
+            rail_shear_coefficient: None,
+            rail_area_m2: None,
+            rail_shear_modulus_pa: None,
+            rail_rotary_inertia: None,
+            pad_length_m: None,
+            primary_stiffness_factor: 1.0,
+            primary_damping_factor: 1.0,
+            bogie_mass_factor: 1.0,
+            wheelset_mass_factor: 1.0,
+            hertz_factor: 1.0,
+            profile_error: ProfileError::default(),
         }
     }
 }
@@ -195,6 +309,25 @@ impl FieldEffects {
             offset_fraction: 0.007,
             carbody_mass_factor: 1.25,
             ..Self::default()
+        }
+    }
+
+    /// Model-form error of the data (`railtwin synth --model-form-error`), applied on top of
+    /// `self`: a Timoshenko rail (the scenario's kappa, A, G, rotary inertia) on rail pads of
+    /// 0.156 m, 8 elements per fastener spacing, primary stiffness +10 %, primary damping
+    /// -20 %, bogie mass +8 %, wheelset mass +5 %, Hertz constant -8 %, car body mass +12 %.
+    pub fn with_model_form_error(self) -> Self {
+        Self {
+            rail_beam: Some(RailBeamTheory::Timoshenko),
+            pad_length_m: Some(0.156),
+            elements_per_spacing: Some(8),
+            primary_stiffness_factor: 1.10,
+            primary_damping_factor: 0.80,
+            bogie_mass_factor: 1.08,
+            wheelset_mass_factor: 1.05,
+            hertz_factor: 0.92,
+            carbody_mass_factor: 1.12,
+            ..self
         }
     }
 
@@ -232,6 +365,46 @@ pub struct FieldTruth {
     /// Samples written as NaN, and samples with a spike.
     pub dropouts: usize,
     pub spikes: usize,
+    /// The data's rail and vehicle (the physics the experiment file does not state).
+    pub physics: DataPhysics,
+}
+
+/// The physics of the data's model that the fit's model may lack.
+#[derive(Debug, Clone, Default, Serialize)]
+pub struct DataPhysics {
+    pub rail_beam: RailBeamTheory,
+    /// Timoshenko shear coefficient, dimensionless.
+    pub rail_shear_coefficient: f64,
+    pub rail_area_m2: f64,
+    pub rail_shear_modulus_pa: f64,
+    pub rail_rotary_inertia: bool,
+    pub pad_length_m: f64,
+    pub primary_stiffness_n_per_m: f64,
+    pub primary_damping_n_s_per_m: f64,
+    pub bogie_mass_kg: f64,
+    pub bogie_pitch_inertia_kg_m2: f64,
+    pub wheelset_mass_kg: f64,
+    pub hertz_constant_n_per_m1_5: f64,
+}
+
+impl DataPhysics {
+    fn of(sc: &Scenario) -> Self {
+        let (t, v) = (&sc.track, &sc.vehicle);
+        Self {
+            rail_beam: t.rail_beam,
+            rail_shear_coefficient: t.rail_shear_coefficient,
+            rail_area_m2: t.rail_area_m2,
+            rail_shear_modulus_pa: t.rail_shear_modulus_pa,
+            rail_rotary_inertia: t.rail_rotary_inertia,
+            pad_length_m: t.pad_length_m,
+            primary_stiffness_n_per_m: v.primary_stiffness_n_per_m,
+            primary_damping_n_s_per_m: v.primary_damping_n_s_per_m,
+            bogie_mass_kg: v.bogie_mass_kg,
+            bogie_pitch_inertia_kg_m2: v.bogie_pitch_inertia_kg_m2,
+            wheelset_mass_kg: v.wheelset_mass_kg,
+            hertz_constant_n_per_m1_5: sc.contact.hertz_constant_n_per_m1_5,
+        }
+    }
 }
 
 /// A column name for a sensor: `rail_displacement_40.000m`, `contact_force_w1`.
@@ -259,6 +432,32 @@ pub fn true_scenario(spec: &SynthSpec, rng: &mut StdRng) -> Scenario {
     }
     sc.run.speed_kmh *= fe.speed_factor;
     crate::nuisance::scale_carbody(&mut sc, fe.carbody_mass_factor);
+    let t = &mut sc.track;
+    if let Some(b) = fe.rail_beam {
+        t.rail_beam = b;
+    }
+    if let Some(v) = fe.rail_shear_coefficient {
+        t.rail_shear_coefficient = v;
+    }
+    if let Some(v) = fe.rail_area_m2 {
+        t.rail_area_m2 = v;
+    }
+    if let Some(v) = fe.rail_shear_modulus_pa {
+        t.rail_shear_modulus_pa = v;
+    }
+    if let Some(v) = fe.rail_rotary_inertia {
+        t.rail_rotary_inertia = v;
+    }
+    if let Some(v) = fe.pad_length_m {
+        t.pad_length_m = v;
+    }
+    let v = &mut sc.vehicle;
+    v.primary_stiffness_n_per_m *= fe.primary_stiffness_factor;
+    v.primary_damping_n_s_per_m *= fe.primary_damping_factor;
+    v.bogie_mass_kg *= fe.bogie_mass_factor;
+    v.bogie_pitch_inertia_kg_m2 *= fe.bogie_mass_factor;
+    v.wheelset_mass_kg *= fe.wheelset_mass_factor;
+    sc.contact.hertz_constant_n_per_m1_5 *= fe.hertz_factor;
     if fe.scatter_cov > 0.0 {
         let rail = RailBeam::new(&sc);
         let unit = Normal::new(0.0, 1.0).expect("unit normal");
@@ -423,6 +622,7 @@ pub fn synthesize(spec: &SynthSpec) -> Result<SynthData, IdentifyError> {
             sensors: truth_sensors,
             dropouts,
             spikes,
+            physics: DataPhysics::of(&sc),
         },
     })
 }
@@ -528,6 +728,24 @@ pub fn write(dir: &Path, spec: &SynthSpec, data: &SynthData) -> Result<(), Ident
     }
     let mut healthy = spec.scenario.clone();
     healthy.track.failed_fasteners.clear();
+    let pe = spec.field.profile_error;
+    if !pe.is_none() {
+        let t = &healthy.track;
+        let irr = healthy.irregularity.clone().ok_or_else(|| {
+            IdentifyError::bad(
+                "<synth>",
+                "profile error",
+                "the scenario has no rail profile",
+            )
+        })?;
+        let points = pe
+            .points(&irr, t.x_start_m, t.x_end_m, spec.seed)
+            .map_err(|m| IdentifyError::bad("<synth>", "profile error", m))?;
+        healthy.irregularity = Some(railtwin_model::IrregularityParams {
+            points,
+            ..Default::default()
+        });
+    }
     // the fit differentiates whole-rail steps
     healthy.run.moving_window = false;
     let exp = ExperimentOut {

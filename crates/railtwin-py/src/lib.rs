@@ -412,6 +412,21 @@ fn synth_args() -> SynthArgs {
         spikes: None,
         dead: Vec::new(),
         reversed: Vec::new(),
+        model_form_error: false,
+        data_rail_beam: None,
+        data_rail_shear_coefficient: None,
+        data_rail_area_m2: None,
+        data_rail_shear_modulus_pa: None,
+        data_rail_rotary_inertia: None,
+        data_pad_length_m: None,
+        primary_stiffness_factor: None,
+        primary_damping_factor: None,
+        bogie_mass_factor: None,
+        wheelset_mass_factor: None,
+        hertz_factor: None,
+        profile_noise_m: None,
+        profile_short_wave_error: None,
+        profile_shift_m: None,
     }
 }
 
