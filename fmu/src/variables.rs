@@ -30,7 +30,7 @@
 use std::collections::HashMap;
 use std::sync::{PoisonError, RwLock};
 
-use railtwin_model::scenario::MAX_STIFFNESS_FACTOR;
+use railtwin_model::scenario::{RailBeamTheory, MAX_STIFFNESS_FACTOR};
 use railtwin_model::Scenario;
 use sha2::{Digest, Sha256};
 
@@ -239,6 +239,10 @@ pub const UNITS: &[UnitDef] = &[
     UnitDef {
         name: "Pa",
         base: Some(([1, -1, -2, 0], 1.0)),
+    },
+    UnitDef {
+        name: "m2",
+        base: Some(([0, 2, 0, 0], 1.0)),
     },
     UnitDef {
         name: "m4",
@@ -853,6 +857,61 @@ fn build() -> Table {
          it at its position, added to rail_irregularity_m[j]. Empty: a smooth rail"
             .into(),
         Binding::ProfileFile,
+    );
+    // --- track options (docs/model.md, "Track options"; last, for the same reason) ---
+    b.int_param(
+        "track.rail_beam",
+        "Beam theory of the rail: 0 = Euler-Bernoulli (the paper's Hermite elements), \
+         1 = Timoshenko (shear deformation and rotary inertia, Friedman & Kosmatka 1993)",
+        |s| match s.track.rail_beam {
+            RailBeamTheory::EulerBernoulli => 0,
+            RailBeamTheory::Timoshenko => 1,
+        },
+        |s, v| {
+            s.track.rail_beam = if v == 0 {
+                RailBeamTheory::EulerBernoulli
+            } else {
+                RailBeamTheory::Timoshenko
+            }
+        },
+        (0.0, 1.0),
+    );
+    real!(
+        "track.rail_shear_coefficient",
+        None,
+        "Timoshenko shear coefficient kappa of the rail section (dimensionless; used only with track.rail_beam = 1)",
+        track.rail_shear_coefficient,
+        (Some(0.1), Some(1.0))
+    );
+    real!(
+        "track.rail_area_m2",
+        Some("m2"),
+        "Cross-section area of the rail A_r (60E1: 7.67e-3 m2; used only with track.rail_beam = 1)",
+        track.rail_area_m2,
+        (Some(1e-4), Some(5e-2))
+    );
+    real!(
+        "track.rail_shear_modulus_pa",
+        Some("Pa"),
+        "Shear modulus of the rail G_r, E/3 .. E/2 (used only with track.rail_beam = 1)",
+        track.rail_shear_modulus_pa,
+        pos
+    );
+    b.int_param(
+        "track.rail_rotary_inertia",
+        "Whether the Timoshenko rail carries the rotary inertia of its sections m_r I_r / A_r: \
+         1 = yes (a full Timoshenko beam), 0 = shear deformation only (used only with \
+         track.rail_beam = 1)",
+        |s| u32::from(s.track.rail_rotary_inertia),
+        |s, v| s.track.rail_rotary_inertia = v != 0,
+        (0.0, 1.0),
+    );
+    real!(
+        "track.pad_length_m",
+        Some("m"),
+        "Rail pad length along the rail, 0 .. track.fastener_spacing_m: each fastener's stiffness and damping spread uniformly over it (0 = point fasteners, the paper's model)",
+        track.pad_length_m,
+        nonneg
     );
 
     let by_name = b.vars.iter().map(|v| (v.name.clone(), v.vr)).collect();

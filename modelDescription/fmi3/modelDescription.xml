@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="railtwin" instantiationToken="{e38a039f-bbfa-6858-784b-875fcb4e5c8e}" description="Metro vehicle (10 DOF) on a direct-fixation track with failed rail fasteners: Euler-Bernoulli rail of Hermite elements on discrete fasteners, Hertz contact, Newmark-beta (Wang, Mao &amp; Hu 2015, corrected as in docs/model.md)" version="0.1.0" generationTool="railtwin-fmu (generated from fmu/src/variables.rs)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="railtwin" instantiationToken="{9ef7a054-faa3-8ded-2424-eb3f7217bc6e}" description="Metro vehicle (10 DOF) on a direct-fixation track with failed rail fasteners: Euler-Bernoulli rail of Hermite elements on discrete fasteners, Hertz contact, Newmark-beta (Wang, Mao &amp; Hu 2015, corrected as in docs/model.md)" version="0.1.0" generationTool="railtwin-fmu (generated from fmu/src/variables.rs)" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="railtwin" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -37,6 +37,9 @@
     </Unit>
     <Unit name="Pa">
       <BaseUnit kg="1" m="-1" s="-2"/>
+    </Unit>
+    <Unit name="m2">
+      <BaseUnit m="2"/>
     </Unit>
     <Unit name="m4">
       <BaseUnit m="4"/>
@@ -123,6 +126,12 @@
     <String name="rail_profile_file" valueReference="1109" description="Path of a rail profile CSV (header x_m,z_m; m, downward positive; absolute or relative to the host&apos;s working directory), read at fmi3ExitInitializationMode; each wheel sees it at its position, added to rail_irregularity_m[j]. Empty: a smooth rail" causality="parameter" variability="fixed" initial="exact">
       <Start value=""/>
     </String>
+    <Int32 name="track.rail_beam" valueReference="1110" description="Beam theory of the rail: 0 = Euler-Bernoulli (the paper&apos;s Hermite elements), 1 = Timoshenko (shear deformation and rotary inertia, Friedman &amp; Kosmatka 1993)" causality="parameter" variability="fixed" initial="exact" min="0" max="1" start="0"/>
+    <Float64 name="track.rail_shear_coefficient" valueReference="1111" description="Timoshenko shear coefficient kappa of the rail section (dimensionless; used only with track.rail_beam = 1)" causality="parameter" variability="fixed" initial="exact" min="0.1" max="1" start="0.4"/>
+    <Float64 name="track.rail_area_m2" valueReference="1112" description="Cross-section area of the rail A_r (60E1: 7.67e-3 m2; used only with track.rail_beam = 1)" causality="parameter" variability="fixed" initial="exact" unit="m2" min="0.0001" max="0.05" start="0.00767"/>
+    <Float64 name="track.rail_shear_modulus_pa" valueReference="1113" description="Shear modulus of the rail G_r, E/3 .. E/2 (used only with track.rail_beam = 1)" causality="parameter" variability="fixed" initial="exact" unit="Pa" min="2.2250738585072014e-308" start="79200000000"/>
+    <Int32 name="track.rail_rotary_inertia" valueReference="1114" description="Whether the Timoshenko rail carries the rotary inertia of its sections m_r I_r / A_r: 1 = yes (a full Timoshenko beam), 0 = shear deformation only (used only with track.rail_beam = 1)" causality="parameter" variability="fixed" initial="exact" min="0" max="1" start="1"/>
+    <Float64 name="track.pad_length_m" valueReference="1115" description="Rail pad length along the rail, 0 .. track.fastener_spacing_m: each fastener&apos;s stiffness and damping spread uniformly over it (0 = point fasteners, the paper&apos;s model)" causality="parameter" variability="fixed" initial="exact" unit="m" min="0" start="0"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="560"/>
