@@ -32,6 +32,14 @@ bash scripts/build-fmu.sh dist/railtwin.fmu dist/railtwin-fmi3.fmu
 echo "== Windows under Wine (test host, shim, prefix; tests/python/test_fmu_windows.py)"
 bash scripts/wine-setup.sh
 
+echo "== Chromium (headless, for tests/python/test_report_html.py)"
+if ! command -v chromium >/dev/null 2>&1; then
+    export DEBIAN_FRONTEND=noninteractive
+    { apt-get install -y -q --no-install-recommends chromium >/dev/null \
+        || { apt-get update -q >/dev/null && apt-get install -y -q --no-install-recommends chromium >/dev/null; }; } \
+        || echo "chromium could not be installed (apt-get failed; it needs root): the report's browser test will be skipped"
+fi
+
 echo "== Rust tests"
 cargo test --workspace --locked --release
 
