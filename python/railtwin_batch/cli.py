@@ -244,6 +244,10 @@ def build_parser() -> argparse.ArgumentParser:
     li.add_argument("--pilot-segments", type=int, default=d["pilot_segments"], metavar="N",
                     help="segments on which the pass's nuisances are estimated; 0 keeps the "
                          "stated values")
+    li.add_argument("--false-alarm-rate-per-km", type=float, default=None, metavar="R",
+                    help="test at R false alarms per km of line (0 < R < 1: the threshold of "
+                         "one km's fasteners, whatever the line's length); default: the "
+                         "file's false_alarm_rate is the probability of any on the map")
     li.add_argument("--scheduler", default=None, metavar="tcp://HOST:PORT",
                     help="Dask scheduler of a running cluster (default: an in-process LocalCluster)")
     li.add_argument("--workers", type=int, default=2,
@@ -616,8 +620,13 @@ def cmd_identify_line(args) -> int:
                        "--scheduler keep their own (RAYON_NUM_THREADS where they start)")
     if args.pilot_segments < 0:
         raise BadInput(f"--pilot-segments {args.pilot_segments}: allowed an integer >= 0")
+    r = args.false_alarm_rate_per_km
+    if r is not None and not 0.0 < r < 1.0:
+        raise BadInput(f"--false-alarm-rate-per-km {r}: allowed 0 < R < 1 (false alarms per km)")
     settings = {"segment_m": args.segment_m, "overlap_m": args.overlap_m,
                 "lead_in_m": args.lead_in_m, "pilot_segments": args.pilot_segments}
+    if r is not None:
+        settings["false_alarm_rate_per_km"] = r
     plan = railtwin.line_plan(args.experiment, **settings)  # bad input: exit 2 before Dask
     out = writable_dir("--out", args.out)  # before the cluster starts and any segment runs
     n = len(plan["segments"])

@@ -99,7 +99,11 @@ class _Running:
 
 
 def _settings_kwargs(settings: dict) -> dict:
-    return {k: settings[k] for k in ("segment_m", "overlap_m", "lead_in_m", "pilot_segments")}
+    kw = {k: settings[k] for k in ("segment_m", "overlap_m", "lead_in_m", "pilot_segments")}
+    # the rate per km of line (absent: the file's rate is per line)
+    if settings.get("false_alarm_rate_per_km") is not None:
+        kw["false_alarm_rate_per_km"] = settings["false_alarm_rate_per_km"]
+    return kw
 
 
 def describe(outcome: dict, pilot: bool) -> str:
@@ -224,7 +228,8 @@ def run_line(experiment: str, out_dir: Optional[Path], settings: Optional[dict] 
             outcomes += pilot_outcomes
         t3 = time.perf_counter()
     result = railtwin.line_stitch(experiment, shared, pilots, outcomes, time.perf_counter() - t0,
-                                  out_dir=None if out_dir is None else str(out_dir))
+                                  out_dir=None if out_dir is None else str(out_dir),
+                                  false_alarm_rate_per_km=kw.get("false_alarm_rate_per_km"))
     return LineRun(result=result, workers=workers, startup_s=t1 - t0, pilots_s=t2 - t1,
                    segments_s=t3 - t2, wall_s=time.perf_counter() - t0)
 

@@ -9,7 +9,7 @@ use std::time::{Duration, Instant};
 
 use indicatif::{MultiProgress, ProgressBar, ProgressStyle};
 use railtwin_identify::line::{
-    self, LineObserver, LineResult, LineSettings, SegmentOutcome, SegmentPlan,
+    self, LineObserver, LineResult, LineSettings, PilotPlacement, SegmentOutcome, SegmentPlan,
 };
 use railtwin_identify::{ExperimentSet, Method, Options};
 
@@ -47,6 +47,28 @@ pub struct IdentifyLineArgs {
     /// segments'); 0 keeps the stated values. Every segment fits its own clock offset.
     #[arg(long, value_name = "N", default_value_t = LineSettings::default().pilot_segments)]
     pub pilot_segments: usize,
+    /// Test at this false-alarm rate per km of line (expected false detections per km of
+    /// healthy line, 0 < R < 1): the threshold is that of one km's fasteners, the same on
+    /// every line whatever its length. Default: [search] false_alarm_rate is the
+    /// probability of any false detection on the whole map (its threshold grows with the
+    /// line's length).
+    #[arg(long, value_name = "R")]
+    pub false_alarm_rate_per_km: Option<f64>,
+    /// Where the pilot segments are: `spread` along the line (default without --follow) or
+    /// the `first` segments (the default and the only choice with --follow; a batch run
+    /// with `first` gives the map --follow gives of the finished record, bit for bit).
+    #[arg(long, value_name = "spread|first")]
+    pub pilots: Option<String>,
+    /// Follow a record that grows while the train runs (rows appended to the measurements
+    /// CSV): each segment is fitted once the record covers it and written at once to
+    /// DIR/segments/segment_NNNN.json, with fasteners.csv rewritten; the run ends when
+    /// `<measurements file>.end` exists or the record has not grown for
+    /// --follow-timeout-s.
+    #[arg(long)]
+    pub follow: bool,
+    /// With --follow: the record has ended once it has not grown for this long, s.
+    #[arg(long, value_name = "S", default_value_t = 30.0)]
+    pub follow_timeout_s: f64,
     /// Segments fitted at once (default: the number of cores).
     #[arg(long, value_name = "N")]
     pub jobs: Option<usize>,
@@ -74,7 +96,13 @@ Outputs (DIR):
   detection_*.png support within 15 m of each detection
 
 A healthy line gives a false detection with probability false_alarm_rate ([search],
-default 0.01): each segment tests its fasteners at that rate times its share of them.
+default 0.01): each segment tests its fasteners at that rate times its share of them, and
+the threshold grows with the line's length (z 4.37 on 1 km, 4.52 on 2 km at 0.625 m).
+With --false-alarm-rate-per-km R the threshold is that of one km's fasteners at R (4.37
+at R = 0.01), the same on every line: a healthy line gives R x length (km) false
+detections on average. Per line: one decision on the whole map (a short line, an
+acceptance check). Per km: maps of long lines, comparable between lines, the crews'
+workload planned per km. summary.json's `test` states the rate used and the threshold.
 
 Example (a 200 m line, two failures):
   railtwin synth --line-m 200 --failed 80.2:1 --failed 150.2:0.6 \\
@@ -82,9 +110,9 @@ Example (a 200 m line, two failures):
   railtwin identify-line --experiment line200/experiment.toml --out line200/map";
 
 /// Progress: a bar over the segments and a line per running segment.
-struct Bars {
+pub(crate) struct Bars {
     multi: MultiProgress,
-    all: ProgressBar,
+    pub(crate) all: ProgressBar,
     /// The spinner of each running segment, by (pilot, index).
     running: Mutex<HashMap<(bool, usize), ProgressBar>>,
     t0: Instant,
@@ -92,7 +120,7 @@ struct Bars {
 }
 
 impl Bars {
-    fn new(n: usize) -> Self {
+    pub(crate) fn new(n: usize) -> Self {
         let visible = std::io::stderr().is_terminal();
         let multi = MultiProgress::new();
         let all = if visible {
@@ -165,14 +193,20 @@ impl LineObserver for Bars {
 }
 
 pub fn run(args: IdentifyLineArgs) -> Result<(), CliError> {
-    let mut set = ExperimentSet::load(&args.experiment).map_err(cli_error)?;
-    set.search.method = Method::Field;
     let settings = LineSettings {
         segment_m: args.segment_m,
         overlap_m: args.overlap_m,
         lead_in_m: args.lead_in_m,
         pilot_segments: args.pilot_segments,
+        false_alarm_rate_per_km: args.false_alarm_rate_per_km,
+        pilot_placement: pilot_placement(args.pilots.as_deref(), args.follow)?,
     };
+    check_rate_per_km(args.false_alarm_rate_per_km)?;
+    if args.follow {
+        return crate::cmd_identify_line_follow::run(&args, &settings);
+    }
+    let mut set = ExperimentSet::load(&args.experiment).map_err(cli_error)?;
+    set.search.method = Method::Field;
     let plans = line::plan(&set, &settings).map_err(cli_error)?;
     if args.jobs == Some(0) {
         return Err(CliError::BadFile {
@@ -226,16 +260,60 @@ pub fn run(args: IdentifyLineArgs) -> Result<(), CliError> {
     Ok(())
 }
 
-fn print_summary(r: &LineResult) {
+/// `--pilots`: spread (default) or first (the default and the only one with --follow).
+fn pilot_placement(v: Option<&str>, follow: bool) -> Result<PilotPlacement, CliError> {
+    let bad = |message: String| CliError::BadFile {
+        path: PathBuf::from("command line"),
+        message,
+    };
+    match (v, follow) {
+        (None, false) | (Some("spread"), false) => Ok(PilotPlacement::Spread),
+        (None, true) | (Some("first"), _) => Ok(PilotPlacement::First),
+        (Some("spread"), true) => Err(bad(
+            "--pilots spread: pilots spread along the line need the whole record; --follow takes the first segments (--pilots first)".into(),
+        )),
+        (Some(other), _) => Err(bad(format!(
+            "--pilots: '{other}': allowed spread (along the line) or first (the first segments)"
+        ))),
+    }
+}
+
+/// `--false-alarm-rate-per-km` in 0 < R < 1 (exit 2 naming the option otherwise).
+fn check_rate_per_km(r: Option<f64>) -> Result<(), CliError> {
+    match r {
+        Some(r) if !(r.is_finite() && r > 0.0 && r < 1.0) => Err(CliError::BadFile {
+            path: PathBuf::from("command line"),
+            message: format!(
+                "--false-alarm-rate-per-km: {r}: allowed 0 < R < 1 (false detections per km)"
+            ),
+        }),
+        _ => Ok(()),
+    }
+}
+
+pub(crate) fn print_summary(r: &LineResult) {
     for w in &r.warnings {
         eprintln!("warning: {w}");
     }
+    let test = match &r.test {
+        Some(t) if t.per == "km" => format!(
+            "tested at {} false alarms per km, z > {:.2}: a healthy line gives {:.3} on average",
+            t.rate, t.z_threshold, t.expected_false_alarms
+        ),
+        Some(t) => format!(
+            "z > {:.2}: a healthy line gives a false alarm with probability {}",
+            t.z_threshold, t.rate
+        ),
+        None => format!(
+            "a healthy line gives a false alarm with probability {}",
+            r.false_alarm_rate
+        ),
+    };
     println!(
-        "{} detection(s) on {:.1} m ({:.2} per 100 m; a healthy line gives a false alarm with probability {}):",
+        "{} detection(s) on {:.1} m ({:.2} per 100 m; {test}):",
         r.detections.len(),
         r.length_m,
         r.detections_per_100m,
-        r.false_alarm_rate
     );
     for d in &r.detections {
         let f = r.fasteners.iter().find(|f| f.x_m == d.x_m);
@@ -321,7 +399,7 @@ fn band_curves(b: &Band) -> Vec<Curve<'_>> {
 
 /// map.png (the whole line, km, each detection a stroke from 1 to 0) and a zoom within
 /// 15 m of each detection; returns the number of files written.
-fn draw_map(dir: &Path, r: &LineResult) -> Result<usize, CliError> {
+pub(crate) fn draw_map(dir: &Path, r: &LineResult) -> Result<usize, CliError> {
     let (x0, x1) = (
         r.fasteners.first().map_or(0.0, |f| f.x_m),
         r.fasteners.last().map_or(1.0, |f| f.x_m),

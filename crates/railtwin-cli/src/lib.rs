@@ -11,6 +11,7 @@ pub mod cmd_bench;
 pub mod cmd_fmu;
 pub mod cmd_identify;
 pub mod cmd_identify_line;
+pub mod cmd_identify_line_follow;
 pub mod cmd_paper;
 pub mod cmd_profile;
 pub mod cmd_simulate;

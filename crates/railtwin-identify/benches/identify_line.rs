@@ -11,7 +11,10 @@
 //! `-- segment M` change the line settings; `-- nuisances speed,clock` estimates only
 //! these (default: every nuisance, as an experiment file without `[nuisance]`); `-- write
 //! 1000 DIR` writes the line's data to DIR and stops (to time `railtwin identify-line` and
-//! `railtwin-batch identify-line` on them).
+//! `railtwin-batch identify-line` on them); `-- nuisance-case` takes the data with every
+//! nuisance of a pass ([`synth::line_spec_with_nuisances`]: speed stated 1 % off, clock
+//! offset 0.05 s, car body 20 % heavier, gains +-5 %, offsets) and prints the estimates
+//! against the truth; `-- per-km R` tests at R false alarms per km of line.
 
 use std::time::Instant;
 
@@ -54,10 +57,15 @@ fn run_line(
     settings: &LineSettings,
     profile: bool,
     switches: Option<NuisanceSwitches>,
+    nuisance_case: bool,
 ) -> (f64, bool) {
     let failed = synth::line_failures(length_m);
     let dir = tempfile::tempdir().unwrap();
-    let spec = synth::line_spec(length_m, &failed, SEED);
+    let spec = if nuisance_case {
+        synth::line_spec_with_nuisances(length_m, &failed, SEED)
+    } else {
+        synth::line_spec(length_m, &failed, SEED)
+    };
     let t = Instant::now();
     let data = synth::synthesize(&spec).unwrap();
     synth::write(dir.path(), &spec, &data).unwrap();
@@ -140,6 +148,34 @@ fn run_line(
             n.name, n.value, n.std, n.unit
         );
     }
+    if let Some(t) = &r.test {
+        eprintln!(
+            "  tested per {} at {}: z threshold {:.3}, expected false alarms {:.4}",
+            t.per, t.rate, t.z_threshold, t.expected_false_alarms
+        );
+    }
+    if nuisance_case {
+        let est = |name: &str| r.nuisances.iter().find(|n| n.name == name).map(|n| n.value);
+        let tr = &data.truth;
+        if let Some(v) = est("speed_kmh") {
+            let rel = (v - tr.speed_kmh) / tr.speed_kmh;
+            ok &= rel.abs() <= 1e-4;
+            eprintln!(
+                "  speed {v:.5} km/h, true {:.5}: {:+.5} %",
+                tr.speed_kmh,
+                100.0 * rel
+            );
+        }
+        if let Some(m) = est("carbody_mass_kg") {
+            let rel = (m - tr.carbody_mass_kg) / tr.carbody_mass_kg;
+            ok &= rel.abs() <= 0.05;
+            eprintln!(
+                "  car body {m:.1} kg, true {:.1}: {:+.2} %",
+                tr.carbody_mass_kg,
+                100.0 * rel
+            );
+        }
+    }
     let seg: Vec<f64> = r.segments.iter().map(|s| s.wall_s).collect();
     eprintln!(
         "line of {length_m} m: {} segments, {:.1} s per segment on average (max {:.1} s), {} forward runs, {} columns, {:.1} s in all; peak memory {:.0} MB; {}",
@@ -187,6 +223,8 @@ fn main() {
     if let Some(m) = value("segment") {
         settings.segment_m = m;
     }
+    settings.false_alarm_rate_per_km = value("per-km");
+    let nuisance_case = args.iter().any(|a| a == "nuisance-case");
     let profile = !args.iter().any(|a| a == "no-profile");
     let switches = args
         .iter()
@@ -226,7 +264,7 @@ fn main() {
     );
     let mut times = Vec::new();
     for l in lengths {
-        times.push((l, run_line(l, &settings, profile, switches)));
+        times.push((l, run_line(l, &settings, profile, switches, nuisance_case)));
     }
     if let [(l1, (t1, _)), (l2, (t2, _))] = times[..] {
         eprintln!(

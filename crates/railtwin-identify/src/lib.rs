@@ -27,6 +27,7 @@ pub mod fmu_model;
 pub mod forward;
 pub mod identify;
 pub mod line;
+pub mod line_follow;
 pub mod nuisance;
 pub mod solver;
 pub mod synth;

@@ -27,7 +27,19 @@
 //!
 //! **The test over the line.** Each segment tests its fasteners at the false-alarm rate
 //! `rate x n_segment / n_line` (Bonferroni over the line's fasteners), so that a healthy line
-//! gives a false detection with probability at most the stated rate.
+//! gives a false detection with probability at most the stated rate (`[search]
+//! false_alarm_rate`, **per line**: the default). The threshold then grows with the line's
+//! length: 4.37 on 1 km, 4.52 on 2 km at 0.01 with 0.625 m spacing, and a failure found on
+//! 1 km may be missed on a longer line. With [`LineSettings::false_alarm_rate_per_km`] `R`
+//! the Bonferroni is over the fasteners of one km (`1000 m / spacing`) at `R`: the
+//! threshold does not depend on the line's length and a healthy line gives on average at
+//! most `R x length (km)` false detections.
+//!
+//! Which to use: per line when the map is read as one decision ("is anything wrong on this
+//! map?": a short line, an acceptance check after works, where any false alarm sends a
+//! crew out); per km for the maps of long lines and networks, where a fixed sensitivity
+//! along every km and maps comparable between lines of different lengths matter more than
+//! a bound on the whole map, and the crews' workload is planned as `R x km` false alarms.
 
 use std::time::Instant;
 
@@ -53,6 +65,31 @@ pub struct LineSettings {
     pub lead_in_m: f64,
     /// Segments on which the pass's nuisances are estimated (0: none, the stated values).
     pub pilot_segments: usize,
+    /// False-alarm rate per km of line (expected false detections per km of a healthy
+    /// line, 0 < R < 1): the test's threshold is the Bonferroni threshold over the fasteners
+    /// of one km, independent of the line's length. None: the file's `false_alarm_rate` is
+    /// the probability of any false detection on the whole line (its threshold grows with
+    /// the line's length).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub false_alarm_rate_per_km: Option<f64>,
+    /// Where the pilots are: spread along the line (the default), or the first segments
+    /// (a record that grows while the train runs: `railtwin identify-line --follow`).
+    pub pilot_placement: PilotPlacement,
+}
+
+/// Where a line's pilot segments are.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum PilotPlacement {
+    /// Spread evenly along the line ([`pilot_indices`]), the record's speed from its middle
+    /// [`SPEED_RECORD_S`]: the pass's nuisances where the whole line's data are.
+    #[default]
+    Spread,
+    /// The first `pilot_segments` segments, the record's speed from the
+    /// [`SPEED_RECORD_S`] around their middle: everything a segment needs is in the record
+    /// once the train has passed it, so that a growing record is mapped as it arrives, and
+    /// the map of the finished record is the batch map with this placement.
+    First,
 }
 
 impl Default for LineSettings {
@@ -62,6 +99,8 @@ impl Default for LineSettings {
             overlap_m: 2.5,
             lead_in_m: 15.0,
             pilot_segments: 2,
+            false_alarm_rate_per_km: None,
+            pilot_placement: PilotPlacement::Spread,
         }
     }
 }
@@ -85,7 +124,81 @@ impl LineSettings {
         if !(self.lead_in_m.is_finite() && self.lead_in_m >= 0.0) {
             return bad("lead_in_m", self.lead_in_m, "lead_in_m >= 0 m");
         }
+        if let Some(r) = self.false_alarm_rate_per_km {
+            if !(r.is_finite() && r > 0.0 && r < 1.0) {
+                return bad(
+                    "false_alarm_rate_per_km",
+                    r,
+                    "0 < false_alarm_rate_per_km < 1 (per km)",
+                );
+            }
+        }
         Ok(())
+    }
+}
+
+/// Fasteners per km of line at the spacing `spacing_m` (m).
+pub fn fasteners_per_km(spacing_m: f64) -> f64 {
+    1000.0 / spacing_m
+}
+
+/// The false-alarm rate of one fastener's test (the Bonferroni share): `rate / n_line`
+/// for the per-line rate `line_rate` over the line's `n_line` fasteners, or `R / (1000 m
+/// / spacing)` with `settings.false_alarm_rate_per_km` = R.
+pub fn fastener_false_alarm_rate(
+    settings: &LineSettings,
+    line_rate: f64,
+    n_line: usize,
+    spacing_m: f64,
+) -> f64 {
+    match settings.false_alarm_rate_per_km {
+        Some(r) => r / fasteners_per_km(spacing_m),
+        None => line_rate / n_line.max(1) as f64,
+    }
+}
+
+/// The one-sided normal threshold of a fastener's z at its test's false-alarm rate `a`.
+pub fn z_threshold_at(a: f64) -> f64 {
+    use statrs::distribution::{ContinuousCDF, Normal};
+    Normal::new(0.0, 1.0)
+        .expect("unit normal")
+        .inverse_cdf(1.0 - a)
+}
+
+/// How a line was tested (summary.json): the rate, what it is per, and the threshold.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct LineTest {
+    /// "line": `rate` is the probability of any false detection on the map; "km": `rate`
+    /// is the expected false detections per km of healthy line.
+    pub per: String,
+    pub rate: f64,
+    /// Expected false detections on this (healthy) line at most: `rate` per line, `rate x
+    /// length (km)` per km.
+    pub expected_false_alarms: f64,
+    /// Each fastener's test rate (the Bonferroni share) and its z threshold.
+    pub fastener_rate: f64,
+    pub z_threshold: f64,
+}
+
+/// The test of `set`'s line with `settings`.
+pub fn line_test(set: &ExperimentSet, settings: &LineSettings) -> LineTest {
+    let ls = set.experiments[0].scenario.track.fastener_spacing_m;
+    let n = set.candidates.len();
+    let a = fastener_false_alarm_rate(settings, set.search.field.false_alarm_rate, n, ls);
+    let (per, rate, expected) = match settings.false_alarm_rate_per_km {
+        Some(r) => ("km", r, r * n as f64 * ls * 1e-3),
+        None => (
+            "line",
+            set.search.field.false_alarm_rate,
+            set.search.field.false_alarm_rate,
+        ),
+    };
+    LineTest {
+        per: per.into(),
+        rate,
+        expected_false_alarms: expected,
+        fastener_rate: a,
+        z_threshold: z_threshold_at(a),
     }
 }
 
@@ -240,6 +353,10 @@ pub struct LineResult {
     pub pilot_segments: Vec<usize>,
     pub segments: Vec<SegmentOutcome>,
     pub false_alarm_rate: f64,
+    /// The rate the line was tested at, what it is per, and the threshold (None: not
+    /// stated by the caller of [`stitch`], see [`LineResult::with_test`]).
+    #[serde(default)]
+    pub test: Option<LineTest>,
     pub forward_runs: u64,
     pub sensitivity_columns: u64,
     /// Wall-clock time of the whole line, s.
@@ -357,8 +474,40 @@ pub fn record_speed_kmh(set: &ExperimentSet) -> f64 {
     let (Some(&a), Some(&b)) = (e.times_s.first(), e.times_s.last()) else {
         return e.scenario.run.speed_kmh;
     };
-    let mid = 0.5 * (a + b);
-    let (lo, hi) = (mid - 0.5 * SPEED_RECORD_S, mid + 0.5 * SPEED_RECORD_S);
+    record_speed_kmh_around(set, 0.5 * (a + b))
+}
+
+/// The recorder time around which the pass's speed is taken from the record with the
+/// pilots of `settings` among `plans`, s: the record's middle ([`PilotPlacement::Spread`])
+/// or, with the first segments as pilots, the time the vehicle is at the middle of their
+/// cores at the stated speed (not later than [`SPEED_RECORD_S`] / 2 after the record's
+/// start), so that it depends on the plan alone.
+pub fn speed_window_middle_s(
+    set: &ExperimentSet,
+    settings: &LineSettings,
+    plans: &[SegmentPlan],
+) -> Option<f64> {
+    let n = settings.pilot_segments.min(plans.len());
+    match settings.pilot_placement {
+        PilotPlacement::Spread => None,
+        PilotPlacement::First if n == 0 => None,
+        PilotPlacement::First => {
+            let sc = &set.experiments[0].scenario;
+            let mid = SegmentPlan {
+                core_from_m: plans[0].core_from_m,
+                core_to_m: plans[n - 1].core_to_m,
+                ..plans[0].clone()
+            };
+            Some(core_time_s(set, &mid, sc.run.speed_kmh).max(0.5 * SPEED_RECORD_S))
+        }
+    }
+}
+
+/// The pass's speed from the [`SPEED_RECORD_S`] of the record around recorder time
+/// `mid_s`, km/h (the stated speed if the record has no speed there).
+pub fn record_speed_kmh_around(set: &ExperimentSet, mid_s: f64) -> f64 {
+    let e = &set.experiments[0];
+    let (lo, hi) = (mid_s - 0.5 * SPEED_RECORD_S, mid_s + 0.5 * SPEED_RECORD_S);
     let keep: Vec<usize> = (0..e.times_s.len())
         .filter(|&i| e.times_s[i] >= lo && e.times_s[i] <= hi)
         .collect();
@@ -501,8 +650,12 @@ pub fn segment_set(
     let mut search = set.search.clone();
     search.x_min_m = plan.search_from_m;
     search.x_max_m = plan.search_to_m;
-    search.field.false_alarm_rate =
-        set.search.field.false_alarm_rate * candidates.len() as f64 / set.candidates.len() as f64;
+    search.field.false_alarm_rate = fastener_false_alarm_rate(
+        settings,
+        set.search.field.false_alarm_rate,
+        set.candidates.len(),
+        ls,
+    ) * candidates.len() as f64;
     if !pilot {
         search.field.switches = NuisanceSwitches::all(false);
     }
@@ -538,6 +691,24 @@ pub fn segment_set(
         search,
         candidates,
     })
+}
+
+/// The recorder time up to which segment `plan`'s data reach with the nuisances `shared`
+/// ([`segment_set`]'s last sample), s: a record that grows covers the segment once it has a
+/// sample after this time.
+pub fn segment_data_end_s(
+    set: &ExperimentSet,
+    plan: &SegmentPlan,
+    shared: &SharedNuisances,
+) -> f64 {
+    let full = &set.experiments[0].scenario;
+    let guard = crate::field::guard_length_m(full);
+    let reach = guard + full.track.fastener_spacing_m;
+    let fit_to = plan.search_to_m + guard + reach + vehicle_length_m(full);
+    let x0 = full.run.x_front_start_m;
+    let end = fit_to.min(x0 + full.run.distance_m);
+    let tau = shared.clock_at(core_time_s(set, plan, shared.speed_kmh));
+    (end - x0) / (shared.speed_kmh / 3.6) - tau
 }
 
 /// The profile of the segment's rail `r0 .. r1` as points: a generated one is evaluated
@@ -796,6 +967,7 @@ pub fn stitch(
         sensitivity_columns: segments.iter().map(|s| s.sensitivity_columns).sum(),
         segments,
         false_alarm_rate: set.search.field.false_alarm_rate,
+        test: None,
         wall_s,
         warnings,
     }
@@ -823,12 +995,20 @@ pub fn pilots_start(
 ) -> (Vec<usize>, SharedNuisances) {
     let mut shared = stated(set);
     if set.search.field.switches.speed {
-        shared.speed_kmh = record_speed_kmh(set);
+        let plans = plan(set, settings).unwrap_or_default();
+        shared.speed_kmh = match speed_window_middle_s(set, settings, &plans) {
+            Some(mid) => record_speed_kmh_around(set, mid),
+            None => record_speed_kmh(set),
+        };
     }
     if !needs_pilots(set, settings) || n_segments == 0 {
         return (Vec::new(), shared);
     }
-    (pilot_indices(n_segments, settings.pilot_segments), shared)
+    let pilots = match settings.pilot_placement {
+        PilotPlacement::Spread => pilot_indices(n_segments, settings.pilot_segments),
+        PilotPlacement::First => (0..settings.pilot_segments.min(n_segments)).collect(),
+    };
+    (pilots, shared)
 }
 
 /// What the caller sees of a line's work (progress bars, logs).
@@ -877,13 +1057,7 @@ pub fn identify_line(
         .map(|p| fit(p, &shared, false))
         .collect();
     segments.extend(pilot_outcomes);
-    Ok(stitch(
-        set,
-        &shared,
-        pilots,
-        segments,
-        t0.elapsed().as_secs_f64(),
-    ))
+    Ok(stitch(set, &shared, pilots, segments, t0.elapsed().as_secs_f64()).with_test(set, settings))
 }
 
 /// [`combine_pilots`], or the error of a pilot that failed (without the pass's nuisances
@@ -913,6 +1087,9 @@ pub struct LineSummary {
     pub detections: Vec<Detection>,
     pub detections_per_100m: f64,
     pub false_alarm_rate: f64,
+    /// The rate used ("line" or "km"), the expected false detections and the threshold.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub test: Option<LineTest>,
     pub nuisances: Vec<NuisanceEstimate>,
     pub pilot_segments: Vec<usize>,
     pub segments: usize,
@@ -924,6 +1101,12 @@ pub struct LineSummary {
 }
 
 impl LineResult {
+    /// The result with the test of `set`'s line with `settings` stated (summary.json).
+    pub fn with_test(mut self, set: &ExperimentSet, settings: &LineSettings) -> Self {
+        self.test = Some(line_test(set, settings));
+        self
+    }
+
     /// The summary.
     pub fn summary(&self) -> LineSummary {
         LineSummary {
@@ -932,6 +1115,7 @@ impl LineResult {
             detections: self.detections.clone(),
             detections_per_100m: self.detections_per_100m,
             false_alarm_rate: self.false_alarm_rate,
+            test: self.test.clone(),
             nuisances: self.nuisances.clone(),
             pilot_segments: self.pilot_segments.clone(),
             segments: self.segments.len(),
@@ -1002,5 +1186,59 @@ impl LineResult {
         crate::synth::write_atomic(&dir.join("fasteners.csv"), self.fasteners_csv().as_bytes())?;
         crate::synth::write_atomic(&dir.join("segments.csv"), self.segments_csv().as_bytes())?;
         crate::synth::write_atomic(&dir.join("summary.json"), summary.as_bytes())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use statrs::distribution::{ContinuousCDF, Normal};
+
+    /// The per-km threshold is that of one km's fasteners whatever the line's length; the
+    /// per-line one grows with it.
+    #[test]
+    fn the_threshold_per_km_does_not_grow_with_the_line() {
+        let spacing_m = 0.625;
+        let per_km = LineSettings {
+            false_alarm_rate_per_km: Some(0.01),
+            ..LineSettings::default()
+        };
+        let per_line = LineSettings::default();
+        let normal = Normal::new(0.0, 1.0).unwrap();
+        // 1600 fasteners in one km at 0.625 m
+        let one_km = normal.inverse_cdf(1.0 - 0.01 / 1600.0);
+        let mut last_line = 0.0;
+        for km in [1usize, 2, 4] {
+            let n = 1600 * km;
+            let z_km = z_threshold_at(fastener_false_alarm_rate(&per_km, 0.01, n, spacing_m));
+            assert!(
+                (z_km - one_km).abs() < 1e-12,
+                "{km} km: per-km threshold {z_km} != {one_km}"
+            );
+            let z_line = z_threshold_at(fastener_false_alarm_rate(&per_line, 0.01, n, spacing_m));
+            let expected = normal.inverse_cdf(1.0 - 0.01 / n as f64);
+            assert!((z_line - expected).abs() < 1e-12, "{km} km: {z_line}");
+            assert!(
+                z_line > last_line + 0.1,
+                "{km} km: {z_line} after {last_line}"
+            );
+            last_line = z_line;
+        }
+        // the issue's numbers: 4.37 on 1 km, 4.52 on 2 km
+        assert!((one_km - 4.37).abs() < 0.01, "{one_km}");
+        let two_km = z_threshold_at(fastener_false_alarm_rate(&per_line, 0.01, 3200, spacing_m));
+        assert!((two_km - 4.52).abs() < 0.01, "{two_km}");
+    }
+
+    #[test]
+    fn a_rate_per_km_outside_0_1_is_refused_by_name() {
+        for r in [0.0, 1.0, -0.1, f64::NAN] {
+            let s = LineSettings {
+                false_alarm_rate_per_km: Some(r),
+                ..LineSettings::default()
+            };
+            let e = s.validate().expect_err("refused").to_string();
+            assert!(e.contains("false_alarm_rate_per_km"), "{e}");
+        }
     }
 }

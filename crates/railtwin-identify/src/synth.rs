@@ -107,6 +107,19 @@ pub fn line_spec(length_m: f64, failed: &[(f64, f64)], seed: u64) -> SynthSpec {
     }
 }
 
+/// [`line_spec`] with every nuisance of a pass: the speed stated 1 % low (the true speed
+/// is 1.01 x the stated), a clock offset of 0.05 s, the car body 20 % heavier than stated,
+/// sensor gains `1 +- 5 %` and offsets `+- 0.7 %` of each signal's peak.
+pub fn line_spec_with_nuisances(length_m: f64, failed: &[(f64, f64)], seed: u64) -> SynthSpec {
+    let mut spec = line_spec(length_m, failed, seed);
+    spec.field.speed_factor = 1.01;
+    spec.field.clock_offset_s = 0.05;
+    spec.field.carbody_mass_factor = 1.2;
+    spec.field.gain_spread = 0.05;
+    spec.field.offset_fraction = 0.007;
+    spec
+}
+
 /// What to synthesise.
 #[derive(Debug, Clone)]
 pub struct SynthSpec {

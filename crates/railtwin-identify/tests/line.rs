@@ -152,6 +152,46 @@ fn two_segments_of_an_on_board_line() {
     check(&r, &failed, &data);
 }
 
+/// A 100 m line with every nuisance of a pass ([`synth::line_spec_with_nuisances`]: the
+/// speed stated 1 % off, a clock offset of 0.05 s, the car body 20 % heavier, sensor gains
+/// +-5 % and offsets): the pilots (both segments) estimate them; every failure found,
+/// nothing else, the speed within 0.01 % and the car body mass within 5 % of the truth.
+#[test]
+fn a_line_with_every_nuisance() {
+    let dir = tempfile::tempdir().unwrap();
+    let failed = [(fastener_x(30), 0.8), (fastener_x(81), 0.6)];
+    let (set, data) = make_line_with(
+        dir.path(),
+        synth::line_spec_with_nuisances(100.0, &failed, 3),
+    );
+    let settings = LineSettings::default();
+    let r = line::identify_line(&set, &opts(&set), &settings, &line::Quiet).unwrap();
+    report(&r);
+    let est = |name: &str| {
+        r.nuisances
+            .iter()
+            .find(|n| n.name == name)
+            .unwrap_or_else(|| panic!("{name} is not estimated"))
+            .value
+    };
+    let (v, m) = (est("speed_kmh"), est("carbody_mass_kg"));
+    eprintln!(
+        "  speed {v:.5} km/h (true {:.5}), car body {m:.1} kg (true {:.1})",
+        data.truth.speed_kmh, data.truth.carbody_mass_kg
+    );
+    check(&r, &failed, &data);
+    assert!(
+        ((v - data.truth.speed_kmh) / data.truth.speed_kmh).abs() <= 1e-4,
+        "speed {v} km/h, true {} km/h",
+        data.truth.speed_kmh
+    );
+    assert!(
+        ((m - data.truth.carbody_mass_kg) / data.truth.carbody_mass_kg).abs() <= 0.05,
+        "car body mass {m} kg, true {} kg",
+        data.truth.carbody_mass_kg
+    );
+}
+
 /// Segmented against unsegmented on a 200 m on-board line (four segments of 50 m against
 /// one field fit of all 320 fasteners on the whole rail): the same detections, gamma within
 /// 0.01. Both fit the fasteners with the nuisances fixed at their stated values (the data
@@ -298,4 +338,104 @@ fn probe_bench_segment() {
         o.healthy_scatter,
         o.wall_s
     );
+}
+
+/// A record that grows while the train runs (`identify-line --follow`): the 100 m line's
+/// rows are appended to its measurements CSV in chunks of 0.25 s of record, at the pace of
+/// the train, by a writer thread (each chunk ends mid-row, the rest follows in the next),
+/// which then writes the end marker; the followed map equals, bit for bit, the batch map of
+/// the finished record with the same pilot (the first segment), and finds the failures.
+#[test]
+fn a_growing_record_is_mapped_as_it_arrives() {
+    use railtwin_identify::line::PilotPlacement;
+    use railtwin_identify::line_follow::{self, FollowSettings};
+    let dir = tempfile::tempdir().unwrap();
+    let failed = [(fastener_x(30), 0.8), (fastener_x(81), 0.6)];
+    let (set, data) = make_line(dir.path(), 100.0, &failed, 3);
+    let settings = LineSettings {
+        pilot_segments: 1,
+        pilot_placement: PilotPlacement::First,
+        ..LineSettings::default()
+    };
+    // the record as the recorder writes it: the header, then rows as the train runs
+    let csv = dir.path().join("measurements.csv");
+    let full = std::fs::read(&csv).unwrap();
+    let header_end = full.iter().position(|&b| b == b'\n').unwrap() + 1;
+    std::fs::write(&csv, &full[..header_end]).unwrap();
+    let rows = &full[header_end..];
+    let n_rows = rows.iter().filter(|&&b| b == b'\n').count();
+    let rate_hz = 1000.0;
+    let chunk_rows = 250;
+    let chunk_bytes = rows.len() * chunk_rows / n_rows;
+    let t0 = std::time::Instant::now();
+    let writer = {
+        let (csv, rows) = (csv.clone(), rows.to_vec());
+        std::thread::spawn(move || {
+            use std::io::Write;
+            let mut f = std::fs::OpenOptions::new().append(true).open(&csv).unwrap();
+            for c in rows.chunks(chunk_bytes) {
+                std::thread::sleep(std::time::Duration::from_secs_f64(
+                    chunk_rows as f64 / rate_hz,
+                ));
+                f.write_all(c).unwrap();
+                f.flush().unwrap();
+            }
+            std::fs::write(line_follow::end_marker(&csv), b"").unwrap();
+            t0.elapsed().as_secs_f64()
+        })
+    };
+    let out = dir.path().join("followed");
+    let pool = rayon::ThreadPoolBuilder::new().build().unwrap();
+    let prepare = |s: &mut ExperimentSet| {
+        s.search.method = railtwin_identify::Method::Field;
+        if std::env::var("LINE_NO_NUISANCE").is_ok() {
+            s.search.field.switches = railtwin_identify::NuisanceSwitches::all(false);
+        }
+    };
+    let f = line_follow::follow_line(
+        &dir.path().join("experiment.toml"),
+        &prepare,
+        &settings,
+        &FollowSettings::default(),
+        &out,
+        &pool,
+        &line::Quiet,
+    )
+    .unwrap();
+    let written_s = writer.join().unwrap();
+    eprintln!(
+        "  the record was written in {written_s:.2} s, ended by its marker: {}",
+        f.by_marker
+    );
+    for s in &f.segments {
+        eprintln!(
+            "  {} {}: data in at {:.2} s, result at {:.2} s: lag {:.2} s",
+            if s.pilot { "pilot" } else { "segment" },
+            s.index,
+            s.data_arrived_s,
+            s.written_s,
+            s.lag_s
+        );
+        assert!(
+            out.join(format!("segments/segment_{:04}.json", s.index))
+                .exists(),
+            "segment {} written",
+            s.index
+        );
+    }
+    assert!(f.by_marker, "the record ended by its marker");
+    assert_eq!(f.segments.len(), 2);
+    report(&f.line);
+    check(&f.line, &failed, &data);
+    // the batch map of the finished record
+    let batch = line::identify_line(&set, &opts(&set), &settings, &line::Quiet).unwrap();
+    assert_eq!(batch.pilot_segments, vec![0]);
+    assert_eq!(f.line.pilot_segments, vec![0]);
+    let followed = std::fs::read_to_string(out.join("fasteners.csv")).unwrap();
+    assert_eq!(
+        followed,
+        batch.fasteners_csv(),
+        "the followed map is the batch map, bit for bit"
+    );
+    assert_eq!(f.line.nuisances, batch.nuisances);
 }

@@ -32,6 +32,7 @@ fn settings(
     overlap_m: Option<f64>,
     lead_in_m: Option<f64>,
     pilot_segments: Option<usize>,
+    false_alarm_rate_per_km: Option<f64>,
 ) -> LineSettings {
     let d = LineSettings::default();
     LineSettings {
@@ -39,6 +40,8 @@ fn settings(
         overlap_m: overlap_m.unwrap_or(d.overlap_m),
         lead_in_m: lead_in_m.unwrap_or(d.lead_in_m),
         pilot_segments: pilot_segments.unwrap_or(d.pilot_segments),
+        false_alarm_rate_per_km,
+        pilot_placement: d.pilot_placement,
     }
 }
 
@@ -89,7 +92,7 @@ pub fn line_defaults(py: Python<'_>) -> PyResult<Bound<'_, PyAny>> {
 /// pilots start from, or that every segment uses without pilots), `fasteners` (of the
 /// line), `sensors` (their columns). Releases the interpreter while the record is read.
 #[pyfunction]
-#[pyo3(signature = (experiment, *, segment_m = None, overlap_m = None, lead_in_m = None, pilot_segments = None))]
+#[pyo3(signature = (experiment, *, segment_m = None, overlap_m = None, lead_in_m = None, pilot_segments = None, false_alarm_rate_per_km = None))]
 pub fn line_plan<'py>(
     py: Python<'py>,
     experiment: PathBuf,
@@ -97,6 +100,7 @@ pub fn line_plan<'py>(
     overlap_m: Option<f64>,
     lead_in_m: Option<f64>,
     pilot_segments: Option<usize>,
+    false_alarm_rate_per_km: Option<f64>,
 ) -> PyResult<Bound<'py, PyAny>> {
     #[derive(Serialize)]
     struct Plan {
@@ -107,7 +111,13 @@ pub fn line_plan<'py>(
         fasteners: usize,
         sensors: Vec<String>,
     }
-    let settings = settings(segment_m, overlap_m, lead_in_m, pilot_segments);
+    let settings = settings(
+        segment_m,
+        overlap_m,
+        lead_in_m,
+        pilot_segments,
+        false_alarm_rate_per_km,
+    );
     let plan = py
         .detach(|| -> Result<Plan, IdentifyError> {
             let set = load(&experiment)?;
@@ -139,7 +149,7 @@ pub fn line_plan<'py>(
 /// `BadInputError`. `progress`, a callable, receives the fit's progress messages (from the
 /// fit's threads). Releases the interpreter while it fits.
 #[pyfunction]
-#[pyo3(signature = (experiment, index, shared, *, pilot = false, segment_m = None, overlap_m = None, lead_in_m = None, pilot_segments = None, progress = None))]
+#[pyo3(signature = (experiment, index, shared, *, pilot = false, segment_m = None, overlap_m = None, lead_in_m = None, pilot_segments = None, false_alarm_rate_per_km = None, progress = None))]
 #[allow(clippy::too_many_arguments)]
 pub fn line_segment<'py>(
     py: Python<'py>,
@@ -151,10 +161,17 @@ pub fn line_segment<'py>(
     overlap_m: Option<f64>,
     lead_in_m: Option<f64>,
     pilot_segments: Option<usize>,
+    false_alarm_rate_per_km: Option<f64>,
     progress: Option<Py<PyAny>>,
 ) -> PyResult<Bound<'py, PyAny>> {
     let shared: SharedNuisances = from_py(py, "shared", shared)?;
-    let settings = settings(segment_m, overlap_m, lead_in_m, pilot_segments);
+    let settings = settings(
+        segment_m,
+        overlap_m,
+        lead_in_m,
+        pilot_segments,
+        false_alarm_rate_per_km,
+    );
     let set = py.detach(|| load(&experiment)).map_err(|e| id_err(py, e))?;
     check_shared(py, &set, &shared)?;
     let plans = line::plan(&set, &settings).map_err(|e| id_err(py, e))?;
@@ -228,8 +245,11 @@ pub fn line_combine<'py>(
 /// `false_alarm_rate`, `forward_runs`, `sensitivity_columns`, `wall_s`, `warnings`: one
 /// for each failed segment). With `out_dir`, also writes fasteners.csv, segments.csv and
 /// summary.json there as the CLI does (each file whole or not at all).
+/// `false_alarm_rate_per_km`: the rate the segments were tested at (`line_segment`'s),
+/// stated in the result's `test` with the threshold (None: the file's per-line rate).
 #[pyfunction]
-#[pyo3(signature = (experiment, shared, pilots, outcomes, wall_s, out_dir = None))]
+#[pyo3(signature = (experiment, shared, pilots, outcomes, wall_s, out_dir = None, false_alarm_rate_per_km = None))]
+#[allow(clippy::too_many_arguments)]
 pub fn line_stitch<'py>(
     py: Python<'py>,
     experiment: PathBuf,
@@ -238,13 +258,20 @@ pub fn line_stitch<'py>(
     outcomes: &Bound<'py, PyAny>,
     wall_s: f64,
     out_dir: Option<PathBuf>,
+    false_alarm_rate_per_km: Option<f64>,
 ) -> PyResult<Bound<'py, PyAny>> {
     let shared: SharedNuisances = from_py(py, "shared", shared)?;
     let outcomes: Vec<SegmentOutcome> = from_py(py, "outcomes", outcomes)?;
+    let settings = LineSettings {
+        false_alarm_rate_per_km,
+        ..LineSettings::default()
+    };
     let result = py
         .detach(|| -> Result<_, IdentifyError> {
+            settings.validate()?;
             let set = load(&experiment)?;
-            let r = line::stitch(&set, &shared, pilots, outcomes, wall_s);
+            let r =
+                line::stitch(&set, &shared, pilots, outcomes, wall_s).with_test(&set, &settings);
             if let Some(dir) = &out_dir {
                 r.write(dir)?;
             }

@@ -1,0 +1,79 @@
+//! `railtwin identify-line --follow`: the map of a record that grows while the train runs,
+//! segment by segment as its data arrive ([`railtwin_identify::line_follow`]).
+
+use std::path::PathBuf;
+
+use railtwin_identify::line::LineSettings;
+use railtwin_identify::line_follow::{self, FollowSettings};
+use railtwin_identify::Method;
+
+use crate::cmd_identify::cli_error;
+use crate::cmd_identify_line::{draw_map, print_summary, Bars, IdentifyLineArgs};
+use crate::CliError;
+
+pub fn run(args: &IdentifyLineArgs, settings: &LineSettings) -> Result<(), CliError> {
+    let t = args.follow_timeout_s;
+    if !(t.is_finite() && t > 0.0) {
+        return Err(CliError::BadFile {
+            path: PathBuf::from("command line"),
+            message: format!("--follow-timeout-s: {t}: allowed a time > 0 s"),
+        });
+    }
+    if args.jobs == Some(0) {
+        return Err(CliError::BadFile {
+            path: PathBuf::from("command line"),
+            message: "--jobs: 0: allowed an integer >= 1".into(),
+        });
+    }
+    settings.validate().map_err(cli_error)?;
+    crate::outputs::check_dir("--out", &args.out)?;
+    let follow = FollowSettings {
+        timeout_s: t,
+        ..FollowSettings::default()
+    };
+    eprintln!(
+        "{}: following the record (ends at its marker .end or after {t} s without growth)",
+        args.experiment.display()
+    );
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(args.jobs.unwrap_or(0))
+        .build()
+        .map_err(|e| CliError::Other(format!("cannot start the worker threads: {e}")))?;
+    let bars = Bars::new(0);
+    let prepare = |s: &mut railtwin_identify::ExperimentSet| s.search.method = Method::Field;
+    let f = line_follow::follow_line(
+        &args.experiment,
+        &prepare,
+        settings,
+        &follow,
+        &args.out,
+        &pool,
+        &bars,
+    );
+    bars.all.finish_and_clear();
+    let f = f.map_err(cli_error)?;
+    let r = &f.line;
+    print_summary(r);
+    let lags: Vec<f64> = f.segments.iter().map(|s| s.lag_s).collect();
+    println!(
+        "followed: the record ended {}; lag from a segment's data to its result {:.1} s on average, {:.1} s at most",
+        if f.by_marker { "at its marker" } else { "by the timeout" },
+        lags.iter().sum::<f64>() / lags.len().max(1) as f64,
+        lags.iter().cloned().fold(0.0, f64::max)
+    );
+    if !args.no_plots {
+        let n = draw_map(&args.out, r)?;
+        println!("plots: {n} files in {}", args.out.display());
+    }
+    println!(
+        "results: {}/fasteners.csv, segments.csv, summary.json, segments/",
+        args.out.display()
+    );
+    if !r.warnings.is_empty() {
+        return Err(CliError::Other(format!(
+            "{} segment(s) failed (see segments.csv); the others are in the map",
+            r.segments.iter().filter(|s| s.error.is_some()).count()
+        )));
+    }
+    Ok(())
+}
