@@ -34,6 +34,7 @@ pub mod forward;
 pub mod identify;
 pub mod line;
 pub mod monitor;
+pub mod line_follow;
 pub mod nuisance;
 pub mod options;
 pub mod result;
