@@ -209,7 +209,9 @@ fn print_detections(r: &railtwin_identify::IdentifyResult) {
         }
         return;
     };
-    for w in &f.warnings {
+    let adequacy = f.adequacy.as_ref();
+    let reasons: &[String] = adequacy.map_or(&[], |a| &a.reasons);
+    for w in f.warnings.iter().filter(|w| !reasons.contains(w)) {
         eprintln!("warning: {w}");
     }
     for s in &f.flagged_sensors {
@@ -252,11 +254,37 @@ fn print_detections(r: &railtwin_identify::IdentifyResult) {
         .filter_map(|s| s.misfit_ratio.map(|m| (m, s)))
         .max_by(|a, b| a.0.total_cmp(&b.0));
     if let Some((m, s)) = worst {
+        let shape = s.residual_autocorrelation.map_or(String::new(), |a| {
+            format!(", its residual's lag-1 autocorrelation {a:.2}")
+        });
         println!(
-            "largest misfit: {} at {:.2} x its noise (1 = the model explains the data)",
+            "largest misfit: {} at {:.2} x its noise{shape} (noise alone: 1 and about 0; a misfit near 1 with a structured residual is a model error absorbed by the nuisances)",
             s.column, m
         );
     }
+    print_adequacy(adequacy);
+}
+
+/// The block "the model does not explain the data:" with each reason, and what it means
+/// for the detections; one line if the model explains the data.
+fn print_adequacy(a: Option<&railtwin_identify::result::Adequacy>) {
+    let Some(a) = a else {
+        return;
+    };
+    if a.model_explains_data {
+        println!(
+            "the model explains the data: no nuisance at a bound or far from its prior, the healthy spread as expected, the mesh correction settled, every sensor's residual noise-like"
+        );
+        return;
+    }
+    eprintln!();
+    eprintln!("the model does not explain the data:");
+    for r in &a.reasons {
+        eprintln!("  - {r}");
+    }
+    eprintln!(
+        "The fit converged, but on a model that does not reproduce these data: the misfit went into the nuisances, the healthy spread or a residual that is not noise. The test's false-alarm rate and power assume the model explains the data, so the detections above (and the fasteners not detected) are less reliable than the stated rate says: check the model (track, vehicle, sensors) before acting on them."
+    );
 }
 
 /// Most signals plotted (measured vs fitted), in file order.

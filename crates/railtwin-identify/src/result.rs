@@ -61,8 +61,10 @@ pub struct SensorFit {
     /// differences), independent of the fit.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub noise_sigma_data: Option<f64>,
-    /// Field method: robust residual scale / noise from the data (about 1 when the model
-    /// explains the data; larger reveals a model error at this sensor).
+    /// Field method: robust residual scale / noise from the data, dimensionless (larger
+    /// than 1 reveals a model error at this sensor; about 1 is not enough to say the model
+    /// explains it: the fit may have absorbed the misfit into the nuisances, see
+    /// `structured`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub misfit_ratio: Option<f64>,
     /// Field method: integrated autocorrelation time of the residual, in samples (1 for
@@ -78,6 +80,21 @@ pub struct SensorFit {
     /// Field method: false if the sensor was flagged (dead, reversed) and left out.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub used: Option<bool>,
+    /// Field method: lag-1 autocorrelation of the residual (fitted less measured, the mesh
+    /// correction taken off, spikes clipped at the Huber threshold), dimensionless: about 0
+    /// (within a few `1/sqrt(N)`) for white noise, near 1 for a smooth residual the model
+    /// left, whatever its size.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub residual_autocorrelation: Option<f64>,
+    /// Field method: the limit on `residual_autocorrelation` (0.5, or five white-noise
+    /// standard deviations `5/sqrt(N)` on a short record).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub residual_autocorrelation_limit: Option<f64>,
+    /// Field method: whether the residual is structured (`residual_autocorrelation` above
+    /// its limit): the model has not explained this sensor even if its `misfit_ratio` is
+    /// about 1 (the fit may have absorbed the misfit into nuisances).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub structured: Option<bool>,
 }
 
 /// The result (written as result.json).
@@ -154,4 +171,71 @@ pub struct FieldReport {
     /// check), if run.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub mesh_correction_max: Option<f64>,
+    /// Whether the model explains the data, and if not why (the reasons are in `warnings`
+    /// too).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub adequacy: Option<Adequacy>,
+}
+
+/// Whether the fitting model explains the data. The test's false-alarm rate and power
+/// assume it does: when `model_explains_data` is false, the detections (and the absence of
+/// detections) are less reliable than the stated rate says.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+pub struct Adequacy {
+    /// True if none of the checks below fired.
+    pub model_explains_data: bool,
+    /// Each check that fired, naming what and by how much.
+    pub reasons: Vec<String>,
+    /// Nuisances at, or within 1 % of their range of, a bound.
+    pub nuisances_at_bounds: Vec<BoundHit>,
+    /// Nuisances with a prior further than 4 prior standard deviations from their start.
+    pub nuisances_far_from_start: Vec<PriorShift>,
+    /// The healthy spread of support (standard deviation of `g`, dimensionless) the fit
+    /// starts from; `healthy_scatter` above twice it is reported.
+    pub healthy_scatter_start: f64,
+    /// The mesh-error correction's relative change in each round (largest change / largest
+    /// value, dimensionless; the first is 1: from none). Empty without the mesh check. They
+    /// must fall round after round, the last below 0.05.
+    pub mesh_correction_changes: Vec<f64>,
+    /// Per pass: its worst sensors.
+    pub passes: Vec<PassAdequacy>,
+}
+
+/// A nuisance stopped by a bound of its range (in the fit's parameter: a factor on the
+/// stated value, dimensionless; the clock offset in s; a gain basis coefficient).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct BoundHit {
+    /// The parameter, e.g. `fastener stiffness factor`, `speed factor [0]`.
+    pub name: String,
+    pub value: f64,
+    /// The bound it is at.
+    pub bound: f64,
+}
+
+/// A nuisance that moved far from its start, in prior standard deviations (same unit as
+/// [`BoundHit`]).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct PriorShift {
+    pub name: String,
+    pub start: f64,
+    pub value: f64,
+    /// The prior's standard deviation.
+    pub prior_sd: f64,
+    /// `|value - start| / prior_sd`.
+    pub sigmas: f64,
+}
+
+/// The model's adequacy on one pass: its used sensors' largest misfit ratio (robust
+/// residual scale / the data's own noise, dimensionless; 1 for noise) and largest lag-1
+/// autocorrelation of the residual (0 for white noise), and the sensors it does not explain
+/// (misfit ratio above `sqrt(2)` or a structured residual).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct PassAdequacy {
+    /// Experiment index (0 = the first pass).
+    pub experiment: usize,
+    pub misfit_ratio_max: f64,
+    pub misfit_ratio_max_sensor: Option<String>,
+    pub residual_autocorrelation_max: f64,
+    pub residual_autocorrelation_max_sensor: Option<String>,
+    pub unexplained_sensors: Vec<String>,
 }

@@ -556,6 +556,9 @@ fn sensor_fits(
                 masked: None,
                 downweighted: None,
                 used: None,
+                residual_autocorrelation: None,
+                residual_autocorrelation_limit: None,
+                structured: None,
             });
             bi += 1;
         }

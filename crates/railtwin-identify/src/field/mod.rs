@@ -55,7 +55,9 @@
 //!    spread ([`population`]), the mesh-error estimate ([`mesh`]); until the failures and
 //!    the spread settle;
 //! 4. the last mesh correction and the test again;
-//! 5. the report ([`report`]).
+//! 5. the report ([`report`]), with whether the model explains the data ([`adequacy`]:
+//!    nuisances at their bounds or far from their priors, the healthy spread, the mesh
+//!    rounds' settling, each sensor's misfit and the structure of its residual).
 
 use std::time::Instant;
 
@@ -74,6 +76,7 @@ pub use signal::noise_from_data;
 pub(crate) use layout::guard_length_m;
 pub(crate) use start::on_board_speed_m_s;
 
+mod adequacy;
 mod failure;
 mod layout;
 mod mesh;
@@ -135,6 +138,7 @@ pub fn identify_field(
     lay.support_damping = settings.support_damping && runner.is_none();
     let lay = lay;
     let mut theta = lay.start(&prep.speed0, &prep.clock0);
+    let theta0 = theta.clone();
     let model = FieldModel::of_settings(
         &cands,
         runner,
@@ -157,6 +161,8 @@ pub fn identify_field(
     let (mut z, mut p_fail) = (vec![0.0; lay.nc], vec![0.0; lay.nc]);
     // the mesh-error estimate subtracted from the data (deferred correction)
     let mut mesh_dy: DVector<f64> = DVector::zeros(prep.n_rows);
+    // its relative change in each round
+    let mut mesh_changes = Vec::new();
     let (pred, jac, mut cov, target) = loop {
         rounds += 1;
         let priors = lay.priors(&failed, tau_h);
@@ -200,7 +206,8 @@ pub fn identify_field(
                 "round {rounds}: mesh-error estimate (mesh twice as fine) changed by {:.1} %",
                 100.0 * change
             ));
-            settled = settled && change < 0.05;
+            mesh_changes.push(change);
+            settled = settled && change < adequacy::MESH_TOLERANCE;
         }
         if settled || rounds >= settings.max_rounds {
             break (pred, jac, cov, target);
@@ -239,6 +246,17 @@ pub fn identify_field(
             z_crit,
         },
         pred: &pred,
+        target: &target,
+        checks: adequacy::Inputs {
+            lay: &lay,
+            theta0: &theta0,
+            theta: &theta,
+            tau_h,
+            tau0: TAU0,
+            failed: &failed,
+            mesh_changes: &mesh_changes,
+            n_passes: passes.len(),
+        },
         settings,
         tau_h,
         rounds,

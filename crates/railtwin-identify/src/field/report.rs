@@ -14,6 +14,7 @@ use crate::result::{
 };
 use crate::settings::FieldSettings;
 
+use super::adequacy::{self, autocorr_limit, sensor_autocorrelation, structured};
 use super::layout::{helmert, Layout};
 use super::passes::{PassData, Rows};
 use super::weights::Weights;
@@ -39,6 +40,10 @@ pub(super) struct Outcome<'a> {
     pub(super) est: Estimates<'a>,
     /// The prediction at the last round's optimum, per row.
     pub(super) pred: &'a DVector<f64>,
+    /// What the last round fitted: the data less the mesh correction, per row.
+    pub(super) target: &'a DVector<f64>,
+    /// What the adequacy checks read ([`adequacy::assess`]).
+    pub(super) checks: adequacy::Inputs<'a>,
     pub(super) settings: &'a FieldSettings,
     /// The healthy spread of the last round.
     pub(super) tau_h: f64,
@@ -62,7 +67,18 @@ pub(super) fn assemble(o: Outcome) -> (Identification, FieldReport) {
     let (fasteners, detections) = fasteners(set, est);
     let nuisances = nuisances(set, passes, est);
     let huber = o.settings.huber;
-    let sensors = sensor_fits(set, passes, o.rows, o.wts, o.pred, huber, &mut warnings);
+    let sensors = sensor_fits(
+        set,
+        passes,
+        o.rows,
+        o.wts,
+        o.pred,
+        o.target,
+        huber,
+        &mut warnings,
+    );
+    let adequacy = adequacy::assess(&o.checks, &sensors);
+    warnings.extend(adequacy.reasons.iter().cloned());
     let (residual_rms, n_used) = residual_rms(o.rows, o.wts, o.pred);
     let (fitted, measured) = signals(set, passes, o.pred);
     let report = FieldReport {
@@ -75,6 +91,7 @@ pub(super) fn assemble(o: Outcome) -> (Identification, FieldReport) {
         degeneracies: degeneracies(est.lay, est.cov),
         warnings,
         mesh_correction_max: o.mesh_shift,
+        adequacy: Some(adequacy),
     };
     let result = IdentifyResult {
         fasteners,
@@ -259,13 +276,17 @@ pub(super) fn gain_std(lay: &Layout, cov: &DMatrix<f64>, p: usize, n_sensors: us
 
 /// Each sensor's fit at the prediction `pred`: its scale and the data's noise, their ratio,
 /// the RMS of its residual, its correlation time, the samples masked (missing and outside
-/// the run) and down-weighted (with a warning when 1 % or more of them are).
+/// the run) and down-weighted (with a warning when 1 % or more of them are), and the lag-1
+/// autocorrelation of its residual against `target` (the data less the mesh correction the
+/// last round fitted) with whether it is structured ([`super::adequacy`]).
+#[allow(clippy::too_many_arguments)]
 pub(super) fn sensor_fits(
     set: &ExperimentSet,
     passes: &[PassData],
     rows: &Rows,
     wts: &Weights,
     pred: &DVector<f64>,
+    target: &DVector<f64>,
     huber: f64,
     warnings: &mut Vec<String>,
 ) -> Vec<SensorFit> {
@@ -294,6 +315,7 @@ pub(super) fn sensor_fits(
                 ));
             }
             let sigma = wts.sigma[p][s];
+            let rho = sensor_autocorrelation(&rs, pred, target, huber * sigma);
             sensors.push(SensorFit {
                 experiment: p,
                 column: sensor.column.clone(),
@@ -307,6 +329,9 @@ pub(super) fn sensor_fits(
                 masked: Some(pd.masked[s] + (set.experiments[p].times_s.len() - pd.keep.len())),
                 downweighted: Some(down),
                 used: Some(pd.active[s]),
+                residual_autocorrelation: Some(rho),
+                residual_autocorrelation_limit: Some(autocorr_limit(rs.len())),
+                structured: Some(pd.active[s] && structured(rho, rs.len())),
             });
         }
     }

@@ -1,0 +1,334 @@
+//! Whether the model explains the data. The failure test's false-alarm rate and power hold
+//! only if it does; when it does not, the fit still converges, but it absorbs the misfit
+//! into the nuisances (driven to their bounds or far from their priors), into the healthy
+//! spread, or into a mesh correction that does not settle, and the residual that is left
+//! is smooth rather than noise. Each detector here names what and by how much:
+//! [`at_bound`], [`far_from_start`], [`spread_too_wide`], [`mesh_not_settling`], and per
+//! sensor the misfit ratio and the residual's lag-1 autocorrelation ([`lag1_autocorrelation`],
+//! [`structured`]); [`assess`] gathers them into the result's [`Adequacy`].
+
+use nalgebra::DVector;
+
+use crate::result::{Adequacy, BoundHit, PassAdequacy, PriorShift, SensorFit};
+
+use super::layout::{cov_prior_sd, Layout};
+
+/// A nuisance within this fraction of its range from a bound is taken as at the bound (the
+/// fit was stopped by the bound, not by the data).
+pub(super) const BOUND_MARGIN: f64 = 0.01;
+/// A nuisance further than this many prior standard deviations from its start: a Gaussian
+/// prior puts 6e-5 of its mass beyond 4 sigma, so the data pulled it there, not chance.
+pub(super) const PRIOR_SIGMAS: f64 = 4.0;
+/// The healthy spread above this many times the spread it starts from ([`super::TAU0`], a
+/// pad stiffness scatter of CoV 10 %): healthy pads scattering twice as wide as a stated
+/// population is the fit absorbing a model error into the supports.
+pub(super) const SPREAD_FACTOR: f64 = 2.0;
+/// The mesh correction's relative change of the last round must be below this: the rounds'
+/// own settling criterion ([`super::identify_field`]).
+pub(super) const MESH_TOLERANCE: f64 = 0.05;
+/// Changes of the mesh correction below this are at the estimate's round-off level and do
+/// not count as rising.
+const MESH_FLOOR: f64 = 1e-3;
+/// A sensor whose misfit ratio (robust residual scale / the data's own noise) is above
+/// `sqrt(2)`: more than half of its residual's variance is not noise.
+pub(super) const MISFIT_LIMIT: f64 = std::f64::consts::SQRT_2;
+/// A residual whose lag-1 autocorrelation is above this is structured: a residual of white
+/// noise plus a smooth part (autocorrelation near 1) has an autocorrelation of about the
+/// smooth part's share of the variance, so above 0.5 more than half of it is smooth (the
+/// same limit as [`MISFIT_LIMIT`], seen from the residual's shape rather than its size).
+pub(super) const AUTOCORR_LIMIT: f64 = 0.5;
+/// White noise of `n` samples has a lag-1 autocorrelation of standard deviation
+/// `1 / sqrt(n)`: on short records the limit is at least this many of them.
+const AUTOCORR_WHITE_SIGMAS: f64 = 5.0;
+
+/// The nuisance `name` at `value` within [`BOUND_MARGIN`] of its range `(lo, hi)` (infinite
+/// bounds never), in the parameter's own unit.
+pub(super) fn at_bound(name: &str, value: f64, (lo, hi): (f64, f64)) -> Option<BoundHit> {
+    if !(lo.is_finite() && hi.is_finite()) {
+        return None;
+    }
+    let margin = BOUND_MARGIN * (hi - lo);
+    let bound = if value <= lo + margin {
+        lo
+    } else if value >= hi - margin {
+        hi
+    } else {
+        return None;
+    };
+    Some(BoundHit {
+        name: name.into(),
+        value,
+        bound,
+    })
+}
+
+/// The nuisance `name` moved from `start` to `value` by more than [`PRIOR_SIGMAS`] of its
+/// prior standard deviation `sd` (none if it has no prior: `sd` infinite).
+pub(super) fn far_from_start(name: &str, start: f64, value: f64, sd: f64) -> Option<PriorShift> {
+    if !(sd.is_finite() && sd > 0.0) {
+        return None;
+    }
+    let sigmas = (value - start).abs() / sd;
+    (sigmas > PRIOR_SIGMAS).then(|| PriorShift {
+        name: name.into(),
+        start,
+        value,
+        prior_sd: sd,
+        sigmas,
+    })
+}
+
+/// The healthy spread `tau` against the spread it starts from, `tau0`: the reason if above
+/// [`SPREAD_FACTOR`] times it.
+pub(super) fn spread_too_wide(tau: f64, tau0: f64) -> Option<String> {
+    (tau > SPREAD_FACTOR * tau0).then(|| {
+        format!(
+            "the healthy spread of support is {tau:.3}, {:.1} x the {tau0:.3} a healthy track has (limit {SPREAD_FACTOR} x): the supports absorb what the model does not explain",
+            tau / tau0
+        )
+    })
+}
+
+/// The mesh correction's relative change per round (`changes`, the first 1: from none):
+/// the reason if the last one is above [`MESH_TOLERANCE`] or a change above the round-off
+/// level is not smaller than the one before.
+pub(super) fn mesh_not_settling(changes: &[f64]) -> Option<String> {
+    let last = *changes.last()?;
+    let rising = changes
+        .windows(2)
+        .any(|w| w[1] > MESH_FLOOR && w[1] >= w[0]);
+    (last > MESH_TOLERANCE || rising).then(|| {
+        let list: Vec<String> = changes.iter().map(|c| format!("{:.0} %", 100.0 * c)).collect();
+        format!(
+            "the mesh-error correction did not settle: it changed by {} in its rounds (the last must be below {:.0} %, each smaller than the one before)",
+            list.join(", "),
+            100.0 * MESH_TOLERANCE
+        )
+    })
+}
+
+/// The lag-1 autocorrelation of the residual `r` (about 0 for white noise, near 1 for a
+/// smooth residual); 0 for fewer than 3 samples or a constant one.
+pub(super) fn lag1_autocorrelation(r: &[f64]) -> f64 {
+    let n = r.len();
+    if n < 3 {
+        return 0.0;
+    }
+    let mean = r.iter().sum::<f64>() / n as f64;
+    let var: f64 = r.iter().map(|v| (v - mean).powi(2)).sum();
+    if var <= 0.0 {
+        return 0.0;
+    }
+    r.windows(2)
+        .map(|w| (w[0] - mean) * (w[1] - mean))
+        .sum::<f64>()
+        / var
+}
+
+/// The limit on the lag-1 autocorrelation of `n` samples: [`AUTOCORR_LIMIT`], at least
+/// [`AUTOCORR_WHITE_SIGMAS`] standard deviations of white noise's.
+pub(super) fn autocorr_limit(n: usize) -> f64 {
+    AUTOCORR_LIMIT.max(AUTOCORR_WHITE_SIGMAS / (n.max(1) as f64).sqrt())
+}
+
+/// Whether a residual of `n` samples with lag-1 autocorrelation `rho` is structured.
+pub(super) fn structured(rho: f64, n: usize) -> bool {
+    rho > autocorr_limit(n)
+}
+
+/// The residual of a sensor (`pred - target` at its fitted rows `rs`), clipped at `clip`
+/// (the Huber threshold times its scale, none if not positive) so that spikes do not make
+/// white noise look structured, and its lag-1 autocorrelation.
+pub(super) fn sensor_autocorrelation(
+    rs: &[usize],
+    pred: &DVector<f64>,
+    target: &DVector<f64>,
+    clip: f64,
+) -> f64 {
+    let r: Vec<f64> = rs
+        .iter()
+        .map(|&i| {
+            let v = pred[i] - target[i];
+            if clip > 0.0 {
+                v.clamp(-clip, clip)
+            } else {
+                v
+            }
+        })
+        .collect();
+    lag1_autocorrelation(&r)
+}
+
+/// What the assessment reads: the layout, the start and the estimate, the covariance's
+/// priors (the last round's spread and failures), the spread, the mesh rounds' changes.
+pub(super) struct Inputs<'a> {
+    pub(super) lay: &'a Layout,
+    pub(super) theta0: &'a DVector<f64>,
+    pub(super) theta: &'a DVector<f64>,
+    pub(super) tau_h: f64,
+    pub(super) tau0: f64,
+    pub(super) failed: &'a [bool],
+    pub(super) mesh_changes: &'a [f64],
+    /// Number of passes.
+    pub(super) n_passes: usize,
+}
+
+/// Every detector over the nuisances, the spread, the mesh rounds and the used sensors
+/// (`sensors`, with `residual_autocorrelation` filled): the [`Adequacy`] with its reasons.
+pub(super) fn assess(i: &Inputs, sensors: &[SensorFit]) -> Adequacy {
+    let lay = i.lay;
+    let mut reasons = Vec::new();
+    let mut at_bounds = Vec::new();
+    let mut far = Vec::new();
+    for k in lay.nc..lay.n {
+        if let Some(h) = at_bound(&lay.names[k], i.theta[k], lay.bounds[k]) {
+            reasons.push(format!(
+                "{} is at its bound: {:.4} (bound {})",
+                h.name, h.value, h.bound
+            ));
+            at_bounds.push(h);
+        }
+        let sd = cov_prior_sd(lay, k, i.tau_h, i.failed);
+        if let Some(s) = far_from_start(&lay.names[k], i.theta0[k], i.theta[k], sd) {
+            reasons.push(format!(
+                "{} moved {:.1} prior standard deviations from its start: {:.4} to {:.4} (prior sd {})",
+                s.name, s.sigmas, s.start, s.value, s.prior_sd
+            ));
+            far.push(s);
+        }
+    }
+    if let Some(r) = spread_too_wide(i.tau_h, i.tau0) {
+        reasons.push(r);
+    }
+    if let Some(r) = mesh_not_settling(i.mesh_changes) {
+        reasons.push(r);
+    }
+    let mut passes = Vec::new();
+    for p in 0..i.n_passes {
+        let used: Vec<&SensorFit> = sensors
+            .iter()
+            .filter(|s| s.experiment == p && s.used != Some(false))
+            .collect();
+        let worst = |f: fn(&SensorFit) -> Option<f64>| {
+            used.iter()
+                .filter_map(|s| f(s).map(|v| (v, s.column.clone())))
+                .max_by(|a, b| a.0.total_cmp(&b.0))
+        };
+        let misfit = worst(|s| s.misfit_ratio);
+        let autocorr = worst(|s| s.residual_autocorrelation);
+        let mut unexplained = Vec::new();
+        for s in &used {
+            let m = s.misfit_ratio.unwrap_or(0.0);
+            if m > MISFIT_LIMIT {
+                reasons.push(format!(
+                    "experiment {p}, {}: the residual is {m:.2} x the data's noise (limit {MISFIT_LIMIT:.2})",
+                    s.column
+                ));
+            }
+            if s.structured == Some(true) {
+                reasons.push(format!(
+                    "experiment {p}, {}: the residual is structured, not noise (lag-1 autocorrelation {:.2}, limit {:.2}; misfit {m:.2} x the noise)",
+                    s.column,
+                    s.residual_autocorrelation.unwrap_or(f64::NAN),
+                    s.residual_autocorrelation_limit.unwrap_or(f64::NAN)
+                ));
+            }
+            if m > MISFIT_LIMIT || s.structured == Some(true) {
+                unexplained.push(s.column.clone());
+            }
+        }
+        passes.push(PassAdequacy {
+            experiment: p,
+            misfit_ratio_max: misfit.as_ref().map_or(0.0, |w| w.0),
+            misfit_ratio_max_sensor: misfit.map(|w| w.1),
+            residual_autocorrelation_max: autocorr.as_ref().map_or(0.0, |w| w.0),
+            residual_autocorrelation_max_sensor: autocorr.map(|w| w.1),
+            unexplained_sensors: unexplained,
+        });
+    }
+    Adequacy {
+        model_explains_data: reasons.is_empty(),
+        reasons,
+        nuisances_at_bounds: at_bounds,
+        nuisances_far_from_start: far,
+        healthy_scatter_start: i.tau0,
+        mesh_correction_changes: i.mesh_changes.to_vec(),
+        passes,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::rngs::StdRng;
+    use rand::SeedableRng;
+    use rand_distr::{Distribution, Normal};
+
+    /// White noise has a lag-1 autocorrelation within a few `1/sqrt(n)` of 0; a sinusoid of
+    /// the same RMS (50 samples a period) near 1: structured, though its size is the same.
+    #[test]
+    fn white_residual_is_not_structured_a_sinusoid_is() {
+        let n = 4000;
+        let mut rng = StdRng::seed_from_u64(3);
+        let unit = Normal::new(0.0, 1.0).unwrap();
+        let white: Vec<f64> = (0..n).map(|_| unit.sample(&mut rng)).collect();
+        let sine: Vec<f64> = (0..n)
+            .map(|i| 2f64.sqrt() * (2.0 * std::f64::consts::PI * i as f64 / 50.0).sin())
+            .collect();
+        let rms = |v: &[f64]| (v.iter().map(|x| x * x).sum::<f64>() / v.len() as f64).sqrt();
+        assert!((rms(&white) - rms(&sine)).abs() < 0.05);
+        let (rw, rs) = (lag1_autocorrelation(&white), lag1_autocorrelation(&sine));
+        assert!(rw.abs() < 4.0 / (n as f64).sqrt(), "white {rw}");
+        assert!(
+            (rs - (2.0 * std::f64::consts::PI / 50.0).cos()).abs() < 0.01,
+            "sine {rs}"
+        );
+        assert!(!structured(rw, n) && structured(rs, n));
+        // short records: the limit is five white-noise standard deviations
+        assert_eq!(autocorr_limit(n), AUTOCORR_LIMIT);
+        assert!((autocorr_limit(64) - 5.0 / 8.0).abs() < 1e-15);
+        assert_eq!(lag1_autocorrelation(&[1.0, 1.0, 1.0]), 0.0);
+    }
+
+    /// A parameter at (or within 1 % of the range of) a bound is reported with the bound;
+    /// one inside, or with infinite bounds, is not.
+    #[test]
+    fn parameter_at_its_bound() {
+        let h = at_bound("fastener stiffness factor", 1.4, (0.6, 1.4)).unwrap();
+        assert_eq!((h.value, h.bound), (1.4, 1.4));
+        let h = at_bound("fastener damping factor", 0.41, (0.4, 2.5)).unwrap();
+        assert_eq!(h.bound, 0.4);
+        assert!(at_bound("speed factor [0]", 1.02, (0.95, 1.05)).is_none());
+        assert!(at_bound("offset[a] [0]", 1e9, (f64::NEG_INFINITY, f64::INFINITY)).is_none());
+    }
+
+    /// 0.4 from the start on a prior of sd 0.15 is 2.7 sigma (kept); 0.7 is 4.7 (reported);
+    /// a parameter without a prior never.
+    #[test]
+    fn nuisance_far_from_its_start() {
+        assert!(far_from_start("fastener stiffness factor", 1.0, 1.4, 0.15).is_none());
+        let s = far_from_start("fastener damping factor", 1.0, 0.3, 0.15).unwrap();
+        assert!((s.sigmas - 0.7 / 0.15).abs() < 1e-12);
+        assert!(far_from_start("speed factor [0]", 1.0, 1.05, f64::INFINITY).is_none());
+    }
+
+    /// The spread of the board case (0.57) is reported, a healthy one (0.1, 0.15) not.
+    #[test]
+    fn spread_far_above_its_start() {
+        let r = spread_too_wide(0.57, 0.1).unwrap();
+        assert!(r.contains("0.570") && r.contains("5.7 x"), "{r}");
+        assert!(spread_too_wide(0.1, 0.1).is_none() && spread_too_wide(0.15, 0.1).is_none());
+    }
+
+    /// The board's rounds (100 %, 56 %, 33 %, 31 %) did not settle; 100 %, 4.5 %, 0.4 % did;
+    /// a change rising above round-off is reported even when small.
+    #[test]
+    fn mesh_correction_settling() {
+        let r = mesh_not_settling(&[1.0, 0.56, 0.33, 0.31]).unwrap();
+        assert!(r.contains("100 %, 56 %, 33 %, 31 %"), "{r}");
+        assert!(mesh_not_settling(&[1.0, 0.045, 0.004]).is_none());
+        assert!(mesh_not_settling(&[1.0, 0.02, 0.03]).is_some());
+        assert!(mesh_not_settling(&[1.0, 0.02, 0.0005, 0.0006]).is_none());
+        assert!(mesh_not_settling(&[]).is_none());
+    }
+}
