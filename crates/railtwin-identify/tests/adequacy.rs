@@ -72,6 +72,8 @@ fn run(name: &str, seed: u64, field: FieldEffects, rail_bending_factor: f64) -> 
 
 /// Field-like data (mesh, scatter, speed, clock, gains, offsets, mass): the model with its
 /// nuisances explains them, so no check fires, and every sensor's residual is noise-like.
+/// Measured: misfit ratios 0.97 to 1.05, lag-1 autocorrelations -0.02 to 0.14 (limit 0.5),
+/// spread 0.129 (limit 0.2), mesh correction changes 100, 19, 9.5, 5.9, 2.9 %.
 #[test]
 fn field_like_data_are_explained() {
     let r = run("field-like", 1, FieldEffects::field_like(), 1.0);
@@ -95,7 +97,11 @@ fn field_like_data_are_explained() {
 
 /// Data from a rail twice as stiff in bending as the file's: no nuisance represents it, so
 /// the fit leaves a structured residual or drives nuisances and the spread to absorb it,
-/// and the result says the model does not explain the data, with the reasons.
+/// and the result says the model does not explain the data, with the reasons. Measured:
+/// the fit absorbs the error so well that every sensor's residual looks like noise (misfit
+/// ratios 1.00 to 1.09, lag-1 autocorrelations 0.05 to 0.16), but at the price of a car
+/// body mass at its bound (0.80), gains 5 to 8 prior standard deviations from 1, the
+/// nominal fastener stiffness x 0.64 and a healthy spread of 0.89; the failure is lost.
 #[test]
 fn wrong_rail_bending_stiffness_is_reported() {
     let r = run("rail EI x 2", 1, FieldEffects::default(), 2.0);
@@ -103,6 +109,16 @@ fn wrong_rail_bending_stiffness_is_reported() {
     let a = f.adequacy.as_ref().unwrap();
     assert!(!a.model_explains_data);
     assert!(!a.reasons.is_empty());
+    assert!(f.healthy_scatter > 2.0 * a.healthy_scatter_start);
+    assert!(a.reasons.iter().any(|r| r.contains("healthy spread")));
+    assert!(a
+        .nuisances_at_bounds
+        .iter()
+        .any(|h| h.name.starts_with("mass factor")));
+    assert!(a
+        .nuisances_far_from_start
+        .iter()
+        .any(|s| s.name.starts_with("gain basis")));
     for reason in &a.reasons {
         assert!(
             f.warnings.contains(reason),

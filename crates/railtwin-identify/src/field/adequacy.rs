@@ -6,6 +6,13 @@
 //! [`at_bound`], [`far_from_start`], [`spread_too_wide`], [`mesh_not_settling`], and per
 //! sensor the misfit ratio and the residual's lag-1 autocorrelation ([`lag1_autocorrelation`],
 //! [`structured`]); [`assess`] gathers them into the result's [`Adequacy`].
+//!
+//! Measured (tests/adequacy.rs, half the stretch, seed 1): on field-like data the misfit
+//! ratios are 0.97 to 1.05 and the lag-1 autocorrelations -0.02 to 0.14, the spread 0.13, the
+//! mesh rounds change by 100, 19, 9.5, 5.9, 2.9 %: nothing fires. On data from a rail twice
+//! as stiff in bending the residuals look just as noise-like (1.00 to 1.09, 0.05 to 0.16):
+//! the fit has absorbed the error, into a car body mass at its bound, gains 5 to 8 prior
+//! standard deviations off and a spread of 0.89, which is what fires.
 
 use nalgebra::DVector;
 
