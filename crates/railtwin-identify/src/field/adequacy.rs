@@ -327,6 +327,102 @@ mod tests {
         assert!(spread_too_wide(0.1, 0.1).is_none() && spread_too_wide(0.15, 0.1).is_none());
     }
 
+    fn fit(column: &str, misfit: f64, rho: f64, used: bool) -> SensorFit {
+        SensorFit {
+            experiment: 0,
+            column: column.into(),
+            quantity: "rail_displacement".into(),
+            noise_sigma: misfit,
+            noise_sigma_source: "robust residual".into(),
+            residual_rms: misfit,
+            noise_sigma_data: Some(1.0),
+            misfit_ratio: Some(misfit),
+            correlation_time: Some(1.0),
+            masked: Some(0),
+            downweighted: Some(0),
+            used: Some(used),
+            residual_autocorrelation: Some(rho),
+            residual_autocorrelation_limit: Some(AUTOCORR_LIMIT),
+            structured: Some(used && structured(rho, 4000)),
+        }
+    }
+
+    /// The checks together on a hand-made fit: the speed at its bound, the damping factor
+    /// 5.3 prior sd from its start, a sensor with a structured residual of misfit 1, another
+    /// of misfit 1.6, a flagged one left out: `model_explains_data` false with a reason
+    /// for each; the pass's worst sensors named. The same fit with every check passing
+    /// explains the data.
+    #[test]
+    fn assessment_gathers_the_reasons() {
+        use crate::experiment::Candidate;
+        use crate::field::passes::testing::pass;
+        use crate::nuisance::NuisanceSwitches;
+        let passes = [pass(vec![vec![1.0; 3]; 3], vec![true, true, false], 0)];
+        let sw = NuisanceSwitches {
+            speed: true,
+            fastener_damping: true,
+            ..NuisanceSwitches::all(false)
+        };
+        let c = [Candidate {
+            index: 0,
+            x_m: 40.0,
+        }];
+        let lay = Layout::new(&c, 1, &passes, &sw, false);
+        assert_eq!((lay.damping, lay.speed[0]), (Some(1), Some(2)));
+        let theta0 = DVector::from_row_slice(&[0.0, 1.0, 1.0]);
+        let theta = DVector::from_row_slice(&[0.3, 1.8, 1.05]);
+        let changes = [1.0, 0.045, 0.004];
+        let inputs = Inputs {
+            lay: &lay,
+            theta0: &theta0,
+            theta: &theta,
+            tau_h: 0.12,
+            tau0: 0.1,
+            failed: &[false],
+            mesh_changes: &changes,
+            n_passes: 1,
+        };
+        let sensors = [
+            fit("a", 1.0, 0.9, true),
+            fit("b", 1.6, 0.01, true),
+            fit("c", 9.0, 0.99, false),
+        ];
+        let a = assess(&inputs, &sensors);
+        assert!(!a.model_explains_data);
+        assert_eq!(a.reasons.len(), 4, "{:?}", a.reasons);
+        assert_eq!(a.nuisances_at_bounds[0].name, "speed factor [0]");
+        assert_eq!(a.nuisances_at_bounds[0].bound, 1.05);
+        let s = &a.nuisances_far_from_start[0];
+        assert_eq!(s.name, "fastener damping factor");
+        assert!((s.sigmas - 0.8 / 0.15).abs() < 1e-12);
+        let p = &a.passes[0];
+        assert_eq!(p.misfit_ratio_max_sensor.as_deref(), Some("b"));
+        assert_eq!(p.residual_autocorrelation_max_sensor.as_deref(), Some("a"));
+        assert_eq!(p.unexplained_sensors, ["a", "b"]);
+        assert!(a
+            .reasons
+            .iter()
+            .any(|r| r.contains("a: the residual is structured")));
+        assert!(a
+            .reasons
+            .iter()
+            .any(|r| r.contains("b: the residual is 1.60 x")));
+        // every check passing
+        let theta = DVector::from_row_slice(&[0.3, 1.2, 1.02]);
+        let inputs = Inputs {
+            theta: &theta,
+            ..inputs
+        };
+        let sensors = [fit("a", 1.02, 0.05, true), fit("b", 0.98, 0.01, true)];
+        let a = assess(&inputs, &sensors);
+        assert!(
+            a.model_explains_data && a.reasons.is_empty(),
+            "{:?}",
+            a.reasons
+        );
+        assert_eq!(a.mesh_correction_changes, changes);
+    }
+
     /// The board's rounds (100 %, 56 %, 33 %, 31 %) did not settle; 100 %, 4.5 %, 0.4 % did;
     /// a change rising above round-off is reported even when small.
     #[test]
