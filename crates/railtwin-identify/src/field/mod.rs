@@ -31,7 +31,9 @@
 //! **Honest uncertainty.** Each sensor's noise is estimated from the data themselves (the
 //! median absolute second difference, which the smooth signal hardly touches), independent
 //! of the fit; the fit's residual is reported beside it (`misfit_ratio` = robust residual
-//! scale / data noise: about 1 when the model explains the data, larger when it does not).
+//! scale / data noise: larger than 1 when the model does not explain the data; about 1 is
+//! not enough, as the fit may absorb a model error into the nuisances: [`adequacy`] checks
+//! those and the residual's structure too).
 //! The fit weighs each sensor by its robust residual scale, and the covariance counts each
 //! sensor's samples as `N / tau_int` independent ones, `tau_int` the integrated
 //! autocorrelation time of its residual: a model error leaves smooth, correlated residuals,
