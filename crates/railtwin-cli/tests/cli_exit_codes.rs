@@ -125,25 +125,31 @@ fn bad_environment_value_exits_2() {
 }
 
 #[test]
-fn good_input_exits_0_and_an_output_that_cannot_be_written_exits_1() {
+fn good_input_exits_0_and_an_output_that_cannot_be_written_is_a_usage_error() {
     let dir = tempfile::tempdir().unwrap();
     let d = dir.path();
     expect(d, &["check"], 0, &[]);
     expect(d, &["verify"], 0, &[]);
-    // A regular file where the output directory should be: the run itself fails (1).
+    // A regular file where the output directory should be: found before the run starts, a
+    // usage error (2) naming the option, not a failure at the end of the work (1).
     std::fs::write(d.join("file"), "not a directory").unwrap();
     expect(
         d,
         &["simulate", "--out", "file/run.csv"],
-        1,
-        &["file", "error:"],
+        2,
+        &["--out", "file", "not a directory"],
     );
-    expect(d, &["paper", "--out-dir", "file/paper"], 1, &["file"]);
+    expect(
+        d,
+        &["paper", "--out-dir", "file/paper"],
+        2,
+        &["--out-dir", "file"],
+    );
     expect(
         d,
         &["synth", "--wayside-every", "10", "--out", "file/synth"],
-        1,
-        &["file"],
+        2,
+        &["--out", "file"],
     );
 }
 
