@@ -157,7 +157,8 @@ fn logging_on_and_categories_are_respected() {
 
 #[test]
 fn coupling_divergence_is_an_early_stop_at_the_last_good_time() {
-    // One coupling iteration allowed and a tolerance no update can meet: the first internal
+    // One coupling iteration allowed and the smallest tolerance accepted (1e-15 m; the first
+    // update is about 5e-7 m): the first internal
     // step of the second communication step cannot converge.
     let fmu = common::open();
     let opts = InstantiateOptions {
@@ -171,7 +172,7 @@ fn coupling_divergence_is_an_early_stop_at_the_last_good_time() {
     inst.setup_experiment(0.0, Some(1.0)).unwrap();
     inst.enter_initialization_mode().unwrap();
     inst.set_by_name("run.max_iterations", 1.0).unwrap();
-    inst.set_real_by_name("run.tolerance_m", 1e-300).unwrap();
+    inst.set_real_by_name("run.tolerance_m", 1e-15).unwrap();
     inst.exit_initialization_mode().unwrap();
     assert_eq!(inst.do_step(0.0, 1e-3).unwrap(), StepResult::Discarded);
     assert!(inst.terminated().unwrap());

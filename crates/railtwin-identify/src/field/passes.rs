@@ -501,12 +501,12 @@ mod tests {
         assert_eq!(scr.active, [true, false, false]);
         assert_eq!(scr.flagged.len(), 2);
         assert!(
-            scr.flagged[0].starts_with("u_45 (experiment 0): dead"),
+            scr.flagged[0].starts_with("u_45 (pass 1): dead"),
             "{:?}",
             scr.flagged
         );
         assert!(
-            scr.flagged[1].starts_with("u_50 (experiment 0): reversed"),
+            scr.flagged[1].starts_with("u_50 (pass 1): reversed"),
             "{:?}",
             scr.flagged
         );
