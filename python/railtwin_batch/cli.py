@@ -244,6 +244,10 @@ def build_parser() -> argparse.ArgumentParser:
     li.add_argument("--pilot-segments", type=int, default=d["pilot_segments"], metavar="N",
                     help="segments on which the pass's nuisances are estimated; 0 keeps the "
                          "stated values")
+    li.add_argument("--pilots", dest="pilot_placement", choices=["spread"], default=d["pilot_placement"],
+                    help="where the pilot segments lie: spread along the line (the Dask map's "
+                         "one placement; `railtwin identify-line --follow --pilots first` maps "
+                         "a growing record from its first segments)")
     li.add_argument("--false-alarm-rate-per-km", type=float, default=None, metavar="R",
                     help="test at R false alarms per km of line (0 < R < 1: the threshold of "
                          "one km's fasteners, whatever the line's length); default: the "
@@ -274,7 +278,7 @@ def _line_defaults() -> dict:
 
         return railtwin.line_defaults()
     except ImportError:
-        return dict.fromkeys(("segment_m", "overlap_m", "lead_in_m", "pilot_segments"))
+        return dict.fromkeys(("segment_m", "overlap_m", "lead_in_m", "pilot_segments", "pilot_placement"))
 
 
 def _check_fmu(path: str) -> Path:

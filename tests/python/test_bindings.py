@@ -111,7 +111,7 @@ def test_a_thousand_sensors(tmp_path):
 @pytest.mark.parametrize("d, words", [
     ({"run": {"spede_kmh": 80.0}}, ["key run.spede_kmh", "unknown field `spede_kmh`", "speed_kmh"]),
     ({"runn": {}}, ["key runn", "unknown field `runn`"]),
-    ({"run": {"speed_kmh": -5.0}}, ["run.speed_kmh = -5", "allowed is a finite number > 0"]),
+    ({"run": {"speed_kmh": -5.0}}, ["run.speed_kmh = -5", "allowed is a finite number with 0 < speed_kmh <= 600 km/h"]),
     ({"run": {"speed_kmh": float("nan")}}, ["run.speed_kmh = NaN", "finite"]),
     ({"run": {"speed_kmh": "fast"}}, ["key run.speed_kmh", "invalid type: string"]),
     ({"run": {"speed_kmh": None}}, ["key run.speed_kmh", "None is not a scenario value"]),

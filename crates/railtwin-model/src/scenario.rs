@@ -468,7 +468,7 @@ impl Scenario {
             "run.speed_kmh",
             r.speed_kmh,
             r.speed_kmh > 0.0 && r.speed_kmh <= MAX_SPEED_KMH,
-            "0 < speed_kmh <= 600 km/h",
+            "a finite number with 0 < speed_kmh <= 600 km/h",
         )?;
         check(
             "run.x_front_start_m",
