@@ -313,7 +313,7 @@ fn field_like_failure_at_a_sensor_and_one_between_sensors() {
 
 /// What the issue asks of a healthy track: no detection at all (the nuisances are printed;
 /// on seed 2 the car body mass comes out 0.8 % high, 76 of 81 true supports within 2 std;
-/// session 3, before the guard fasteners: 5.4 % and 44 of 81).
+/// without the guard fasteners: 5.4 % and 44 of 81).
 const NO_DETECTION: Expect = Expect {
     gamma_tol: 0.1,
     speed_tol: None,
