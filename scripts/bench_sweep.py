@@ -73,7 +73,7 @@ def main() -> int:
                     help="run the scheduler and each worker as separate `dask` processes in their "
                          "own sessions (setsid), as on a cluster, instead of a LocalCluster "
                          "spawned from this process: with Linux sched_autogroup all processes of "
-                         "one session share one CPU slice when other sessions keep the machine "
+                         "one setsid group share one CPU slice when other groups keep the machine "
                          "busy, so a LocalCluster cannot get more CPU than the serial run")
     ap.add_argument("--repeat", type=int, default=1,
                     help="alternate serial and Dask this many times; report the fastest of each "
