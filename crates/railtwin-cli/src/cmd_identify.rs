@@ -289,9 +289,15 @@ fn print_adequacy(a: Option<&railtwin_identify::result::Adequacy>) {
     for r in &a.reasons {
         eprintln!("  - {r}");
     }
-    eprintln!(
-        "The fit converged, but on a model that does not reproduce these data: the misfit went into the nuisances, the healthy spread or a residual that is not noise. The test's false-alarm rate and power assume the model explains the data, so the detections above (and the fasteners not detected) are less reliable than the stated rate says: check the model (track, vehicle, sensors) before acting on them."
-    );
+    if a.detections_reliable {
+        eprintln!(
+            "Only the discrepancy terms above fired: the fit carried the model's error in them, what is left is noise, no nuisance is at a bound or far from its prior and the healthy spread is a healthy track's, so the detections hold at the stated false-alarm rate. The nuisances' values are those of the model plus the term (an effective track and vehicle), not measurements of the real ones."
+        );
+    } else {
+        eprintln!(
+            "The fit converged, but on a model that does not reproduce these data: the misfit went into the nuisances, the healthy spread or a residual that is not noise. The test's false-alarm rate and power assume the model explains the data, so the detections above (and the fasteners not detected) are less reliable than the stated rate says: check the model (track, vehicle, sensors) before acting on them."
+        );
+    }
 }
 
 /// Most signals plotted (measured vs fitted), in file order.

@@ -211,6 +211,7 @@ struct RawSearch {
     method: Option<Method>,
     false_alarm_rate: Option<Spanned<f64>>,
     robust: Option<bool>,
+    discrepancy: Option<bool>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -545,6 +546,9 @@ fn search_settings(
     }
     if s.robust == Some(false) {
         field.huber = 0.0;
+    }
+    if let Some(d) = s.discrepancy {
+        field.discrepancy = d;
     }
     Ok((threshold, method, field))
 }

@@ -213,6 +213,9 @@ pub struct SharedNuisances {
     /// Factors on the stated fastener stiffness and damping.
     pub stiffness_factor: f64,
     pub damping_factor: f64,
+    /// Factor on the rail's stated bending stiffness (its Young's modulus).
+    #[serde(default = "one")]
+    pub bending_factor: f64,
     /// Per sensor (the experiment's order): gain and offset (quantity's unit).
     pub gains: Vec<f64>,
     pub offsets: Vec<f64>,
@@ -445,6 +448,11 @@ pub fn plan(
         .collect())
 }
 
+/// 1.0, the default of a factor missing from an older file.
+fn one() -> f64 {
+    1.0
+}
+
 /// The pass's stated nuisances (nothing estimated).
 pub fn stated(set: &ExperimentSet) -> SharedNuisances {
     let e = &set.experiments[0];
@@ -453,6 +461,7 @@ pub fn stated(set: &ExperimentSet) -> SharedNuisances {
         carbody_mass_factor: 1.0,
         stiffness_factor: 1.0,
         damping_factor: 1.0,
+        bending_factor: 1.0,
         gains: vec![1.0; e.sensors.len()],
         offsets: vec![0.0; e.sensors.len()],
         estimates: Vec::new(),
@@ -602,6 +611,7 @@ pub fn segment_set(
         nuisance::scale_carbody(&mut sc, shared.carbody_mass_factor);
         sc.track.fastener_stiffness_n_per_m *= shared.stiffness_factor;
         sc.track.fastener_damping_n_s_per_m *= shared.damping_factor;
+        sc.track.rail_youngs_modulus_pa *= shared.bending_factor;
     }
     sc.validate().map_err(|source| IdentifyError::BadScenario {
         path: set.path.clone(),
@@ -873,6 +883,9 @@ pub fn combine_pilots(
             "fastener_damping_n_s_per_m" => {
                 out.damping_factor = est.value / sc.track.fastener_damping_n_s_per_m
             }
+            "rail_youngs_modulus_pa" => {
+                out.bending_factor = est.value / sc.track.rail_youngs_modulus_pa
+            }
             other => {
                 let col = |prefix: &str| {
                     other
@@ -983,7 +996,8 @@ pub fn needs_pilots(set: &ExperimentSet, settings: &LineSettings) -> bool {
             || s.gains
             || s.offsets
             || s.fastener_stiffness
-            || s.fastener_damping)
+            || s.fastener_damping
+            || s.rail_bending)
 }
 
 /// The pilot segments of a line of `n_segments` (their indices; none when the file

@@ -10,6 +10,13 @@
 //! | sensor offset | per sensor | free | in the quantity's unit |
 //! | fastener stiffness | global | 0.6 .. 1.4 x | factor on `track.fastener_stiffness_n_per_m` |
 //! | fastener damping | global | 0.4 .. 2.5 x | factor on `track.fastener_damping_n_s_per_m` |
+//! | rail bending stiffness | global | 0.5 .. 1.5 x | factor on `track.rail_youngs_modulus_pa` |
+//!
+//! The rail bending stiffness is the effective one of the model's beam: a real rail's shear
+//! deformation and pads of finite length make the deflection basin under a wheel deeper and
+//! narrower than the paper's Euler-Bernoulli rail on point supports gives with the same
+//! bending stiffness, and a lower `E I` of the model's beam is what reproduces most of it
+//! (the rest is the discrepancy term's, [`crate::field`]).
 //!
 //! A common gain of all sensors moves every signal like the axle load (and, weakly, like the
 //! fastener stiffness): the relative gains are constrained to average 1, so that the load is
@@ -19,7 +26,7 @@ use railtwin_model::Scenario;
 use serde::{Deserialize, Serialize};
 
 /// Which nuisance parameters are estimated (the experiment file's `[nuisance]` table; every
-/// key defaults to `true`).
+/// key defaults to `true` but `rail_bending`, which is `false`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct NuisanceSwitches {
@@ -37,11 +44,23 @@ pub struct NuisanceSwitches {
     pub fastener_stiffness: bool,
     /// Global: the nominal fastener damping.
     pub fastener_damping: bool,
+    /// Global: the rail's effective bending stiffness (in-process model only; off unless
+    /// switched on).
+    pub rail_bending: bool,
 }
 
 impl Default for NuisanceSwitches {
     fn default() -> Self {
-        Self::all(true)
+        Self {
+            speed: true,
+            clock: true,
+            carbody_mass: true,
+            gains: true,
+            offsets: true,
+            fastener_stiffness: true,
+            fastener_damping: true,
+            rail_bending: false,
+        }
     }
 }
 
@@ -56,6 +75,7 @@ impl NuisanceSwitches {
             offsets: on,
             fastener_stiffness: on,
             fastener_damping: on,
+            rail_bending: on,
         }
     }
 }
@@ -70,6 +90,11 @@ pub const MASS_FACTOR_RANGE: (f64, f64) = (0.8, 1.6);
 pub const STIFFNESS_FACTOR_RANGE: (f64, f64) = (0.6, 1.4);
 /// Bounds of the global fastener damping factor.
 pub const DAMPING_FACTOR_RANGE: (f64, f64) = (0.4, 2.5);
+/// Bounds of the rail bending stiffness factor.
+pub const BENDING_FACTOR_RANGE: (f64, f64) = (0.5, 1.5);
+/// Prior standard deviation of the rail bending stiffness factor: the effective bending
+/// stiffness of the model's beam within +-30 % of the rail's as two standard deviations.
+pub const BENDING_FACTOR_PRIOR_SD: f64 = 0.15;
 /// Prior standard deviation of the global stiffness and damping factors (the issue's +-30 %
 /// as two standard deviations).
 pub const GLOBAL_FACTOR_PRIOR_SD: f64 = 0.15;
@@ -87,6 +112,8 @@ pub struct PassPhysics {
     pub stiffness_factor: f64,
     /// Factor on the nominal fastener damping.
     pub damping_factor: f64,
+    /// Factor on the rail's bending stiffness (its Young's modulus).
+    pub bending_factor: f64,
 }
 
 impl Default for PassPhysics {
@@ -96,6 +123,7 @@ impl Default for PassPhysics {
             mass_factor: 1.0,
             stiffness_factor: 1.0,
             damping_factor: 1.0,
+            bending_factor: 1.0,
         }
     }
 }
@@ -113,5 +141,6 @@ pub fn apply(sc: &Scenario, p: &PassPhysics) -> Scenario {
     scale_carbody(&mut s, p.mass_factor);
     s.track.fastener_stiffness_n_per_m *= p.stiffness_factor;
     s.track.fastener_damping_n_s_per_m *= p.damping_factor;
+    s.track.rail_youngs_modulus_pa *= p.bending_factor;
     s
 }

@@ -199,6 +199,44 @@ pub struct Adequacy {
     pub mesh_correction_changes: Vec<f64>,
     /// Per pass: its worst sensors.
     pub passes: Vec<PassAdequacy>,
+    /// The model-form discrepancy terms fitted (per pass and quantity; empty when switched
+    /// off). A significant one means the model's physics do not explain the data.
+    #[serde(default)]
+    pub discrepancy: Vec<DiscrepancyFit>,
+    /// Whether the detections hold at the stated false-alarm rate: every check passed, or
+    /// the only ones that fired are significant discrepancy terms (the term carries the
+    /// model error, the residual left is noise, no nuisance is at a bound or far from its
+    /// prior, the spread is a healthy track's).
+    #[serde(default)]
+    pub detections_reliable: bool,
+}
+
+/// A model-form discrepancy term ([`Adequacy::discrepancy`]) as fitted: one quantity's
+/// sensors of one pass share it.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct DiscrepancyFit {
+    /// The pass (0-based).
+    pub experiment: usize,
+    /// The quantity, e.g. `rail_displacement`.
+    pub quantity: String,
+    /// Its unit.
+    pub unit: String,
+    /// Sensors that share the term.
+    pub sensors: usize,
+    /// Coefficients of the term.
+    pub coefficients: usize,
+    /// Largest absolute value of the term over the fitted samples, in `unit`.
+    pub peak: f64,
+    /// Its RMS over the fitted samples, in `unit`.
+    pub rms: f64,
+    /// The signal's range (median over the sensors of maximum less minimum), in `unit`.
+    pub signal_range: f64,
+    /// `peak / signal_range`, dimensionless.
+    pub peak_fraction: f64,
+    /// Mean of `(coefficient / its standard deviation)^2` (about 1 for a term of noise).
+    pub significance: f64,
+    /// Whether `significance` is above 4: the data carry a model error of this shape.
+    pub significant: bool,
 }
 
 /// A nuisance stopped by a bound of its range (in the fit's parameter: a factor on the

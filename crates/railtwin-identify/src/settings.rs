@@ -54,6 +54,11 @@ pub struct FieldSettings {
     /// Whether a fastener's support parameter scales its damping with its stiffness (as
     /// gamma does) or its stiffness only (as the scatter of pads does).
     pub support_damping: bool,
+    /// Fit a model-form discrepancy term per pass and quantity (the experiment file's
+    /// `search.discrepancy`; [`crate::field`]'s `discrepancy` module): what the model's
+    /// physics get wrong the same way at every sensor of a kind is carried by the term, not
+    /// by the supports and the nuisances, and reported.
+    pub discrepancy: bool,
 }
 
 impl Default for FieldSettings {
@@ -71,6 +76,7 @@ impl Default for FieldSettings {
             on_board_clock: false,
             on_board_lag_search_s: 0.0,
             support_damping: true,
+            discrepancy: false,
         }
     }
 }

@@ -134,22 +134,52 @@ fn check(r: &LineResult, failed: &[(f64, f64)], data: &SynthData) {
     }
 }
 
+/// The 100 m line of [`two_segments_of_an_on_board_line`] and
+/// [`a_growing_record_is_mapped_as_it_arrives`] (two failures, seed 3), its settings (one
+/// pilot: the first segment) and its batch map, made once for both tests.
+struct TwoSegments {
+    dir: tempfile::TempDir,
+    failed: [(f64, f64); 2],
+    set: ExperimentSet,
+    data: SynthData,
+    settings: LineSettings,
+    batch: LineResult,
+}
+
+fn two_segments() -> &'static TwoSegments {
+    use railtwin_identify::line::PilotPlacement;
+    static CASE: std::sync::OnceLock<TwoSegments> = std::sync::OnceLock::new();
+    CASE.get_or_init(|| {
+        let dir = tempfile::tempdir().unwrap();
+        let failed = [(fastener_x(30), 0.8), (fastener_x(81), 0.6)];
+        let (set, data) = make_line(dir.path(), 100.0, &failed, 3);
+        let settings = LineSettings {
+            pilot_segments: 1,
+            pilot_placement: PilotPlacement::First,
+            ..LineSettings::default()
+        };
+        let batch = line::identify_line(&set, &opts(&set), &settings, &line::Quiet).unwrap();
+        TwoSegments {
+            dir,
+            failed,
+            set,
+            data,
+            settings,
+            batch,
+        }
+    })
+}
+
 /// A 100 m line in two segments, the failures in different segments, one of them next to
-/// the segments' boundary (in the overlap): the pass's nuisances from one pilot.
+/// the segments' boundary (in the overlap): the pass's nuisances from one pilot (the first
+/// segment).
 #[test]
 fn two_segments_of_an_on_board_line() {
-    let dir = tempfile::tempdir().unwrap();
-    let failed = [(fastener_x(30), 0.8), (fastener_x(81), 0.6)];
-    let (set, data) = make_line(dir.path(), 100.0, &failed, 3);
-    let settings = LineSettings {
-        pilot_segments: 1,
-        ..LineSettings::default()
-    };
-    let plans = line::plan(&set, &settings).unwrap();
+    let case = two_segments();
+    let plans = line::plan(&case.set, &case.settings).unwrap();
     assert_eq!(plans.len(), 2);
-    let r = line::identify_line(&set, &opts(&set), &settings, &line::Quiet).unwrap();
-    report(&r);
-    check(&r, &failed, &data);
+    report(&case.batch);
+    check(&case.batch, &case.failed, &case.data);
 }
 
 /// A 100 m line with every nuisance of a pass ([`synth::line_spec_with_nuisances`]: the
@@ -357,17 +387,15 @@ fn probe_bench_segment() {
 /// the finished record with the same pilot (the first segment), and finds the failures.
 #[test]
 fn a_growing_record_is_mapped_as_it_arrives() {
-    use railtwin_identify::line::PilotPlacement;
     use railtwin_identify::line_follow::{self, FollowSettings};
+    let case = two_segments();
+    let settings = &case.settings;
+    // the record as the recorder writes it (a copy of the case's files): the header, then
+    // rows as the train runs
     let dir = tempfile::tempdir().unwrap();
-    let failed = [(fastener_x(30), 0.8), (fastener_x(81), 0.6)];
-    let (set, data) = make_line(dir.path(), 100.0, &failed, 3);
-    let settings = LineSettings {
-        pilot_segments: 1,
-        pilot_placement: PilotPlacement::First,
-        ..LineSettings::default()
-    };
-    // the record as the recorder writes it: the header, then rows as the train runs
+    for f in ["experiment.toml", "measurements.csv"] {
+        std::fs::copy(case.dir.path().join(f), dir.path().join(f)).unwrap();
+    }
     let csv = dir.path().join("measurements.csv");
     let full = std::fs::read(&csv).unwrap();
     let header_end = full.iter().position(|&b| b == b'\n').unwrap() + 1;
@@ -405,7 +433,7 @@ fn a_growing_record_is_mapped_as_it_arrives() {
     let f = line_follow::follow_line(
         &dir.path().join("experiment.toml"),
         &prepare,
-        &settings,
+        settings,
         &FollowSettings::default(),
         &out,
         &pool,
@@ -436,9 +464,9 @@ fn a_growing_record_is_mapped_as_it_arrives() {
     assert!(f.by_marker, "the record ended by its marker");
     assert_eq!(f.segments.len(), 2);
     report(&f.line);
-    check(&f.line, &failed, &data);
+    check(&f.line, &case.failed, &case.data);
     // the batch map of the finished record
-    let batch = line::identify_line(&set, &opts(&set), &settings, &line::Quiet).unwrap();
+    let batch = &case.batch;
     assert_eq!(batch.pilot_segments, vec![0]);
     assert_eq!(f.line.pilot_segments, vec![0]);
     let followed = std::fs::read_to_string(out.join("fasteners.csv")).unwrap();

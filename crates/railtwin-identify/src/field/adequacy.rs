@@ -16,7 +16,7 @@
 
 use nalgebra::DVector;
 
-use crate::result::{Adequacy, BoundHit, PassAdequacy, PriorShift, SensorFit};
+use crate::result::{Adequacy, BoundHit, DiscrepancyFit, PassAdequacy, PriorShift, SensorFit};
 
 use super::layout::{cov_prior_sd, Layout};
 
@@ -178,6 +178,25 @@ pub(super) struct Inputs<'a> {
     pub(super) mesh_changes: &'a [f64],
     /// Number of passes.
     pub(super) n_passes: usize,
+    /// The discrepancy terms as fitted ([`super::discrepancy::fits`]).
+    pub(super) discrepancy: Vec<DiscrepancyFit>,
+}
+
+/// The reason for a significant discrepancy term, `None` for one within its noise.
+pub(super) fn discrepancy_reason(d: &DiscrepancyFit) -> Option<String> {
+    d.significant.then(|| {
+        format!(
+            "pass {}, {}: the model's physics leave an error shared by its {} sensor(s), up to {:.3e} {} ({:.1} % of the signal's range; {:.1} x the noise level of the term, limit {}); a discrepancy term carries it",
+            d.experiment + 1,
+            d.quantity,
+            d.sensors,
+            d.peak,
+            d.unit,
+            100.0 * d.peak_fraction,
+            d.significance,
+            super::discrepancy::SIGNIFICANT
+        )
+    })
 }
 
 /// Every detector over the nuisances, the spread, the mesh rounds and the used sensors
@@ -187,7 +206,7 @@ pub(super) fn assess(i: &Inputs, sensors: &[SensorFit]) -> Adequacy {
     let mut reasons = Vec::new();
     let mut at_bounds = Vec::new();
     let mut far = Vec::new();
-    for k in lay.nc..lay.n {
+    for k in (lay.nc..lay.n).filter(|&k| !lay.is_discrepancy(k)) {
         if let Some(h) = at_bound(&lay.names[k], i.theta[k], lay.bounds[k]) {
             reasons.push(format!(
                 "{} is at its bound: {:.4} (bound {})",
@@ -253,7 +272,11 @@ pub(super) fn assess(i: &Inputs, sensors: &[SensorFit]) -> Adequacy {
             unexplained_sensors: unexplained,
         });
     }
+    let others = reasons.len();
+    reasons.extend(i.discrepancy.iter().filter_map(discrepancy_reason));
     Adequacy {
+        detections_reliable: others == 0,
+        discrepancy: i.discrepancy.clone(),
         model_explains_data: reasons.is_empty(),
         reasons,
         nuisances_at_bounds: at_bounds,
@@ -381,6 +404,7 @@ mod tests {
             failed: &[false],
             mesh_changes: &changes,
             n_passes: 1,
+            discrepancy: Vec::new(),
         };
         let sensors = [
             fit("a", 1.0, 0.9, true),
@@ -416,11 +440,41 @@ mod tests {
         let sensors = [fit("a", 1.02, 0.05, true), fit("b", 0.98, 0.01, true)];
         let a = assess(&inputs, &sensors);
         assert!(
-            a.model_explains_data && a.reasons.is_empty(),
+            a.model_explains_data && a.reasons.is_empty() && a.detections_reliable,
             "{:?}",
             a.reasons
         );
         assert_eq!(a.mesh_correction_changes, changes);
+        // a significant discrepancy term alone: the model's physics do not explain the data,
+        // the detections hold; one within its noise is not reported
+        let term = |significance: f64| DiscrepancyFit {
+            experiment: 0,
+            quantity: "rail_displacement".into(),
+            unit: "m".into(),
+            sensors: 17,
+            coefficients: 64,
+            peak: 6.4e-5,
+            rms: 1e-5,
+            signal_range: 1.8e-3,
+            peak_fraction: 6.4e-5 / 1.8e-3,
+            significance,
+            significant: significance > super::super::discrepancy::SIGNIFICANT,
+        };
+        let inputs = Inputs {
+            discrepancy: vec![term(29.5), term(1.1)],
+            ..inputs
+        };
+        let a = assess(&inputs, &sensors);
+        assert!(!a.model_explains_data && a.detections_reliable);
+        assert_eq!(a.reasons.len(), 1, "{:?}", a.reasons);
+        assert!(
+            a.reasons[0].contains("pass 1, rail_displacement")
+                && a.reasons[0].contains("3.6 % of the signal's range")
+                && a.reasons[0].contains("29.5 x"),
+            "{}",
+            a.reasons[0]
+        );
+        assert_eq!(a.discrepancy.len(), 2);
     }
 
     /// The board's rounds (100 %, 56 %, 33 %, 31 %) did not settle; 100 %, 4.5 %, 0.4 % did;

@@ -11,6 +11,7 @@ use railtwin_model::Scenario;
 use crate::experiment::{Candidate, ExperimentSet};
 use crate::nuisance::{self, NuisanceSwitches, PassPhysics};
 
+use super::discrepancy::Group;
 use super::passes::PassData;
 
 /// Gaussian priors: `(index, mean, sd)`.
@@ -24,6 +25,8 @@ pub(super) struct Layout {
     pub(super) nc: usize,
     pub(super) stiffness: Option<usize>,
     pub(super) damping: Option<usize>,
+    /// The rail bending stiffness factor (global, central differences).
+    pub(super) bending: Option<usize>,
     pub(super) speed: Vec<Option<usize>>,
     pub(super) clock: Vec<Option<usize>>,
     pub(super) mass: Vec<Option<usize>>,
@@ -35,6 +38,8 @@ pub(super) struct Layout {
     pub(super) names: Vec<String>,
     /// Whether `g` scales the damping of a fastener as well as its stiffness.
     pub(super) support_damping: bool,
+    /// The model-form discrepancy terms ([`super::discrepancy`]), their coefficients last.
+    pub(super) discrepancy: Vec<Group>,
 }
 
 /// Orthonormal basis of the zero-sum vectors of length `n` (Helmert): `n x (n - 1)`.
@@ -88,6 +93,12 @@ impl Layout {
                 "fastener damping factor".into(),
             )
         });
+        let bending = sw.rail_bending.then(|| {
+            push(
+                nuisance::BENDING_FACTOR_RANGE,
+                "rail bending stiffness factor".into(),
+            )
+        });
         let (mut speed, mut clock, mut mass, mut gains, mut offsets) =
             (vec![], vec![], vec![], vec![], vec![]);
         for (p, pd) in passes.iter().enumerate() {
@@ -138,6 +149,7 @@ impl Layout {
             nc,
             stiffness,
             damping,
+            bending,
             speed,
             clock,
             mass,
@@ -147,6 +159,7 @@ impl Layout {
             bounds,
             names,
             support_damping: true,
+            discrepancy: Vec::new(),
         }
     }
 
@@ -158,6 +171,7 @@ impl Layout {
             mass_factor: get(self.mass[p]),
             stiffness_factor: get(self.stiffness),
             damping_factor: get(self.damping),
+            bending_factor: get(self.bending),
         }
     }
 
@@ -181,7 +195,12 @@ impl Layout {
     /// factor and clock offset (s) from `speed0` and `clock0`.
     pub(super) fn start(&self, speed0: &[f64], clock0: &[f64]) -> DVector<f64> {
         let mut theta = DVector::zeros(self.n);
-        for i in self.stiffness.iter().chain(self.damping.iter()) {
+        for i in self
+            .stiffness
+            .iter()
+            .chain(&self.damping)
+            .chain(&self.bending)
+        {
             theta[*i] = 1.0;
         }
         for p in 0..speed0.len() {
@@ -211,12 +230,41 @@ impl Layout {
         for i in self.stiffness.iter().chain(self.damping.iter()) {
             priors.push((*i, 1.0, nuisance::GLOBAL_FACTOR_PRIOR_SD));
         }
+        if let Some(i) = self.bending {
+            priors.push((i, 1.0, nuisance::BENDING_FACTOR_PRIOR_SD));
+        }
         for (first, act) in self.gains.iter().flatten() {
             for q in 0..act.len() - 1 {
                 priors.push((first + q, 0.0, nuisance::GAIN_PRIOR_SD));
             }
         }
+        for g in &self.discrepancy {
+            for k in 0..g.n {
+                priors.push((g.first + k, 0.0, g.prior_sd));
+            }
+        }
         priors
+    }
+
+    /// Adds the discrepancy terms of `passes` ([`super::discrepancy::groups`]) after the
+    /// other parameters.
+    /// `speed0`, `clock0`: the passes' start speed factors and clock offsets, s.
+    pub(super) fn add_discrepancy(&mut self, passes: &[PassData], speed0: &[f64], clock0: &[f64]) {
+        let (groups, names) =
+            super::discrepancy::groups(passes, self.n, &guard_length_m, speed0, clock0);
+        for name in names {
+            self.bounds.push((f64::NEG_INFINITY, f64::INFINITY));
+            self.names.push(name);
+        }
+        self.n = self.bounds.len();
+        self.discrepancy = groups;
+    }
+
+    /// Whether parameter `i` is a coefficient of a discrepancy term.
+    pub(super) fn is_discrepancy(&self, i: usize) -> bool {
+        self.discrepancy
+            .iter()
+            .any(|g| i >= g.first && i < g.first + g.n)
     }
 }
 
@@ -228,6 +276,9 @@ pub(super) fn cov_prior_sd(lay: &Layout, i: usize, tau_h: f64, failed: &[bool]) 
     if Some(i) == lay.stiffness || Some(i) == lay.damping {
         return nuisance::GLOBAL_FACTOR_PRIOR_SD;
     }
+    if Some(i) == lay.bending {
+        return nuisance::BENDING_FACTOR_PRIOR_SD;
+    }
     if lay
         .gains
         .iter()
@@ -235,6 +286,13 @@ pub(super) fn cov_prior_sd(lay: &Layout, i: usize, tau_h: f64, failed: &[bool]) 
         .any(|(first, act)| i >= *first && i < first + act.len() - 1)
     {
         return nuisance::GAIN_PRIOR_SD;
+    }
+    if let Some(g) = lay
+        .discrepancy
+        .iter()
+        .find(|g| i >= g.first && i < g.first + g.n)
+    {
+        return g.prior_sd;
     }
     f64::INFINITY
 }
@@ -319,7 +377,7 @@ mod tests {
     }
 
     /// With every nuisance on: the supports first (the guard named so), then the global
-    /// factors, the pass's speed, clock (two wayside sensors), mass, one gain coefficient for
+    /// factors (stiffness, damping, rail bending), the pass's speed, clock (two wayside sensors), mass, one gain coefficient for
     /// the two used sensors and their offsets; the start and the priors follow the layout;
     /// the gains multiply to a zero-sum change.
     #[test]
@@ -331,20 +389,24 @@ mod tests {
         )];
         let lay = Layout::new(&cands(3), 2, &passes, &NuisanceSwitches::all(true), false);
         assert_eq!(lay.nc, 3);
-        assert_eq!((lay.stiffness, lay.damping), (Some(3), Some(4)));
+        assert_eq!(
+            (lay.stiffness, lay.damping, lay.bending),
+            (Some(3), Some(4), Some(5))
+        );
         assert_eq!(
             (lay.speed[0], lay.clock[0], lay.mass[0]),
-            (Some(5), Some(6), Some(7))
+            (Some(6), Some(7), Some(8))
         );
-        assert_eq!(lay.gains[0], Some((8, vec![0, 2])));
-        assert_eq!(lay.offsets[0], [Some(9), None, Some(10)]);
-        assert_eq!(lay.n, 11);
+        assert_eq!(lay.gains[0], Some((9, vec![0, 2])));
+        assert_eq!(lay.offsets[0], [Some(10), None, Some(11)]);
+        assert_eq!(lay.n, 12);
         assert_eq!(lay.names[2], "g[41.250 m guard]");
-        assert_eq!(lay.bounds[5], nuisance::SPEED_FACTOR_RANGE);
+        assert_eq!(lay.bounds[6], nuisance::SPEED_FACTOR_RANGE);
+        assert_eq!(lay.bounds[5], nuisance::BENDING_FACTOR_RANGE);
         let theta = lay.start(&[1.02], &[0.05]);
         assert_eq!(
             theta.as_slice(),
-            [0., 0., 0., 1., 1., 1.02, 0.05, 1., 0., 0., 0.]
+            [0., 0., 0., 1., 1., 1., 1.02, 0.05, 1., 0., 0., 0.]
         );
         let priors = lay.priors(&[false, true, false], 0.1);
         assert_eq!(
@@ -354,11 +416,12 @@ mod tests {
                 (2, 0.0, 0.1),
                 (3, 1.0, nuisance::GLOBAL_FACTOR_PRIOR_SD),
                 (4, 1.0, nuisance::GLOBAL_FACTOR_PRIOR_SD),
-                (8, 0.0, nuisance::GAIN_PRIOR_SD)
+                (5, 1.0, nuisance::BENDING_FACTOR_PRIOR_SD),
+                (9, 0.0, nuisance::GAIN_PRIOR_SD)
             ]
         );
         let mut t = theta.clone();
-        t[8] = 0.2;
+        t[9] = 0.2;
         let g = lay.gains_of(&t, 0, 3);
         assert_eq!(g[1], 1.0);
         assert!(
@@ -369,10 +432,14 @@ mod tests {
             f64::INFINITY
         );
         assert_eq!(
-            cov_prior_sd(&lay, 8, 0.1, &[false; 3]),
+            cov_prior_sd(&lay, 9, 0.1, &[false; 3]),
             nuisance::GAIN_PRIOR_SD
         );
-        assert_eq!(cov_prior_sd(&lay, 5, 0.1, &[false; 3]), f64::INFINITY);
+        assert_eq!(
+            cov_prior_sd(&lay, 5, 0.1, &[false; 3]),
+            nuisance::BENDING_FACTOR_PRIOR_SD
+        );
+        assert_eq!(cov_prior_sd(&lay, 6, 0.1, &[false; 3]), f64::INFINITY);
     }
 
     /// The guard length on the paper's track is about 3.2 m (five fastener spacings), and

@@ -68,6 +68,7 @@ use nalgebra::DVector;
 use crate::error::IdentifyError;
 use crate::experiment::ExperimentSet;
 use crate::forward::ScenarioRunner;
+use crate::nuisance::NuisanceSwitches;
 use crate::options::Options;
 use crate::result::Identification;
 
@@ -79,6 +80,7 @@ pub(crate) use layout::guard_length_m;
 pub(crate) use start::on_board_speed_m_s;
 
 mod adequacy;
+mod discrepancy;
 mod failure;
 mod layout;
 mod mesh;
@@ -130,14 +132,16 @@ pub fn identify_field(
     // model on the file's mesh and on the finer one of the mesh check.
     let cands = with_guards(set, &say);
     let n_test = set.candidates.len();
-    let mut lay = Layout::new(
-        &cands,
-        n_test,
-        passes,
-        &settings.switches,
-        settings.on_board_clock,
-    );
+    // a black box's parameters do not include the rail's bending stiffness
+    let switches = NuisanceSwitches {
+        rail_bending: settings.switches.rail_bending && runner.is_none(),
+        ..settings.switches
+    };
+    let mut lay = Layout::new(&cands, n_test, passes, &switches, settings.on_board_clock);
     lay.support_damping = settings.support_damping && runner.is_none();
+    if settings.discrepancy {
+        lay.add_discrepancy(passes, &prep.speed0, &prep.clock0);
+    }
     let lay = lay;
     let mut theta = lay.start(&prep.speed0, &prep.clock0);
     let theta0 = theta.clone();
@@ -258,6 +262,9 @@ pub fn identify_field(
             failed: &failed,
             mesh_changes: &mesh_changes,
             n_passes: passes.len(),
+            discrepancy: discrepancy::fits(&lay.discrepancy, &theta, &cov, &|g| {
+                model.discrepancy_values(&theta, g)
+            }),
         },
         settings,
         tau_h,
@@ -291,8 +298,11 @@ fn say_round(
     ));
     for (p, pd) in model.passes.iter().enumerate() {
         let ph = model.lay.physics(theta, p);
+        let bending = model.lay.bending.map_or(String::new(), |_| {
+            format!(", rail bending x {:.3}", ph.bending_factor)
+        });
         say(&format!(
-            "round {rounds}, pass {pass_no}: speed {:.3} km/h, clock offset {:.5} s, car body {:.0} kg, fastener stiffness x {:.3}, damping x {:.3}",
+            "round {rounds}, pass {pass_no}: speed {:.3} km/h, clock offset {:.5} s, car body {:.0} kg, fastener stiffness x {:.3}, damping x {:.3}{bending}",
             pd.scenario.run.speed_kmh * ph.speed_factor,
             model.clock(theta, p),
             pd.scenario.vehicle.carbody_mass_kg * ph.mass_factor,

@@ -21,6 +21,7 @@ use crate::forward::{
 use crate::nuisance::{self, PassPhysics};
 use crate::settings::FieldSettings;
 
+use super::discrepancy::{Group, SensorTerm};
 use super::layout::{helmert, Layout};
 use super::passes::{PassData, Prepared};
 
@@ -29,6 +30,7 @@ const MIN_CHUNK: usize = 4;
 /// Relative central-difference steps of the speed and the mass factors.
 const FD_SPEED: f64 = 1e-4;
 const FD_MASS: f64 = 1e-3;
+const FD_BENDING: f64 = 1e-3;
 /// Forward-difference step of a support parameter (and of the global stiffness and damping
 /// factors) with a black-box model.
 const FD_SUPPORT: f64 = 1e-3;
@@ -144,8 +146,8 @@ enum Task {
     /// The run with these support parameters' sensitivities (the first task's run gives
     /// the prediction).
     Main(Vec<SupportParam>),
-    /// The run with the speed (`which` = 0) or the mass (1) factor stepped by `sign` times
-    /// its relative step.
+    /// The run with the speed (`which` = 0), the mass (1) or the rail bending (2) factor
+    /// stepped by `sign` times its relative step.
     Fd { which: usize, sign: f64 },
 }
 
@@ -155,6 +157,8 @@ type TaskOutputs = Vec<(Vec<f64>, Vec<f64>)>;
 /// One pass's evaluation: its scenario at `theta` and the recorder times of its runs.
 struct PassEval<'s> {
     p: usize,
+    /// The parameter vector.
+    theta: &'s DVector<f64>,
     pd: &'s PassData,
     ph: PassPhysics,
     g: &'s [f64],
@@ -313,7 +317,7 @@ impl<'a> FieldModel<'a> {
 
     /// Pass `p`'s scenario at `theta` (support `g` of the candidates, the physical
     /// nuisances, the mesh refined) and the model times of its runs.
-    fn pass_eval<'s>(&'s self, theta: &DVector<f64>, p: usize, g: &'s [f64]) -> PassEval<'s> {
+    fn pass_eval<'s>(&'s self, theta: &'s DVector<f64>, p: usize, g: &'s [f64]) -> PassEval<'s> {
         let lay = self.lay;
         let pd = &self.passes[p];
         let ph = lay.physics(theta, p);
@@ -328,6 +332,7 @@ impl<'a> FieldModel<'a> {
         }
         PassEval {
             p,
+            theta,
             pd,
             ph,
             g,
@@ -378,7 +383,11 @@ impl<'a> FieldModel<'a> {
             }
         }
         if want_jac {
-            for (which, idx) in [(0usize, lay.speed[pe.p]), (1, lay.mass[pe.p])] {
+            for (which, idx) in [
+                (0usize, lay.speed[pe.p]),
+                (1, lay.mass[pe.p]),
+                (2, lay.bending),
+            ] {
                 if idx.is_some() {
                     tasks.push(Task::Fd { which, sign: 1.0 });
                     tasks.push(Task::Fd { which, sign: -1.0 });
@@ -425,10 +434,10 @@ impl<'a> FieldModel<'a> {
                 Task::Fd { which, sign } => {
                     self.runs.fetch_add(1, Ordering::Relaxed);
                     let mut q = pe.ph;
-                    if *which == 0 {
-                        q.speed_factor *= 1.0 + sign * FD_SPEED;
-                    } else {
-                        q.mass_factor *= 1.0 + sign * FD_MASS;
+                    match which {
+                        0 => q.speed_factor *= 1.0 + sign * FD_SPEED,
+                        1 => q.mass_factor *= 1.0 + sign * FD_MASS,
+                        _ => q.bending_factor *= 1.0 + sign * FD_BENDING,
                     }
                     let mut s2 =
                         pass_scenario(&pd.scenario, self.cands, pe.g, &q, self.lay.support_damping);
@@ -450,8 +459,45 @@ impl<'a> FieldModel<'a> {
             .collect::<Result<_, IdentifyError>>()
     }
 
-    /// The prediction of a pass's rows: `gain_s y_s(t + clock) + offset_s` from the main
-    /// run's values `y`.
+    /// The discrepancy term of each sensor of a pass (`None`: in no group), at the samples'
+    /// model times.
+    fn discrepancy_terms<'s>(&'s self, pe: &PassEval) -> Vec<Option<SensorTerm<'s>>> {
+        let v = pe.sc.run.speed_kmh / 3.6;
+        (0..pe.pd.sensors.len())
+            .map(|s| {
+                SensorTerm::new(
+                    &self.lay.discrepancy,
+                    pe.p,
+                    pe.pd,
+                    &pe.sc,
+                    s,
+                    &pe.tm[..pe.nu],
+                    v,
+                )
+            })
+            .collect()
+    }
+
+    /// The values of discrepancy term `group` at `theta` over its sensors' fitted (present)
+    /// samples, in the quantity's unit.
+    pub(super) fn discrepancy_values(&self, theta: &DVector<f64>, group: &Group) -> Vec<f64> {
+        let g: Vec<f64> = theta.rows(0, self.lay.nc).iter().copied().collect();
+        let pe = self.pass_eval(theta, group.p, &g);
+        let terms = self.discrepancy_terms(&pe);
+        let mut out = Vec::new();
+        for &s in &group.sensors {
+            let Some(t) = &terms[s] else { continue };
+            for j in 0..pe.nu {
+                if pe.pd.present[s][j] {
+                    out.push(t.value(theta, j).0);
+                }
+            }
+        }
+        out
+    }
+
+    /// The prediction of a pass's rows: `gain_s y_s(t + clock) + offset_s + delta_s(t)` from
+    /// the main run's values `y` (`delta_s` the sensor's discrepancy term, if any).
     fn write_prediction(
         &self,
         pe: &PassEval,
@@ -462,18 +508,21 @@ impl<'a> FieldModel<'a> {
     ) {
         let (pd, nu) = (pe.pd, pe.nu);
         let ns3 = 3 * nu;
+        let terms = self.discrepancy_terms(pe);
         for (s, gain) in gains.iter().enumerate() {
             let off = self.lay.offsets[pe.p][s].map_or(0.0, |i| theta[i]);
             for j in 0..nu {
                 let row = pd.offset + s * nu + j;
-                pred[row] = gain * y[s * ns3 + j] + off;
+                let d = terms[s].as_ref().map_or(0.0, |t| t.value(theta, j).0);
+                pred[row] = gain * y[s * ns3 + j] + off + d;
             }
         }
     }
 
     /// A pass's rows of the Jacobian: the support columns of the main tasks (in order, to
     /// `dests`), the central differences of speed and mass, the clock (the model's time
-    /// derivative), the gain basis and the offsets.
+    /// derivative), the gain basis and the offsets, the discrepancy terms (their basis, and
+    /// their share of the clock's and the speed's columns: the term moves with the vehicle).
     // rows are addressed by (sensor, sample) arithmetic over several buffers
     #[allow(clippy::needless_range_loop)]
     fn write_jacobian(
@@ -508,16 +557,16 @@ impl<'a> FieldModel<'a> {
         let n_main = tasks.iter().filter(|t| matches!(t, Task::Main(_))).count();
         // finite differences of speed and mass
         let mut k = n_main;
-        for (which, idx) in [(0usize, lay.speed[p]), (1, lay.mass[p])] {
+        for (which, idx) in [(0usize, lay.speed[p]), (1, lay.mass[p]), (2, lay.bending)] {
             let Some(i) = idx else { continue };
             let (up, down) = (&results[k].0, &results[k + 1].0);
             k += 2;
-            let base_v = if which == 0 {
-                ph.speed_factor
-            } else {
-                ph.mass_factor
+            let (base_v, step) = match which {
+                0 => (ph.speed_factor, FD_SPEED),
+                1 => (ph.mass_factor, FD_MASS),
+                _ => (ph.bending_factor, FD_BENDING),
             };
-            let h = 2.0 * base_v * if which == 0 { FD_SPEED } else { FD_MASS };
+            let h = 2.0 * base_v * step;
             for s in 0..pd.sensors.len() {
                 for j in 0..nu {
                     let row = pd.offset + s * nu + j;
@@ -551,6 +600,25 @@ impl<'a> FieldModel<'a> {
             if let Some(i) = lay.offsets[p][s] {
                 for j in 0..nu {
                     jac[(pd.offset + s * nu + j, i)] = 1.0;
+                }
+            }
+        }
+        // discrepancy: d x / d clock = v, d x / d speed factor = (v / factor) t
+        let v = pe.sc.run.speed_kmh / 3.6;
+        for (s, term) in self.discrepancy_terms(pe).iter().enumerate() {
+            let Some(term) = term else { continue };
+            let theta = pe.theta;
+            for j in 0..nu {
+                let row = pd.offset + s * nu + j;
+                for &(k, b, _) in &term.basis[j] {
+                    jac[(row, term.group.first + k)] = b;
+                }
+                let (_, slope) = term.value(theta, j);
+                if let Some(i) = lay.clock[p] {
+                    jac[(row, i)] += slope * v;
+                }
+                if let Some(i) = lay.speed[p] {
+                    jac[(row, i)] += slope * v / ph.speed_factor * pe.tm[j];
                 }
             }
         }

@@ -195,6 +195,17 @@ pub(super) fn nuisances(
             unit: "N s/m".into(),
         });
     }
+    if let Some(i) = lay.bending {
+        let e = sc0.track.rail_youngs_modulus_pa;
+        out.push(NuisanceEstimate {
+            name: "rail_youngs_modulus_pa".into(),
+            experiment: None,
+            value: e * theta[i],
+            std: e * sd(i),
+            nominal: e,
+            unit: "Pa".into(),
+        });
+    }
     for (p, pd) in passes.iter().enumerate() {
         let sc = &pd.scenario;
         if let Some(i) = lay.speed[p] {
