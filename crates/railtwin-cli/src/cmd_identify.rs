@@ -297,6 +297,12 @@ fn print_adequacy(a: Option<&railtwin_identify::result::Adequacy>) {
         eprintln!(
             "The fit converged, but on a model that does not reproduce these data: the misfit went into the nuisances, the healthy spread or a residual that is not noise. The test's false-alarm rate and power assume the model explains the data, so the detections above (and the fasteners not detected) are less reliable than the stated rate says: check the model (track, vehicle, sensors) before acting on them."
         );
+        if !a.suggestions.is_empty() {
+            eprintln!("What to try:");
+            for s in &a.suggestions {
+                eprintln!("  - {s}");
+            }
+        }
     }
 }
 

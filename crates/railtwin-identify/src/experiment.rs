@@ -265,12 +265,29 @@ impl Src<'_> {
         let location = match e.span() {
             Some(s) => {
                 let (l, c) = line_column(self.text, s.start);
-                format!("line {l}, column {c}")
+                match key_of_value_at(self.text, s.start) {
+                    Some(key) => format!("line {l}, column {c}, key {key}"),
+                    None => format!("line {l}, column {c}"),
+                }
             }
             None => "TOML".into(),
         };
         IdentifyError::bad(self.path, location, e.message().trim().to_string())
     }
+}
+
+/// The key of a `key = value` line when `at` (a byte offset) falls in its value: the key a
+/// TOML type error is about (the parser's message names the type, not the key).
+fn key_of_value_at(text: &str, at: usize) -> Option<&str> {
+    let at = at.min(text.len());
+    if !text.is_char_boundary(at) {
+        return None;
+    }
+    let start = text[..at].rfind('\n').map_or(0, |i| i + 1);
+    let (key, _) = text[start..at].split_once('=')?;
+    let key = key.trim();
+    let bare = |c: char| c.is_ascii_alphanumeric() || "_-.\"".contains(c);
+    (!key.is_empty() && key.chars().all(bare)).then_some(key)
 }
 
 /// Reads an experiment file; one that cannot be read (missing, a directory, no permission)

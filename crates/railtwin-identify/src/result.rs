@@ -209,6 +209,10 @@ pub struct Adequacy {
     /// prior, the spread is a healthy track's).
     #[serde(default)]
     pub detections_reliable: bool,
+    /// What to try when the detections are not reliable: the model options that represent
+    /// the commonest physics the fitted model lacks (empty when they are reliable).
+    #[serde(default)]
+    pub suggestions: Vec<String>,
 }
 
 /// A model-form discrepancy term ([`Adequacy::discrepancy`]) as fitted: one quantity's

@@ -76,7 +76,7 @@ impl Default for FieldSettings {
             on_board_clock: false,
             on_board_lag_search_s: 0.0,
             support_damping: true,
-            discrepancy: false,
+            discrepancy: true,
         }
     }
 }

@@ -182,6 +182,33 @@ pub(super) struct Inputs<'a> {
     pub(super) discrepancy: Vec<DiscrepancyFit>,
 }
 
+/// What to try when the detections are not reliable, for a fit of `track` (the experiment's)
+/// with or without the discrepancy term: the richer rail and pads when the track is the
+/// paper's point-supported Euler-Bernoulli rail, the discrepancy term when it is off.
+pub(super) fn suggestions(
+    a: &Adequacy,
+    track: &railtwin_model::TrackParams,
+    discrepancy: bool,
+) -> Vec<String> {
+    let mut out = Vec::new();
+    if a.detections_reliable {
+        return out;
+    }
+    if track.rail_beam == railtwin_model::RailBeamTheory::EulerBernoulli
+        && track.pad_length_m == 0.0
+    {
+        out.push(
+            "fit the track's rail and pads: [scenario.track] rail_beam = \"timoshenko\", pad_length_m = the pads' length (0.15 .. 0.2 m), elements_per_spacing = 4 (a real rail's shear and pads of finite length make the deflection under a wheel differ from the paper's rail on point supports by several percent)".into(),
+        );
+    }
+    if !discrepancy {
+        out.push(
+            "fit a discrepancy term ([search] discrepancy = true): it measures what the model's physics leave, shared by the sensors of a kind, and keeps it out of the supports".into(),
+        );
+    }
+    out
+}
+
 /// The reason for a significant discrepancy term, `None` for one within its noise.
 pub(super) fn discrepancy_reason(d: &DiscrepancyFit) -> Option<String> {
     d.significant.then(|| {
@@ -276,6 +303,7 @@ pub(super) fn assess(i: &Inputs, sensors: &[SensorFit]) -> Adequacy {
     reasons.extend(i.discrepancy.iter().filter_map(discrepancy_reason));
     Adequacy {
         detections_reliable: others == 0,
+        suggestions: Vec::new(),
         discrepancy: i.discrepancy.clone(),
         model_explains_data: reasons.is_empty(),
         reasons,
@@ -475,6 +503,20 @@ mod tests {
             a.reasons[0]
         );
         assert_eq!(a.discrepancy.len(), 2);
+        // reliable: nothing to suggest; not reliable on the paper's track without the term:
+        // the richer track and the term; on a Timoshenko rail on pads with the term: nothing
+        let mut track = railtwin_model::Scenario::default().track;
+        assert!(suggestions(&a, &track, false).is_empty());
+        let not = Adequacy {
+            detections_reliable: false,
+            ..a
+        };
+        let s = suggestions(&not, &track, false);
+        assert_eq!(s.len(), 2, "{s:?}");
+        assert!(s[0].contains("rail_beam = \"timoshenko\"") && s[1].contains("discrepancy = true"));
+        track.rail_beam = railtwin_model::RailBeamTheory::Timoshenko;
+        track.pad_length_m = 0.156;
+        assert!(suggestions(&not, &track, true).is_empty());
     }
 
     /// The board's rounds (100 %, 56 %, 33 %, 31 %) did not settle; 100 %, 4.5 %, 0.4 % did;

@@ -11,9 +11,13 @@
 //! wheelset's position over a fastener spacing. A failed fastener is local: it changes the
 //! signal of one or two wayside sensors out of many, or one stretch of an on-board record.
 //! So the term is shared, per pass and quantity:
-//! - **wayside**: `delta(r)`, `r = x_front - x_sensor` the leading wheelset's distance past
-//!   the sensor, m; hat functions at knots every half fastener spacing from the guard length
-//!   before the leading wheelset to the guard length after the last one, zero beyond;
+//! - **wayside**: `delta = sum_w phi(r + o_w)`, `r = x_front - x_sensor` the leading
+//!   wheelset's distance past the sensor, `o_w` the wheelsets' offsets (m): the track is
+//!   linear, so the error of its response to four wheels is the sum of the error of its
+//!   influence line `phi` under each. `phi` is made of hat functions every eighth of a
+//!   fastener spacing over the guard length either side of the wheel (a rail's shear
+//!   deformation is felt within a few tenths of a metre of the load: `sqrt(E I / kappa G A)`
+//!   is 0.17 m on the paper's rail), zero beyond;
 //! - **on board**: `delta(x)` periodic over the fastener spacing, `x` the wheelset's
 //!   position, m; [`ON_BOARD_HARMONICS`] sine and cosine pairs (the mean is the sensor's
 //!   offset).
@@ -35,7 +39,7 @@ use crate::result::DiscrepancyFit;
 use super::passes::PassData;
 
 /// Knot spacing of the wayside term over the fastener spacing.
-pub(super) const WAYSIDE_KNOT_FRACTION: f64 = 0.5;
+pub(super) const WAYSIDE_KNOT_FRACTION: f64 = 0.125;
 /// Sine and cosine pairs of the on-board term (the shortest period a quarter of a fastener
 /// spacing).
 pub(super) const ON_BOARD_HARMONICS: usize = 4;
@@ -50,8 +54,14 @@ pub(super) const SIGNIFICANT: f64 = 4.0;
 /// The shape of a group's term.
 #[derive(Debug, Clone, PartialEq)]
 pub(super) enum Basis {
-    /// Hat functions of `r = x_front - x_sensor`, m, at knots `r0 + j h`, `j = 0..n`.
-    Wayside { r0_m: f64, h_m: f64 },
+    /// Hat functions at knots `r0 + j h`, `j = 0..n`, of each wheelset's distance past the
+    /// sensor, `r + o` (`r = x_front - x_sensor`, `o` each of `wheel_offsets_m`; none: `r`
+    /// itself), summed, m.
+    Wayside {
+        r0_m: f64,
+        h_m: f64,
+        wheel_offsets_m: Vec<f64>,
+    },
     /// Sine and cosine pairs of the wheelset's position over `period_m`, measured from
     /// `x_ref_m` (a fastener).
     OnBoard { period_m: f64, x_ref_m: f64 },
@@ -120,26 +130,39 @@ impl Group {
     fn raw_basis_at(&self, x: f64, out: &mut Vec<(usize, f64, f64)>) {
         out.clear();
         let n = self.n_raw();
-        match self.basis {
-            Basis::Wayside { r0_m, h_m } => {
-                let u = (x - r0_m) / h_m;
-                if !(u > -1.0 && u < n as f64) {
-                    return;
-                }
-                let j = u.floor();
-                let f = u - j;
-                let j = j as i64;
-                if j >= 0 {
-                    out.push((j as usize, 1.0 - f, -1.0 / h_m));
-                }
-                if j + 1 < n as i64 {
-                    out.push(((j + 1) as usize, f, 1.0 / h_m));
+        match &self.basis {
+            Basis::Wayside {
+                r0_m,
+                h_m,
+                wheel_offsets_m,
+            } => {
+                let (r0_m, h_m) = (*r0_m, *h_m);
+                let offsets: &[f64] = if wheel_offsets_m.is_empty() {
+                    &[0.0]
+                } else {
+                    wheel_offsets_m
+                };
+                for o in offsets {
+                    let u = (x + o - r0_m) / h_m;
+                    if !(u > -1.0 && u < n as f64) {
+                        continue;
+                    }
+                    let j = u.floor();
+                    let f = u - j;
+                    let j = j as i64;
+                    if j >= 0 {
+                        out.push((j as usize, 1.0 - f, -1.0 / h_m));
+                    }
+                    if j + 1 < n as i64 {
+                        out.push(((j + 1) as usize, f, 1.0 / h_m));
+                    }
                 }
             }
             Basis::OnBoard {
                 period_m,
                 x_ref_m: _,
             } => {
+                let period_m = *period_m;
                 let w = 2.0 * std::f64::consts::PI / period_m;
                 for k in 0..n / 2 {
                     let a = w * (k + 1) as f64;
@@ -181,16 +204,16 @@ pub(super) fn groups(
             let (basis, n) = if q.is_wayside() {
                 let reach = reach_m(sc);
                 let h = WAYSIDE_KNOT_FRACTION * spacing;
-                let last = sc
-                    .vehicle
-                    .wheelset_offsets_m()
-                    .iter()
-                    .fold(0.0f64, |a, &o| a.min(o));
-                // the knots strictly inside (-reach, -last + reach): the term is zero at and
-                // beyond both ends
+                // the knots strictly inside (-reach, reach) of a wheel: the term is zero at
+                // and beyond both ends
                 let r0 = -reach + h;
-                let n = ((-last + 2.0 * reach) / h).floor() as usize - 1;
-                (Basis::Wayside { r0_m: r0, h_m: h }, n)
+                let n = (2.0 * reach / h).floor() as usize - 1;
+                let basis = Basis::Wayside {
+                    r0_m: r0,
+                    h_m: h,
+                    wheel_offsets_m: sc.vehicle.wheelset_offsets_m().to_vec(),
+                };
+                (basis, n)
             } else {
                 let x_ref = sc.track.first_fastener_x_m;
                 (
@@ -399,6 +422,7 @@ mod tests {
             basis: Basis::Wayside {
                 r0_m: -1.0,
                 h_m: 0.5,
+                wheel_offsets_m: Vec::new(),
             },
             first: 0,
             n,

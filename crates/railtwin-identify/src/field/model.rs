@@ -611,7 +611,7 @@ impl<'a> FieldModel<'a> {
             for j in 0..nu {
                 let row = pd.offset + s * nu + j;
                 for &(k, b, _) in &term.basis[j] {
-                    jac[(row, term.group.first + k)] = b;
+                    jac[(row, term.group.first + k)] += b;
                 }
                 let (_, slope) = term.value(theta, j);
                 if let Some(i) = lay.clock[p] {

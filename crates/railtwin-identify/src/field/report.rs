@@ -77,7 +77,12 @@ pub(super) fn assemble(o: Outcome) -> (Identification, FieldReport) {
         huber,
         &mut warnings,
     );
-    let adequacy = adequacy::assess(&o.checks, &sensors);
+    let mut adequacy = adequacy::assess(&o.checks, &sensors);
+    adequacy.suggestions = adequacy::suggestions(
+        &adequacy,
+        &set.experiments[0].scenario.track,
+        o.settings.discrepancy,
+    );
     warnings.extend(adequacy.reasons.iter().cloned());
     let (residual_rms, n_used) = residual_rms(o.rows, o.wts, o.pred);
     let (fitted, measured) = signals(set, passes, o.pred);
