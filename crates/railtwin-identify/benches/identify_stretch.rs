@@ -9,7 +9,10 @@
 //! CoV 10 %, speed +2 %, clock 0.05 s, gains +-5 %, offsets, car body +25 %) with the field
 //! method, with every nuisance estimated and with none, and on board only (`-- field
 //! on-board`: that row alone; `-- field wayside`: the two wayside rows alone), and prints
-//! the table of the README's field section.
+//! the table of the README's field section; `... -- model-form` runs the two speed targets
+//! of model-form error: the wayside case (a Timoshenko rail on 0.156 m pads, an off-nominal
+//! vehicle, fitted with the paper's model; target 90 s) and a 90 m on-board pass of one
+//! wheelset (speed 1.5 % off, car body +20 %, a 4-element rail; target 120 s).
 
 use std::time::Instant;
 
@@ -34,6 +37,10 @@ struct Row {
     wall_s: f64,
 }
 
+/// Synthetic data in a temporary directory, loaded through its experiment file, and the
+/// truth.
+type ExperimentData = (tempfile::TempDir, ExperimentSet, synth::SynthData);
+
 /// Synthetic data of the stretch with these failures, written to a temporary directory and
 /// loaded back through its experiment file.
 fn synthesize(
@@ -42,14 +49,13 @@ fn synthesize(
     noise: f64,
     seed: u64,
     field: FieldEffects,
-) -> (tempfile::TempDir, ExperimentSet, synth::SynthData) {
+) -> ExperimentData {
     let mut sc = synth::stretch_scenario();
     sc.track.failed_fasteners = failed
         .iter()
         .map(|&(x_m, gamma)| FailedFastener { x_m, gamma })
         .collect();
-    let dir = tempfile::tempdir().unwrap();
-    let spec = SynthSpec {
+    synthesize_spec(SynthSpec {
         scenario: sc,
         sensors,
         rate_hz: 1000.0,
@@ -58,7 +64,12 @@ fn synthesize(
         search_x_m: (STRETCH_FROM_M, STRETCH_TO_M),
         declare_noise: false,
         field,
-    };
+    })
+}
+
+/// The data of `spec`, written to a temporary directory and loaded back.
+fn synthesize_spec(spec: SynthSpec) -> ExperimentData {
+    let dir = tempfile::tempdir().unwrap();
     let data = synth::synthesize(&spec).unwrap();
     synth::write(dir.path(), &spec, &data).unwrap();
     let set = ExperimentSet::load(&dir.path().join("experiment.toml")).unwrap();
@@ -139,6 +150,16 @@ fn on_board() -> Vec<Sensor> {
     synth::on_board_sensors(&[0, 3])
 }
 
+/// `set` fitted with the field method, and the wall time, s.
+fn fit_field(set: &mut ExperimentSet) -> (railtwin_identify::IdentifyResult, f64) {
+    set.search.method = Method::Field;
+    let opts = Options::from_set(set);
+    let t0 = Instant::now();
+    let model = InProcessModel::new(set);
+    let r = identify(set, &model, &opts).unwrap().result;
+    (r, t0.elapsed().as_secs_f64())
+}
+
 /// One field-method run on field-like data: prints a table row.
 fn field_row(
     label: &str,
@@ -148,13 +169,8 @@ fn field_row(
     field: FieldEffects,
 ) {
     let (_dir, mut set, data) = synthesize(&FAILED_FIELD, sensors, 0.02, seed, field);
-    set.search.method = Method::Field;
     set.search.field.switches = switches;
-    let opts = Options::from_set(&set);
-    let t0 = Instant::now();
-    let model = InProcessModel::new(&set);
-    let r = identify(&set, &model, &opts).unwrap().result;
-    let wall_s = t0.elapsed().as_secs_f64();
+    let (r, wall_s) = fit_field(&mut set);
     let f = r.field.as_ref().unwrap();
     let t = &data.truth;
     let found = FAILED_FIELD
@@ -240,7 +256,73 @@ fn field_table() {
     );
 }
 
+/// One field-method fit with the defaults: what it found against `failed`, its wall time
+/// against `target_s`.
+fn model_form_row(label: &str, failed: &[(f64, f64)], made: ExperimentData, target_s: f64) {
+    let (_dir, mut set, _data) = made;
+    let (r, wall_s) = fit_field(&mut set);
+    let f = r.field.as_ref().unwrap();
+    let found: Vec<String> = failed
+        .iter()
+        .filter_map(|&(x, g)| {
+            r.detections
+                .iter()
+                .find(|d| (d.x_m - x).abs() < 1e-6)
+                .map(|d| format!("{x} m {:.3} (true {g})", d.gamma))
+        })
+        .collect();
+    let false_det = r.detections.len() - found.len();
+    let a = f.adequacy.as_ref().unwrap();
+    println!(
+        "| {label} | {}/{}: {} | {false_det} | {:.3} | {} | {wall_s:.1} (target {target_s}: {}) |",
+        found.len(),
+        failed.len(),
+        found.join(", "),
+        f.healthy_scatter,
+        match (a.model_explains_data, a.detections_reliable) {
+            (true, _) => "explained",
+            (false, true) => "not explained, detections reliable",
+            (false, false) => "not explained, detections not reliable",
+        },
+        if wall_s <= target_s { "ok" } else { "SLOWER" }
+    );
+}
+
+/// The speed targets of model-form error (see the module's doc).
+fn model_form_table() {
+    println!("| case | failures found | false detections | healthy spread | adequacy | wall s |");
+    println!("|---|---|---|---|---|---|");
+    let failed = [(58.95, 0.6), (78.95, 0.8)];
+    let field = FieldEffects {
+        scatter_cov: 0.1,
+        scatter_failed: false,
+        ..FieldEffects::default().with_model_form_error()
+    };
+    model_form_row(
+        "wayside, model-form error, the paper's model",
+        &failed,
+        synthesize(&failed, wayside(5), 0.02, 1, field),
+        90.0,
+    );
+    let failed = [(58.95, 0.6), (95.2, 0.8)];
+    let mut spec = synth::line_spec(90.0, &failed, 1);
+    spec.scenario.irregularity = None;
+    spec.sensors = synth::on_board_sensors(&[0]);
+    spec.field.speed_factor = 1.015;
+    spec.field.carbody_mass_factor = 1.2;
+    model_form_row(
+        "on board, one wheelset, 90 m, speed 1.5 % off, car body +20 %",
+        &failed,
+        synthesize_spec(spec),
+        120.0,
+    );
+}
+
 fn main() {
+    if std::env::args().any(|a| a == "model-form") {
+        model_form_table();
+        return;
+    }
     if std::env::args().any(|a| a == "field") {
         field_table();
         return;

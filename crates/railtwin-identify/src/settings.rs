@@ -57,7 +57,7 @@ pub struct FieldSettings {
     /// Fit a model-form discrepancy term per pass and quantity (the experiment file's
     /// `search.discrepancy`; [`crate::field`]'s `discrepancy` module): what the model's
     /// physics get wrong the same way at every sensor of a kind is carried by the term, not
-    /// by the supports and the nuisances, and reported.
+    /// by the supports and the nuisances, and reported. On by default.
     pub discrepancy: bool,
 }
 

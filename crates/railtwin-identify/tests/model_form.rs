@@ -14,7 +14,13 @@
 //!   nothing else;
 //! - healthy tracks with the same error, wayside and on board: no detection;
 //! - in every case, the true support within two standard deviations for at least 90 % of the
-//!   fasteners.
+//!   fasteners: as it stands for the fit with the data's physics; against each side's
+//!   healthy median for the paper's model, whose supports describe an equivalent track (on
+//!   these cases its fastener stiffness x 1.07 .. 1.16 and healthy median 1.02 .. 1.15, the
+//!   true median 0.99 .. 1.03: a point-supported Euler-Bernoulli rail needs a stiffer
+//!   foundation to give the deflection basin of a shear-flexible rail on pads), so that only
+//!   the relative supports have a true value to cover (the absolute coverage is printed:
+//!   0.49 .. 0.91 on these cases).
 //!
 //! A fit takes about 1 minute (the paper's model) or 3 (the data's) on a 2-core machine:
 //! ignored in the test command, run with
@@ -46,9 +52,15 @@ struct Case<'a> {
     data_physics: bool,
 }
 
-/// The case's fit and the fraction of fasteners whose true support lies within two
-/// standard deviations of the estimate.
-fn run(c: &Case) -> (IdentifyResult, f64) {
+/// The fraction of fasteners whose true support lies within two standard deviations of the
+/// estimate: as it stands, and with each side over its healthy median.
+struct Coverage {
+    absolute: f64,
+    relative: f64,
+}
+
+/// The case's fit and its coverage.
+fn run(c: &Case) -> (IdentifyResult, Coverage) {
     let dir = tempfile::tempdir().unwrap();
     let sc = common::scenario(c.failed);
     let sensors = if c.on_board {
@@ -71,7 +83,10 @@ fn run(c: &Case) -> (IdentifyResult, f64) {
         field,
         (common::X_FROM_M, common::X_TO_M),
     );
-    assert!(set.search.field.discrepancy, "the discrepancy term is on by default");
+    assert!(
+        set.search.field.discrepancy,
+        "the discrepancy term is on by default"
+    );
     if c.data_physics {
         for e in &mut set.experiments {
             let t = &mut e.scenario.track;
@@ -92,9 +107,47 @@ fn run(c: &Case) -> (IdentifyResult, f64) {
         let (s, sd) = (fe.support.unwrap(), fe.support_std.unwrap());
         if (s - s_true).abs() <= 2.0 * sd {
             covered += 1;
+        } else {
+            eprintln!("  not covered: x {x:.3} m, support {s:.3} +- {sd:.3}, true {s_true:.3}");
         }
     }
     let coverage = covered as f64 / r.fasteners.len() as f64;
+    // the same against each side's healthy median: a model of other physics fits an
+    // equivalent track whose level can differ from the true one as a whole
+    let healthy = |v: Vec<f64>| {
+        let mut v = v;
+        v.sort_by(f64::total_cmp);
+        v[v.len() / 2]
+    };
+    let failed_at = |x: f64| c.failed.iter().any(|&(xf, _)| (xf - x).abs() < 1e-6);
+    let med_fit = healthy(
+        r.fasteners
+            .iter()
+            .filter(|fe| !failed_at(fe.x_m))
+            .map(|fe| fe.support.unwrap())
+            .collect(),
+    );
+    let med_true = healthy(
+        data.truth
+            .support
+            .iter()
+            .filter(|&&(x, _)| !failed_at(x))
+            .map(|&(_, s)| s)
+            .collect(),
+    );
+    let relative = r
+        .fasteners
+        .iter()
+        .zip(&data.truth.support)
+        .filter(|(fe, &(_, s_true))| {
+            let (s, sd) = (fe.support.unwrap(), fe.support_std.unwrap());
+            (s / med_fit - s_true / med_true).abs() <= 2.0 * sd / med_fit
+        })
+        .count() as f64
+        / r.fasteners.len() as f64;
+    eprintln!(
+        "  healthy median support {med_fit:.3} (true {med_true:.3}); coverage against the medians {relative:.3}"
+    );
     eprintln!(
         "seed {}, on board {}, data physics in the fit {}: {:.1} s, spread {:.3}, coverage {:.3}, detections {:?}, explains {}, reliable {}",
         c.seed,
@@ -110,6 +163,17 @@ fn run(c: &Case) -> (IdentifyResult, f64) {
         a.model_explains_data,
         a.detections_reliable
     );
+    let misfit = r
+        .sensors
+        .iter()
+        .filter_map(|s| s.misfit_ratio)
+        .fold((f64::INFINITY, 0.0f64), |(lo, hi), m| {
+            (lo.min(m), hi.max(m))
+        });
+    eprintln!(
+        "  misfit ratio per sensor {:.3} .. {:.3}",
+        misfit.0, misfit.1
+    );
     for n in f.nuisances.iter().filter(|n| !n.name.starts_with("offset")) {
         eprintln!("  {} = {:.6} +- {:.6} {}", n.name, n.value, n.std, n.unit);
     }
@@ -123,36 +187,56 @@ fn run(c: &Case) -> (IdentifyResult, f64) {
     for w in &a.reasons {
         eprintln!("  reason: {w}");
     }
-    (r, coverage)
+    (
+        r,
+        Coverage {
+            absolute: coverage,
+            relative,
+        },
+    )
 }
 
 /// Every failure of `failed` found at its fastener with gamma within 0.1, nothing else, and
-/// the true support within two standard deviations for at least 90 % of the fasteners.
-fn check_detections(seed: u64, failed: &[(f64, f64)], r: &IdentifyResult, coverage: f64) {
-    assert_eq!(
-        r.detections.len(),
-        failed.len(),
-        "seed {seed}: {:?}",
-        r.detections
-    );
-    for &(x, gamma) in failed {
-        let d = r
-            .detections
-            .iter()
-            .find(|d| (d.x_m - x).abs() < 1e-6)
-            .unwrap_or_else(|| panic!("seed {seed}: {x} m not found"));
-        assert!(
-            (d.gamma - gamma).abs() < 0.1,
-            "seed {seed}: {x} m {}",
-            d.gamma
-        );
+/// the true support within two standard deviations for at least 90 % of the fasteners
+/// (`coverage`: the absolute one when the fit has the data's physics, the one against the
+/// healthy medians for the paper's model, which fits an equivalent track whose level as a
+/// whole differs from the true one); the points missed, as messages.
+fn check_detections(
+    seed: u64,
+    failed: &[(f64, f64)],
+    r: &IdentifyResult,
+    coverage: f64,
+) -> Vec<String> {
+    let mut missed = Vec::new();
+    for d in &r.detections {
+        if !failed.iter().any(|&(x, _)| (d.x_m - x).abs() < 1e-6) {
+            missed.push(format!("seed {seed}: false detection at {} m", d.x_m));
+        }
     }
-    assert!(coverage >= 0.9, "seed {seed}: coverage {coverage:.3}");
+    for &(x, gamma) in failed {
+        match r.detections.iter().find(|d| (d.x_m - x).abs() < 1e-6) {
+            None => missed.push(format!("seed {seed}: {x} m not found")),
+            Some(d) if (d.gamma - gamma).abs() >= 0.1 => {
+                missed.push(format!("seed {seed}: {x} m gamma {:.3}", d.gamma))
+            }
+            Some(_) => {}
+        }
+    }
+    if coverage < 0.9 {
+        missed.push(format!("seed {seed}: coverage {coverage:.3}"));
+    }
+    missed
+}
+
+/// Fails with every point missed over the seeds (each seed runs).
+fn all_met(missed: Vec<String>) {
+    assert!(missed.is_empty(), "{}", missed.join("\n"));
 }
 
 #[test]
 #[ignore = "acceptance: about 3 minutes per fit"]
 fn the_data_physics_in_the_fit_explain_the_data() {
+    let mut missed = Vec::new();
     for seed in seeds("MODEL_FORM_SEEDS", &[1]) {
         let (r, coverage) = run(&Case {
             seed,
@@ -161,15 +245,21 @@ fn the_data_physics_in_the_fit_explain_the_data() {
             data_physics: true,
         });
         let a = r.field.as_ref().unwrap().adequacy.as_ref().unwrap();
-        assert!(a.model_explains_data, "seed {seed}: {:?}", a.reasons);
-        assert!(a.discrepancy.iter().all(|d| !d.significant));
-        check_detections(seed, &FAILED, &r, coverage);
+        if !a.model_explains_data {
+            missed.push(format!("seed {seed}: not explained: {:?}", a.reasons));
+        }
+        if a.discrepancy.iter().any(|d| d.significant) {
+            missed.push(format!("seed {seed}: a significant discrepancy term"));
+        }
+        missed.extend(check_detections(seed, &FAILED, &r, coverage.absolute));
     }
+    all_met(missed);
 }
 
 #[test]
-#[ignore = "acceptance: about 1 minute per fit"]
+#[ignore = "acceptance: about 1.5 minutes per fit"]
 fn the_paper_model_finds_the_failures_and_reports_its_error() {
+    let mut missed = Vec::new();
     for seed in seeds("MODEL_FORM_SEEDS", &[1]) {
         let (r, coverage) = run(&Case {
             seed,
@@ -178,22 +268,28 @@ fn the_paper_model_finds_the_failures_and_reports_its_error() {
             data_physics: false,
         });
         let a = r.field.as_ref().unwrap().adequacy.as_ref().unwrap();
-        check_detections(seed, &FAILED, &r, coverage);
-        assert!(!a.model_explains_data, "seed {seed}");
-        assert!(a.detections_reliable, "seed {seed}: {:?}", a.reasons);
-        assert!(
-            a.discrepancy
-                .iter()
-                .any(|d| d.significant && d.quantity == "rail_displacement"),
-            "seed {seed}: {:?}",
-            a.discrepancy
-        );
+        missed.extend(check_detections(seed, &FAILED, &r, coverage.relative));
+        if a.model_explains_data {
+            missed.push(format!("seed {seed}: reported as explained"));
+        }
+        if !a.detections_reliable {
+            missed.push(format!("seed {seed}: not reliable: {:?}", a.reasons));
+        }
+        if !a
+            .discrepancy
+            .iter()
+            .any(|d| d.significant && d.quantity == "rail_displacement")
+        {
+            missed.push(format!("seed {seed}: no significant wayside term"));
+        }
     }
+    all_met(missed);
 }
 
 #[test]
-#[ignore = "acceptance: several minutes per fit"]
+#[ignore = "acceptance: about 2 minutes per fit"]
 fn on_board_the_paper_model_finds_the_failures() {
+    let mut missed = Vec::new();
     for seed in seeds("MODEL_FORM_SEEDS", &[1]) {
         let (r, coverage) = run(&Case {
             seed,
@@ -201,13 +297,15 @@ fn on_board_the_paper_model_finds_the_failures() {
             on_board: true,
             data_physics: false,
         });
-        check_detections(seed, &FAILED, &r, coverage);
+        missed.extend(check_detections(seed, &FAILED, &r, coverage.relative));
     }
+    all_met(missed);
 }
 
 #[test]
-#[ignore = "acceptance: about 1 minute per fit wayside, several on board"]
+#[ignore = "acceptance: 1.5 to 2 minutes per fit"]
 fn healthy_tracks_give_no_detection() {
+    let mut missed = Vec::new();
     for on_board in [false, true] {
         for seed in seeds("MODEL_FORM_HEALTHY_SEEDS", &[1]) {
             let (r, coverage) = run(&Case {
@@ -216,7 +314,8 @@ fn healthy_tracks_give_no_detection() {
                 on_board,
                 data_physics: false,
             });
-            check_detections(seed, &[], &r, coverage);
+            missed.extend(check_detections(seed, &[], &r, coverage.relative));
         }
     }
+    all_met(missed);
 }

@@ -274,13 +274,15 @@ pub(super) fn assess(i: &Inputs, sensors: &[SensorFit]) -> Adequacy {
             let m = s.misfit_ratio.unwrap_or(0.0);
             if m > MISFIT_LIMIT {
                 reasons.push(format!(
-                    "experiment {p}, {}: the residual is {m:.2} x the data's noise (limit {MISFIT_LIMIT:.2})",
+                    "pass {}, {}: the residual is {m:.2} x the data's noise (limit {MISFIT_LIMIT:.2})",
+                    p + 1,
                     s.column
                 ));
             }
             if s.structured == Some(true) {
                 reasons.push(format!(
-                    "experiment {p}, {}: the residual is structured, not noise (lag-1 autocorrelation {:.2}, limit {:.2}; misfit {m:.2} x the noise)",
+                    "pass {}, {}: the residual is structured, not noise (lag-1 autocorrelation {:.2}, limit {:.2}; misfit {m:.2} x the noise)",
+                    p + 1,
                     s.column,
                     s.residual_autocorrelation.unwrap_or(f64::NAN),
                     s.residual_autocorrelation_limit.unwrap_or(f64::NAN)

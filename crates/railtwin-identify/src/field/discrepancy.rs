@@ -50,6 +50,59 @@ pub(super) const PRIOR_FRACTION: f64 = 0.1;
 /// above this (`sd_j` the posterior standard deviation): for coefficients that are zero
 /// plus noise the mean is about 1, and 4 is two standard deviations on average over them all.
 pub(super) const SIGNIFICANT: f64 = 4.0;
+/// A term found within its noise after a round is dropped from the rounds that follow: its
+/// coefficients pinned at zero by a prior of this fraction of their prior standard deviation
+/// (the data's noise, not the term, then sets the supports' uncertainty, as without it).
+pub(super) const DROPPED_PRIOR_FRACTION: f64 = 1e-3;
+
+/// Which terms are still fitted, and the fit of each dropped term in the round it was
+/// dropped (what the report gives for it).
+#[derive(Debug, Clone)]
+pub(super) struct Selection {
+    pub(super) dropped: Vec<Option<DiscrepancyFit>>,
+}
+
+impl Selection {
+    pub(super) fn new(groups: &[Group]) -> Self {
+        Self {
+            dropped: vec![None; groups.len()],
+        }
+    }
+
+    pub(super) fn is_dropped(&self, g: usize) -> bool {
+        self.dropped[g].is_some()
+    }
+
+    /// Drops the terms of `fits` (a round's) within their noise that are still fitted, zeroes
+    /// their coefficients in `theta`, and returns them.
+    pub(super) fn drop_insignificant(
+        &mut self,
+        groups: &[Group],
+        fits: &[DiscrepancyFit],
+        theta: &mut DVector<f64>,
+    ) -> Vec<DiscrepancyFit> {
+        let mut out = Vec::new();
+        for (g, (group, f)) in groups.iter().zip(fits).enumerate() {
+            if self.dropped[g].is_none() && !f.significant {
+                self.dropped[g] = Some(f.clone());
+                for k in 0..group.n {
+                    theta[group.first + k] = 0.0;
+                }
+                out.push(f.clone());
+            }
+        }
+        out
+    }
+
+    /// The report's fits: the last round's for the terms still fitted, the dropped terms'
+    /// from the round they were dropped.
+    pub(super) fn report(&self, last: Vec<DiscrepancyFit>) -> Vec<DiscrepancyFit> {
+        last.into_iter()
+            .zip(&self.dropped)
+            .map(|(f, d)| d.clone().unwrap_or(f))
+            .collect()
+    }
+}
 
 /// The shape of a group's term.
 #[derive(Debug, Clone, PartialEq)]

@@ -219,8 +219,9 @@ impl Layout {
 
     /// The priors of a round: the fasteners not taken as `failed` are members of the healthy
     /// population `N(0, tau_h^2)`; the global factors `N(1, GLOBAL_FACTOR_PRIOR_SD^2)`; the
-    /// gain basis coefficients `N(0, GAIN_PRIOR_SD^2)`.
-    pub(super) fn priors(&self, failed: &[bool], tau_h: f64) -> Priors {
+    /// gain basis coefficients `N(0, GAIN_PRIOR_SD^2)`; the discrepancy coefficients
+    /// `N(0, prior_sd^2)`, those of a term `dropped` pinned at zero.
+    pub(super) fn priors(&self, failed: &[bool], tau_h: f64, dropped: &[bool]) -> Priors {
         let mut priors: Priors = Vec::new();
         for (k, f) in failed.iter().enumerate() {
             if !f {
@@ -238,9 +239,14 @@ impl Layout {
                 priors.push((first + q, 0.0, nuisance::GAIN_PRIOR_SD));
             }
         }
-        for g in &self.discrepancy {
+        for (j, g) in self.discrepancy.iter().enumerate() {
+            let sd = if dropped.get(j).copied().unwrap_or(false) {
+                g.prior_sd * super::discrepancy::DROPPED_PRIOR_FRACTION
+            } else {
+                g.prior_sd
+            };
             for k in 0..g.n {
-                priors.push((g.first + k, 0.0, g.prior_sd));
+                priors.push((g.first + k, 0.0, sd));
             }
         }
         priors
@@ -408,7 +414,7 @@ mod tests {
             theta.as_slice(),
             [0., 0., 0., 1., 1., 1., 1.02, 0.05, 1., 0., 0., 0.]
         );
-        let priors = lay.priors(&[false, true, false], 0.1);
+        let priors = lay.priors(&[false, true, false], 0.1, &[]);
         assert_eq!(
             priors,
             [

@@ -169,9 +169,14 @@ pub fn identify_field(
     let mut mesh_dy: DVector<f64> = DVector::zeros(prep.n_rows);
     // its relative change in each round
     let mut mesh_changes = Vec::new();
+    // the discrepancy terms found within their noise, dropped from the rounds after
+    let mut selection = discrepancy::Selection::new(&lay.discrepancy);
     let (pred, jac, mut cov, target) = loop {
         rounds += 1;
-        let priors = lay.priors(&failed, tau_h);
+        let dropped: Vec<bool> = (0..lay.discrepancy.len())
+            .map(|g| selection.is_dropped(g))
+            .collect();
+        let priors = lay.priors(&failed, tau_h, &dropped);
         let target = &rows.measured - &mesh_dy;
         let n_failed = failed.iter().filter(|f| **f).count();
         say(&format!(
@@ -218,6 +223,18 @@ pub fn identify_field(
         if settled || rounds >= settings.max_rounds {
             break (pred, jac, cov, target);
         }
+        let fits = discrepancy::fits(&lay.discrepancy, &theta, &cov, &|g| {
+            model.discrepancy_values(&theta, g)
+        });
+        for d in selection.drop_insignificant(&lay.discrepancy, &fits, &mut theta) {
+            say(&format!(
+                "round {rounds}: pass {}, {}: the discrepancy term is within its noise ({:.1} x, limit {}): dropped from the next rounds",
+                d.experiment + 1,
+                d.quantity,
+                d.significance,
+                discrepancy::SIGNIFICANT
+            ));
+        }
         failed = new_failed;
         tau_h = new_tau;
     };
@@ -262,9 +279,12 @@ pub fn identify_field(
             failed: &failed,
             mesh_changes: &mesh_changes,
             n_passes: passes.len(),
-            discrepancy: discrepancy::fits(&lay.discrepancy, &theta, &cov, &|g| {
-                model.discrepancy_values(&theta, g)
-            }),
+            discrepancy: selection.report(discrepancy::fits(
+                &lay.discrepancy,
+                &theta,
+                &cov,
+                &|g| model.discrepancy_values(&theta, g),
+            )),
         },
         settings,
         tau_h,
