@@ -256,10 +256,11 @@ fn field_table() {
     );
 }
 
-/// One field-method fit with the defaults: what it found against `failed`, its wall time
+/// One field-method fit with the defaults and the discrepancy term: what it found against `failed`, its wall time
 /// against `target_s`.
 fn model_form_row(label: &str, failed: &[(f64, f64)], made: ExperimentData, target_s: f64) {
     let (_dir, mut set, _data) = made;
+    set.search.field.discrepancy = true;
     let (r, wall_s) = fit_field(&mut set);
     let f = r.field.as_ref().unwrap();
     let found: Vec<String> = failed

@@ -57,7 +57,8 @@ pub struct FieldSettings {
     /// Fit a model-form discrepancy term per pass and quantity (the experiment file's
     /// `search.discrepancy`; [`crate::field`]'s `discrepancy` module): what the model's
     /// physics get wrong the same way at every sensor of a kind is carried by the term, not
-    /// by the supports and the nuisances, and reported. On by default.
+    /// by the supports and the nuisances, and reported. Off by default (the adequacy report
+    /// suggests it when the model does not explain the data).
     pub discrepancy: bool,
 }
 
@@ -76,7 +77,7 @@ impl Default for FieldSettings {
             on_board_clock: false,
             on_board_lag_search_s: 0.0,
             support_damping: true,
-            discrepancy: true,
+            discrepancy: false,
         }
     }
 }

@@ -5,7 +5,7 @@
 //! - wayside, with the model's physics switched to the data's (Timoshenko rail, pads, 4
 //!   elements per spacing): the adequacy report says the model explains the data, the
 //!   discrepancy term is not significant, both failures are found within 0.1, nothing else;
-//! - wayside, with the paper's model (and the discrepancy term, on by default): both failures
+//! - wayside, with the paper's model (and the discrepancy term, `discrepancy = true`): both failures
 //!   found within 0.1, nothing else, and the report says that the model's physics do not
 //!   explain the data (the wayside discrepancy term significant) but that the detections hold
 //!   (no other check fired);
@@ -83,10 +83,7 @@ fn run(c: &Case) -> (IdentifyResult, Coverage) {
         field,
         (common::X_FROM_M, common::X_TO_M),
     );
-    assert!(
-        set.search.field.discrepancy,
-        "the discrepancy term is on by default"
-    );
+    set.search.field.discrepancy = true;
     if c.data_physics {
         for e in &mut set.experiments {
             let t = &mut e.scenario.track;

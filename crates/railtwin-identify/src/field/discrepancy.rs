@@ -484,6 +484,44 @@ mod tests {
         }
     }
 
+    /// After a round, only the terms within their noise are dropped: their coefficients are
+    /// zeroed, a dropped term stays dropped, and the report keeps its fit of the round it
+    /// was dropped in while the others report the last round's.
+    #[test]
+    fn only_terms_within_their_noise_are_dropped() {
+        let mut a = wayside(2);
+        let mut b = wayside(3);
+        a.first = 0;
+        b.first = 2;
+        let groups = [a, b];
+        let fit = |significance: f64, peak: f64| DiscrepancyFit {
+            experiment: 0,
+            quantity: "rail_displacement".into(),
+            unit: "m".into(),
+            sensors: 1,
+            coefficients: 2,
+            peak,
+            rms: peak,
+            signal_range: 1.0,
+            peak_fraction: peak,
+            significance,
+            significant: significance > SIGNIFICANT,
+        };
+        let mut sel = Selection::new(&groups);
+        let mut theta = DVector::from_vec(vec![0.5, -0.5, 2.0, 3.0, 4.0]);
+        let dropped = sel.drop_insignificant(&groups, &[fit(1.5, 0.1), fit(9.0, 0.2)], &mut theta);
+        assert_eq!(dropped.len(), 1);
+        assert_eq!(dropped[0].significance, 1.5);
+        assert_eq!(theta.as_slice(), &[0.0, 0.0, 2.0, 3.0, 4.0]);
+        assert!(sel.is_dropped(0) && !sel.is_dropped(1));
+        // a later round: the dropped term is not dropped again, the significant one stays
+        let again = sel.drop_insignificant(&groups, &[fit(0.0, 0.0), fit(8.0, 0.3)], &mut theta);
+        assert!(again.is_empty());
+        let report = sel.report(vec![fit(0.0, 0.0), fit(8.0, 0.3)]);
+        assert_eq!((report[0].significance, report[0].peak), (1.5, 0.1));
+        assert_eq!((report[1].significance, report[1].peak), (8.0, 0.3));
+    }
+
     /// The hat functions: two at most are non-zero, they sum to 1 inside the knots, their
     /// slopes are the finite difference of the values, and nothing is left outside.
     #[test]
