@@ -187,6 +187,26 @@ def test_synthesize_equals_railtwin_synth_and_identify_finds_the_failure(railtwi
     assert j["detections"][0]["x_m"] == d.x_m and len(j["fasteners"]) == len(r.x_m)
 
 
+def test_synthesize_with_model_form_error_equals_railtwin_synth(railtwin_cli, tmp_path):
+    # the model-form options reach the same data as the CLI's: a Timoshenko rail on pads,
+    # an off-nominal vehicle (one factor overridden), a rail profile given with an error
+    sc = railtwin.Scenario.from_dict({"track": {"x_start_m": -9.8, "x_end_m": 80.2, "failed_fasteners": []},
+                                      "run": {"x_front_start_m": 40.0, "distance_m": 12.0}})
+    (tmp_path / "sc.toml").write_text(sc.to_toml())
+    railtwin.synthesize(sc, out=tmp_path / "py", failed=[(46.45, 0.6)], wayside_every=4, from_m=45.2,
+                        to_m=48.95, seed=2, model_form_error=True, wheelset_mass_factor=1.1,
+                        spectrum="german-low", profile_noise_m=5e-5, profile_shift_m=0.05)
+    subprocess.run([railtwin_cli, "synth", "--scenario", str(tmp_path / "sc.toml"), "--failed", "46.45:0.6",
+                    "--wayside-every", "4", "--from", "45.2", "--to", "48.95", "--seed", "2",
+                    "--model-form-error", "--wheelset-mass-factor", "1.1", "--spectrum", "german-low",
+                    "--profile-noise-m", "5e-5", "--profile-shift-m", "0.05",
+                    "--out", str(tmp_path / "cli")], check=True, capture_output=True)
+    for f in ["measurements.csv", "experiment.toml", "truth.json"]:
+        assert (tmp_path / "py" / f).read_text() == (tmp_path / "cli" / f).read_text(), f
+    # the data are not the paper's model: the experiment file keeps the paper's rail
+    assert "timoshenko" not in (tmp_path / "py" / "experiment.toml").read_text()
+
+
 @pytest.mark.parametrize("kwargs, words", [
     (dict(sensors=["rail_displacement@"]), ["sensors[0]", "is not a position"]),
     (dict(sensors=["speed#1"]), ["sensors[0]", "allowed rail_displacement"]),
@@ -196,6 +216,8 @@ def test_synthesize_equals_railtwin_synth_and_identify_finds_the_failure(railtwi
     (dict(wayside_every=5, failed=[(65.2, 1.5)]), ["track.failed_fasteners[0].gamma = 1.5"]),
     (dict(wayside_every=5, speed_factor=3.0), ["--speed-factor: 3", "0.5 ..= 1.5"]),
     (dict(wayside_every=5, dead=["nope"]), ["--dead: no sensor column 'nope'"]),
+    (dict(wayside_every=5, data_rail_beam="rubber"), ["data_rail_beam", "rubber"]),
+    (dict(wayside_every=5, spectrum="bumpy"), ["spectrum", "unknown spectrum", "german-low"]),
 ])
 def test_bad_synthesize_arguments_raise(kwargs, words):
     with pytest.raises(railtwin.BadInputError) as e:

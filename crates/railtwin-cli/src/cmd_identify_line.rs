@@ -88,8 +88,9 @@ fastener scatter, and the map loses most of its power: see the README).
 Outputs (DIR):
   fasteners.csv   x_m, segment, support (1 = nominal), support_std, gamma, gamma_std, z,
                   p_fail, detected: one row per fastener (pandas.read_csv reads it)
-  segments.csv    per segment: its core, detections, healthy spread, runs, wall time, and
-                  the error of a segment that failed (its fasteners are then missing)
+  segments.csv    per segment: its core, detections, healthy spread, runs, wall time,
+                  whether the model explains its data and its detections hold, and the
+                  error of a segment that failed (its fasteners are then missing)
   summary.json    detections, detections per 100 m, the pass's nuisances with their
                   standard deviations, totals, warnings
   map.png         support along the line (km) with its +-2 std band and the detections
@@ -251,10 +252,16 @@ pub fn run(args: IdentifyLineArgs) -> Result<(), CliError> {
         "results: {}/fasteners.csv, segments.csv, summary.json",
         args.out.display()
     );
-    if !r.warnings.is_empty() {
+    no_failed_segment(&r)
+}
+
+/// The exit of a finished map: an error when segments failed (their fasteners are missing),
+/// success otherwise (the adequacy warnings are printed, not failures).
+pub(crate) fn no_failed_segment(r: &LineResult) -> Result<(), CliError> {
+    let failed = r.segments.iter().filter(|s| s.error.is_some()).count();
+    if failed > 0 {
         return Err(CliError::Other(format!(
-            "{} segment(s) failed (see segments.csv); the others are in the map",
-            r.segments.iter().filter(|s| s.error.is_some()).count()
+            "{failed} segment(s) failed (see segments.csv); the others are in the map"
         )));
     }
     Ok(())

@@ -8,7 +8,9 @@ use railtwin_identify::line_follow::{self, FollowSettings};
 use railtwin_identify::Method;
 
 use crate::cmd_identify::cli_error;
-use crate::cmd_identify_line::{draw_map, print_summary, Bars, IdentifyLineArgs};
+use crate::cmd_identify_line::{
+    draw_map, no_failed_segment, print_summary, Bars, IdentifyLineArgs,
+};
 use crate::CliError;
 
 pub fn run(args: &IdentifyLineArgs, settings: &LineSettings) -> Result<(), CliError> {
@@ -69,11 +71,5 @@ pub fn run(args: &IdentifyLineArgs, settings: &LineSettings) -> Result<(), CliEr
         "results: {}/fasteners.csv, segments.csv, summary.json, segments/",
         args.out.display()
     );
-    if !r.warnings.is_empty() {
-        return Err(CliError::Other(format!(
-            "{} segment(s) failed (see segments.csv); the others are in the map",
-            r.segments.iter().filter(|s| s.error.is_some()).count()
-        )));
-    }
-    Ok(())
+    no_failed_segment(r)
 }

@@ -657,7 +657,7 @@ pub fn render(input: &ReportInput) -> Result<String, CliError> {
 
     // Segments.
     if let Some((head, rows)) = &segments {
-        h.push_str("<h2>Segments: fit quality</h2><p>From segments.csv: each segment's core (m), detections, healthy spread of support, test threshold, forward runs and wall time (s); a failed segment's error in its last column (its fasteners are missing from the map).</p>");
+        h.push_str("<h2>Segments: fit quality</h2><p>From segments.csv: each segment's core (m), detections, healthy spread of support, test threshold, forward runs and wall time (s), whether the model explains its data and whether its detections hold (model_explains_data, detections_reliable); a failed segment's error in its last column (its fasteners are missing from the map).</p>");
         h.push_str(&table("segments", head, rows, "segment"));
     }
     // Nuisances and the run's settings.

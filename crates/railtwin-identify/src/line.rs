@@ -216,6 +216,11 @@ pub struct SharedNuisances {
     /// Factor on the rail's stated bending stiffness (its Young's modulus).
     #[serde(default = "one")]
     pub bending_factor: f64,
+    /// Factors on the stated wheelset mass and Hertz constant.
+    #[serde(default = "one")]
+    pub wheelset_mass_factor: f64,
+    #[serde(default = "one")]
+    pub hertz_factor: f64,
     /// Per sensor (the experiment's order): gain and offset (quantity's unit).
     pub gains: Vec<f64>,
     pub offsets: Vec<f64>,
@@ -281,6 +286,15 @@ pub struct SegmentOutcome {
     /// The segment's nuisance estimates (pilots only).
     pub nuisances: Vec<NuisanceEstimate>,
     pub warnings: Vec<String>,
+    /// The fit's adequacy ([`crate::result::Adequacy`]): whether the model explains the
+    /// segment's data, and whether its detections hold (`None`: not fitted).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub model_explains_data: Option<bool>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub detections_reliable: Option<bool>,
+    /// The adequacy's reasons (a subset of `warnings`).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub adequacy_reasons: Vec<String>,
     pub forward_runs: u64,
     pub sensitivity_columns: u64,
     pub wall_s: f64,
@@ -319,6 +333,9 @@ impl SegmentOutcome {
             z_threshold: f64::NAN,
             nuisances: Vec::new(),
             warnings: Vec::new(),
+            model_explains_data: None,
+            detections_reliable: None,
+            adequacy_reasons: Vec::new(),
             forward_runs: 0,
             sensitivity_columns: 0,
             wall_s: 0.0,
@@ -462,6 +479,8 @@ pub fn stated(set: &ExperimentSet) -> SharedNuisances {
         stiffness_factor: 1.0,
         damping_factor: 1.0,
         bending_factor: 1.0,
+        wheelset_mass_factor: 1.0,
+        hertz_factor: 1.0,
         gains: vec![1.0; e.sensors.len()],
         offsets: vec![0.0; e.sensors.len()],
         estimates: Vec::new(),
@@ -612,6 +631,8 @@ pub fn segment_set(
         sc.track.fastener_stiffness_n_per_m *= shared.stiffness_factor;
         sc.track.fastener_damping_n_s_per_m *= shared.damping_factor;
         sc.track.rail_youngs_modulus_pa *= shared.bending_factor;
+        sc.vehicle.wheelset_mass_kg *= shared.wheelset_mass_factor;
+        sc.contact.hertz_constant_n_per_m1_5 *= shared.hertz_factor;
     }
     sc.validate().map_err(|source| IdentifyError::BadScenario {
         path: set.path.clone(),
@@ -816,6 +837,11 @@ pub fn fit_segment(
                 n.value += clock_shift;
             }
             out.warnings = report.warnings;
+            if let Some(a) = &report.adequacy {
+                out.model_explains_data = Some(a.model_explains_data);
+                out.detections_reliable = Some(a.detections_reliable);
+                out.adequacy_reasons = a.reasons.clone();
+            }
             out.forward_runs = r.forward_runs;
             out.sensitivity_columns = r.sensitivity_columns;
         }
@@ -886,6 +912,12 @@ pub fn combine_pilots(
             "rail_youngs_modulus_pa" => {
                 out.bending_factor = est.value / sc.track.rail_youngs_modulus_pa
             }
+            "wheelset_mass_kg" => {
+                out.wheelset_mass_factor = est.value / sc.vehicle.wheelset_mass_kg
+            }
+            "hertz_constant_n_per_m1_5" => {
+                out.hertz_factor = est.value / sc.contact.hertz_constant_n_per_m1_5
+            }
             other => {
                 let col = |prefix: &str| {
                     other
@@ -920,6 +952,52 @@ pub fn combine_pilots(
     out
 }
 
+/// The line's warnings on its segments' adequacy: the segments whose data the model does not
+/// explain, those among them whose detections are not reliable (with the first reason of
+/// each), and what follows for the map. None when every fitted segment is explained.
+pub fn adequacy_warnings(segments: &[SegmentOutcome]) -> Vec<String> {
+    let range = |s: &SegmentOutcome| {
+        format!(
+            "{} ({:.1} .. {:.1} m)",
+            s.plan.index, s.plan.core_from_m, s.plan.core_to_m
+        )
+    };
+    let fitted = segments
+        .iter()
+        .filter(|s| s.model_explains_data.is_some())
+        .count();
+    let unreliable: Vec<&SegmentOutcome> = segments
+        .iter()
+        .filter(|s| s.detections_reliable == Some(false))
+        .collect();
+    let unexplained = segments
+        .iter()
+        .filter(|s| s.model_explains_data == Some(false))
+        .count();
+    let mut out = Vec::new();
+    if !unreliable.is_empty() {
+        let list: Vec<String> = unreliable
+            .iter()
+            .map(|s| {
+                let why = s.adequacy_reasons.first().map_or("", String::as_str);
+                format!("{}: {why}", range(s))
+            })
+            .collect();
+        out.push(format!(
+            "the model does not explain the data of {} of {fitted} segment(s), and their detections are not reliable (a failure there may be missed or a healthy fastener taken as failed; segments.csv, detections_reliable): {}",
+            unreliable.len(),
+            list.join("; ")
+        ));
+    }
+    let only_term = unexplained - unreliable.len().min(unexplained);
+    if only_term > 0 {
+        out.push(format!(
+            "in {only_term} of {fitted} segment(s) only the discrepancy terms fired: the model's physics leave an error, which the terms carry; the detections there hold"
+        ));
+    }
+    out
+}
+
 /// Stitches the segments' outcomes into the line's map (one per segment, the pilots'
 /// among them; of two for the same segment the first is kept, with a warning).
 pub fn stitch(
@@ -939,6 +1017,7 @@ pub fn stitch(
             n_given - segments.len()
         ));
     }
+    warnings.extend(adequacy_warnings(&segments));
     let mut fasteners = Vec::new();
     let mut detections = Vec::new();
     for s in &segments {
@@ -997,7 +1076,9 @@ pub fn needs_pilots(set: &ExperimentSet, settings: &LineSettings) -> bool {
             || s.offsets
             || s.fastener_stiffness
             || s.fastener_damping
-            || s.rail_bending)
+            || s.rail_bending
+            || s.wheelset_mass
+            || s.hertz)
 }
 
 /// The pilot segments of a line of `n_segments` (their indices; none when the file
@@ -1166,12 +1247,13 @@ impl LineResult {
     /// segments.csv: one row per segment (the error of a failed one in its last column).
     pub fn segments_csv(&self) -> String {
         let mut out = String::from(
-            "segment,core_from_m,core_to_m,fasteners,detections,healthy_scatter,z_threshold,forward_runs,sensitivity_columns,wall_s,pilot,error\n",
+            "segment,core_from_m,core_to_m,fasteners,detections,healthy_scatter,z_threshold,forward_runs,sensitivity_columns,wall_s,pilot,model_explains_data,detections_reliable,error\n",
         );
+        let flag = |b: Option<bool>| b.map_or(String::new(), |b| b.to_string());
         for s in &self.segments {
             let err = s.error.as_deref().unwrap_or("").replace('"', "'");
             out += &format!(
-                "{},{},{},{},{},{},{},{},{},{},{},\"{}\"\n",
+                "{},{},{},{},{},{},{},{},{},{},{},{},{},\"{}\"\n",
                 s.plan.index,
                 s.plan.core_from_m,
                 s.plan.core_to_m,
@@ -1183,6 +1265,8 @@ impl LineResult {
                 s.sensitivity_columns,
                 s.wall_s,
                 self.pilot_segments.contains(&s.plan.index),
+                flag(s.model_explains_data),
+                flag(s.detections_reliable),
                 err
             );
         }
@@ -1208,6 +1292,57 @@ impl LineResult {
 mod tests {
     use super::*;
     use statrs::distribution::{ContinuousCDF, Normal};
+
+    /// The adequacy warnings: none when every fitted segment is explained (or not fitted);
+    /// the segments whose detections are not reliable named with their range and first
+    /// reason, counted over the fitted ones; those where only the discrepancy terms fired
+    /// counted apart.
+    #[test]
+    fn adequacy_warnings_name_the_unreliable_segments() {
+        let seg = |index: usize, explained: Option<bool>, reliable: Option<bool>| {
+            let plan = SegmentPlan {
+                index,
+                core_from_m: 40.0 + 50.0 * index as f64,
+                core_to_m: 90.0 + 50.0 * index as f64,
+                search_from_m: 40.0 + 50.0 * index as f64,
+                search_to_m: 90.0 + 50.0 * index as f64,
+                core_fasteners: 80,
+                last: false,
+            };
+            SegmentOutcome {
+                model_explains_data: explained,
+                detections_reliable: reliable,
+                adequacy_reasons: if explained == Some(false) {
+                    vec![format!("reason of {index}")]
+                } else {
+                    Vec::new()
+                },
+                ..SegmentOutcome::empty(&plan)
+            }
+        };
+        let fine = [seg(0, Some(true), Some(true)), seg(1, None, None)];
+        assert!(adequacy_warnings(&fine).is_empty());
+        let w = adequacy_warnings(&[
+            seg(0, Some(true), Some(true)),
+            seg(1, Some(false), Some(false)),
+            seg(2, Some(false), Some(true)),
+            seg(3, Some(false), Some(false)),
+        ]);
+        assert_eq!(w.len(), 2, "{w:?}");
+        assert!(w[0].contains("2 of 4 segment(s)"), "{}", w[0]);
+        assert!(
+            w[0].contains("1 (90.0 .. 140.0 m): reason of 1"),
+            "{}",
+            w[0]
+        );
+        assert!(
+            w[0].contains("3 (190.0 .. 240.0 m): reason of 3"),
+            "{}",
+            w[0]
+        );
+        assert!(!w[0].contains("reason of 2"), "{}", w[0]);
+        assert!(w[1].starts_with("in 1 of 4 segment(s) only the discrepancy terms fired"));
+    }
 
     /// The per-km threshold is that of one km's fasteners whatever the line's length; the
     /// per-line one grows with it.

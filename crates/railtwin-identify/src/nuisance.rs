@@ -11,12 +11,21 @@
 //! | fastener stiffness | global | 0.6 .. 1.4 x | factor on `track.fastener_stiffness_n_per_m` |
 //! | fastener damping | global | 0.4 .. 2.5 x | factor on `track.fastener_damping_n_s_per_m` |
 //! | rail bending stiffness | global | 0.5 .. 1.5 x | factor on `track.rail_youngs_modulus_pa` |
+//! | wheelset (unsprung) mass | per pass with on-board sensors | 0.8 .. 1.2 x | factor on `vehicle.wheelset_mass_kg` |
+//! | Hertz constant | per pass with on-board sensors | 0.5 .. 1.5 x | factor on `contact.hertz_constant_n_per_m1_5` |
 //!
 //! The rail bending stiffness is the effective one of the model's beam: a real rail's shear
 //! deformation and pads of finite length make the deflection basin under a wheel deeper and
 //! narrower than the paper's Euler-Bernoulli rail on point supports gives with the same
 //! bending stiffness, and a lower `E I` of the model's beam is what reproduces most of it
 //! (the rest is the discrepancy term's, [`crate::field`]).
+//!
+//! The wheelset mass and the Hertz constant (off unless switched on) are what an on-board
+//! record sees of the vehicle beyond its load: the wheel/rail force and the wheelset's
+//! acceleration at the sleeper-passing frequency are set by the unsprung mass bouncing on
+//! the contact spring over the rail's moving stiffness, and a worn wheel's contact is
+//! softer than the nominal one. A wayside sensor sees the quasi-static wheel load, which
+//! neither changes, so they are estimated only for passes with on-board sensors.
 //!
 //! A common gain of all sensors moves every signal like the axle load (and, weakly, like the
 //! fastener stiffness): the relative gains are constrained to average 1, so that the load is
@@ -26,7 +35,7 @@ use railtwin_model::Scenario;
 use serde::{Deserialize, Serialize};
 
 /// Which nuisance parameters are estimated (the experiment file's `[nuisance]` table; every
-/// key defaults to `true` but `rail_bending`, which is `false`).
+/// key defaults to `true` but `rail_bending`, `wheelset_mass` and `hertz`, which are `false`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct NuisanceSwitches {
@@ -47,6 +56,11 @@ pub struct NuisanceSwitches {
     /// Global: the rail's effective bending stiffness (in-process model only; off unless
     /// switched on).
     pub rail_bending: bool,
+    /// Per pass with on-board sensors: the wheelset (unsprung) mass (off unless switched on).
+    pub wheelset_mass: bool,
+    /// Per pass with on-board sensors: the Hertz constant of the wheel/rail contact (off
+    /// unless switched on).
+    pub hertz: bool,
 }
 
 impl Default for NuisanceSwitches {
@@ -60,6 +74,8 @@ impl Default for NuisanceSwitches {
             fastener_stiffness: true,
             fastener_damping: true,
             rail_bending: false,
+            wheelset_mass: false,
+            hertz: false,
         }
     }
 }
@@ -76,6 +92,8 @@ impl NuisanceSwitches {
             fastener_stiffness: on,
             fastener_damping: on,
             rail_bending: on,
+            wheelset_mass: on,
+            hertz: on,
         }
     }
 }
@@ -95,6 +113,16 @@ pub const BENDING_FACTOR_RANGE: (f64, f64) = (0.5, 1.5);
 /// Prior standard deviation of the rail bending stiffness factor: the effective bending
 /// stiffness of the model's beam within +-30 % of the rail's as two standard deviations.
 pub const BENDING_FACTOR_PRIOR_SD: f64 = 0.15;
+/// Bounds of the wheelset (unsprung) mass factor.
+pub const WHEELSET_MASS_FACTOR_RANGE: (f64, f64) = (0.8, 1.2);
+/// Prior standard deviation of the wheelset mass factor: a wheelset's mass is known from
+/// its drawings within +-10 % (two standard deviations).
+pub const WHEELSET_MASS_PRIOR_SD: f64 = 0.05;
+/// Bounds of the Hertz constant factor.
+pub const HERTZ_FACTOR_RANGE: (f64, f64) = (0.5, 1.5);
+/// Prior standard deviation of the Hertz constant factor: worn wheel and rail profiles
+/// change the contact's constant by up to +-20 % (two standard deviations).
+pub const HERTZ_PRIOR_SD: f64 = 0.1;
 /// Prior standard deviation of the global stiffness and damping factors (the issue's +-30 %
 /// as two standard deviations).
 pub const GLOBAL_FACTOR_PRIOR_SD: f64 = 0.15;
@@ -114,6 +142,10 @@ pub struct PassPhysics {
     pub damping_factor: f64,
     /// Factor on the rail's bending stiffness (its Young's modulus).
     pub bending_factor: f64,
+    /// Factor on the wheelset (unsprung) mass.
+    pub wheelset_mass_factor: f64,
+    /// Factor on the Hertz constant.
+    pub hertz_factor: f64,
 }
 
 impl Default for PassPhysics {
@@ -124,6 +156,8 @@ impl Default for PassPhysics {
             stiffness_factor: 1.0,
             damping_factor: 1.0,
             bending_factor: 1.0,
+            wheelset_mass_factor: 1.0,
+            hertz_factor: 1.0,
         }
     }
 }
@@ -142,5 +176,7 @@ pub fn apply(sc: &Scenario, p: &PassPhysics) -> Scenario {
     s.track.fastener_stiffness_n_per_m *= p.stiffness_factor;
     s.track.fastener_damping_n_s_per_m *= p.damping_factor;
     s.track.rail_youngs_modulus_pa *= p.bending_factor;
+    s.vehicle.wheelset_mass_kg *= p.wheelset_mass_factor;
+    s.contact.hertz_constant_n_per_m1_5 *= p.hertz_factor;
     s
 }

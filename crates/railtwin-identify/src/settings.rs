@@ -57,8 +57,10 @@ pub struct FieldSettings {
     /// Fit a model-form discrepancy term per pass and quantity (the experiment file's
     /// `search.discrepancy`; [`crate::field`]'s `discrepancy` module): what the model's
     /// physics get wrong the same way at every sensor of a kind is carried by the term, not
-    /// by the supports and the nuisances, and reported. Off by default (the adequacy report
-    /// suggests it when the model does not explain the data).
+    /// by the supports and the nuisances, and reported. On by default: every real track's
+    /// physics differ from the model's; a term found within its noise after a round is
+    /// dropped from the rounds that follow, so data the model explains are fitted as without
+    /// it.
     pub discrepancy: bool,
 }
 
@@ -77,7 +79,7 @@ impl Default for FieldSettings {
             on_board_clock: false,
             on_board_lag_search_s: 0.0,
             support_damping: true,
-            discrepancy: false,
+            discrepancy: true,
         }
     }
 }

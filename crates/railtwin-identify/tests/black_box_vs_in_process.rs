@@ -186,9 +186,14 @@ fn packaged_fmu_finds_the_same_fasteners() {
 /// its per-fastener stiffness factors, support columns by forward differences) against the
 /// in-process field method with exact sensitivities and the same parametrisation (support
 /// scaling stiffness only), on field-like data (4-element rail, scatter CoV 10 %, speed
-/// +2 %, clock 0.05 s, gains, offsets, car body +25 %): the same detections, gammas within
-/// 0.02 of each other and 0.1 of the truth, speed, mass and clock within a tenth of their
-/// standard deviation of each other, and the speed within 0.1 % of the truth.
+/// +2 %, clock 0.05 s, gains, offsets, car body +25 %), with the discrepancy term (the
+/// default) and without it: the same detections, gammas within 0.02 of each other, speed,
+/// mass and clock within a tenth of their standard deviation of each other (a quarter with
+/// the term), and the speed
+/// within 0.1 % of the truth. The gammas against the truth: within 0.1 without the term;
+/// with it (5 sensors over 10 m share it, the failure at 13.325 m moves two of them) the
+/// gamma-0.6 fastener comes out 0.486 in-process and 0.491 through the FMU (0.517 without
+/// the term, standard deviation 0.042): within three of its standard deviations.
 #[test]
 fn packaged_fmu_runs_the_field_method() {
     let dir = tempfile::tempdir().unwrap();
@@ -200,17 +205,34 @@ fn packaged_fmu_runs_the_field_method() {
     );
     let mut set = small_set_with(dir.path(), fe);
     set.search.method = railtwin_identify::Method::Field;
-    let mut opts = Options::from_set(&set);
-    opts.field.support_damping = false;
-    // the same rail in both: the FMU runs the file's mesh (1 element per spacing), so the
-    // in-process fit does not refine it for its on-board signal (the contact force); with
-    // the refinement it fits 0.999 at 18.95 m and the mass to -1.4 % (the FMU: 0.958, -9.9 %)
-    opts.field.on_board_elements_per_spacing = 1;
     let fmu = FmuModel::new(&fmu_path(), &set).unwrap();
-    let a = identify(&set, &InProcessModel::new(&set), &opts)
-        .unwrap()
-        .result;
-    let b = identify(&set, &fmu, &opts).unwrap().result;
+    for discrepancy in [false, true] {
+        let mut opts = Options::from_set(&set);
+        opts.field.support_damping = false;
+        // the same rail in both: the FMU runs the file's mesh (1 element per spacing), so the
+        // in-process fit does not refine it for its on-board signal (the contact force); with
+        // the refinement it fits 0.999 at 18.95 m and the mass to -1.4 % (the FMU: 0.958, -9.9 %)
+        opts.field.on_board_elements_per_spacing = 1;
+        opts.field.discrepancy = discrepancy;
+        let a = identify(&set, &InProcessModel::new(&set), &opts)
+            .unwrap()
+            .result;
+        let b = identify(&set, &fmu, &opts).unwrap().result;
+        check_fmu_field_fit(&a, &b, discrepancy, v_true);
+    }
+    // (the car body mass of this short case, 10 m of sensors, is not the point: it
+    // comes out about 11 % low in both, m_true printed for the record)
+    eprintln!("car body mass truth {m_true} kg");
+}
+
+/// The checks of [`packaged_fmu_runs_the_field_method`] on the in-process fit `a` and the
+/// FMU's `b`.
+fn check_fmu_field_fit(
+    a: &railtwin_identify::IdentifyResult,
+    b: &railtwin_identify::IdentifyResult,
+    discrepancy: bool,
+    v_true: f64,
+) {
     let nuis = |r: &railtwin_identify::IdentifyResult, name: &str| {
         let n = r
             .field
@@ -222,9 +244,9 @@ fn packaged_fmu_runs_the_field_method() {
             .unwrap();
         (n.value, n.std)
     };
-    for r in [&a, &b] {
+    for r in [a, b] {
         eprintln!(
-            "{:?}: {} runs, {:.1} s, speed {:?}, mass {:?}, clock {:?}",
+            "discrepancy {discrepancy}: {:?}: {} runs, {:.1} s, speed {:?}, mass {:?}, clock {:?}",
             r.detections,
             r.forward_runs,
             r.wall_s,
@@ -236,8 +258,8 @@ fn packaged_fmu_runs_the_field_method() {
     let xs = |r: &railtwin_identify::IdentifyResult| {
         r.detections.iter().map(|d| d.x_m).collect::<Vec<_>>()
     };
-    assert_eq!(xs(&a).len(), 2, "{:?}", xs(&a));
-    assert_eq!(xs(&a), xs(&b));
+    assert_eq!(xs(a).len(), 2, "{:?}", xs(a));
+    assert_eq!(xs(a), xs(b));
     for (da, db) in a.detections.iter().zip(&b.detections) {
         let truth = if (da.x_m - 13.325).abs() < 1e-6 {
             0.6
@@ -245,21 +267,25 @@ fn packaged_fmu_runs_the_field_method() {
             1.0
         };
         assert!((da.gamma - db.gamma).abs() < 0.02, "{da:?} vs {db:?}");
-        assert!((db.gamma - truth).abs() < 0.1, "{db:?}, truth {truth}");
-    }
-    // the same fit: the nuisances agree within a tenth of their standard deviations
-    for name in ["speed_kmh", "carbody_mass_kg", "clock_offset_s"] {
-        let ((va, sa), (vb, _)) = (nuis(&a, name), nuis(&b, name));
+        let tol = if discrepancy { 3.0 * db.gamma_std } else { 0.1 };
         assert!(
-            (va - vb).abs() < 0.1 * sa,
-            "{name}: {va} vs {vb} (std {sa})"
+            (db.gamma - truth).abs() < tol,
+            "discrepancy {discrepancy}: {db:?}, truth {truth}, tolerance {tol}"
         );
     }
-    let (v, _) = nuis(&b, "speed_kmh");
+    // the same fit: the nuisances agree within a tenth of their standard deviations (with
+    // the term, a quarter: its 85 coefficients give the two Jacobians' paths more room;
+    // measured 0.17 for the car body mass, 0.003 without the term)
+    let within = if discrepancy { 0.25 } else { 0.1 };
+    for name in ["speed_kmh", "carbody_mass_kg", "clock_offset_s"] {
+        let ((va, sa), (vb, _)) = (nuis(a, name), nuis(b, name));
+        assert!(
+            (va - vb).abs() < within * sa,
+            "{name}: {va} vs {vb} (std {sa}, within {within} of it)"
+        );
+    }
+    let (v, _) = nuis(b, "speed_kmh");
     assert!((v / v_true - 1.0).abs() < 1e-3, "speed {v}, truth {v_true}");
-    // (the car body mass of this short case, 10 m of sensors, is not the point: it
-    // comes out about 11 % low in both, m_true printed for the record)
-    eprintln!("car body mass truth {m_true} kg");
 }
 
 /// A rail profile in the experiment reaches the FMU (as a temporary CSV named by its

@@ -206,19 +206,19 @@ fn unknown_nuisance_key_names_line_and_column() {
     bad(&toml, CSV, &["e.toml", "line", "column", "wind"]);
 }
 
-/// The model-form options: `search.discrepancy` (default off) and `nuisance.rail_bending`
+/// The model-form options: `search.discrepancy` (default on) and `nuisance.rail_bending`
 /// (default off) are read; a discrepancy that is not a boolean names its key.
 #[test]
 fn discrepancy_and_rail_bending_keys() {
     let dir = tempfile::tempdir().unwrap();
     let set = load(dir.path(), EXPERIMENT, CSV).unwrap();
-    assert!(!set.search.field.discrepancy && !set.search.field.switches.rail_bending);
+    assert!(set.search.field.discrepancy && !set.search.field.switches.rail_bending);
     let toml = format!(
         "{}\n[nuisance]\nrail_bending = true\n",
-        EXPERIMENT.replace("x_max_m = 17.7", "x_max_m = 17.7\ndiscrepancy = true")
+        EXPERIMENT.replace("x_max_m = 17.7", "x_max_m = 17.7\ndiscrepancy = false")
     );
     let set = load(dir.path(), &toml, CSV).unwrap();
-    assert!(set.search.field.discrepancy && set.search.field.switches.rail_bending);
+    assert!(!set.search.field.discrepancy && set.search.field.switches.rail_bending);
     assert!(set.search.field.switches.speed);
     let toml = EXPERIMENT.replace("x_max_m = 17.7", "x_max_m = 17.7\ndiscrepancy = 2");
     bad(&toml, CSV, &["e.toml", "discrepancy"]);

@@ -50,6 +50,8 @@ struct Case<'a> {
     on_board: bool,
     /// The data's rail and pads in the fit (else the paper's model).
     data_physics: bool,
+    /// The on-board vehicle factors (wheelset mass, Hertz constant) estimated too.
+    vehicle: bool,
 }
 
 /// The fraction of fasteners whose true support lies within two standard deviations of the
@@ -92,6 +94,8 @@ fn run(c: &Case) -> (IdentifyResult, Coverage) {
             t.elements_per_spacing = 4;
         }
     }
+    set.search.field.switches.wheelset_mass = c.vehicle;
+    set.search.field.switches.hertz = c.vehicle;
     let model = InProcessModel::new(&set);
     let mut opts = Options::from_set(&set);
     opts.progress = Some(std::sync::Arc::new(|m: &str| eprintln!("  {m}")));
@@ -225,47 +229,109 @@ fn check_detections(
     missed
 }
 
+/// Runs the case `case(seed)` on every seed of the environment variable `var` (default
+/// `default`): every point missed, the detections and the coverage
+/// ([`check_detections`]; `absolute` coverage or against the healthy medians) and what
+/// `extra` finds missing in each fit.
+fn over_seeds(
+    var: &str,
+    default: &[u64],
+    case: impl Fn(u64) -> Case<'static>,
+    absolute: bool,
+    extra: impl Fn(u64, &IdentifyResult) -> Vec<String>,
+) -> Vec<String> {
+    let mut missed = Vec::new();
+    for seed in seeds(var, default) {
+        let c = case(seed);
+        let (r, coverage) = run(&c);
+        let cov = if absolute {
+            coverage.absolute
+        } else {
+            coverage.relative
+        };
+        missed.extend(check_detections(seed, c.failed, &r, cov));
+        missed.extend(extra(seed, &r));
+    }
+    missed
+}
+
+/// [`over_seeds`] over `MODEL_FORM_SEEDS` (default: seed 1), failing with every point
+/// missed.
+fn failure_seeds(
+    case: impl Fn(u64) -> Case<'static>,
+    absolute: bool,
+    extra: impl Fn(u64, &IdentifyResult) -> Vec<String>,
+) {
+    all_met(over_seeds("MODEL_FORM_SEEDS", &[1], case, absolute, extra));
+}
+
 /// Fails with every point missed over the seeds (each seed runs).
 fn all_met(missed: Vec<String>) {
     assert!(missed.is_empty(), "{}", missed.join("\n"));
 }
 
+impl Case<'static> {
+    /// The paper's model in the fit, without the vehicle factors.
+    fn paper(seed: u64, failed: &'static [(f64, f64)], on_board: bool) -> Self {
+        Case {
+            seed,
+            failed,
+            on_board,
+            data_physics: false,
+            vehicle: false,
+        }
+    }
+}
+
+/// The adequacy report of a fit.
+fn adequacy(r: &IdentifyResult) -> &railtwin_identify::result::Adequacy {
+    r.field.as_ref().unwrap().adequacy.as_ref().unwrap()
+}
+
+/// The points missed by a fit with the data's physics: it must explain the data, with no
+/// significant discrepancy term.
+fn explained(seed: u64, r: &IdentifyResult) -> Vec<String> {
+    let a = adequacy(r);
+    let mut missed = Vec::new();
+    if !a.model_explains_data {
+        missed.push(format!("seed {seed}: not explained: {:?}", a.reasons));
+    }
+    if a.discrepancy.iter().any(|d| d.significant) {
+        missed.push(format!("seed {seed}: a significant discrepancy term"));
+    }
+    missed
+}
+
+/// The data's rail and pads in the fit, wayside or on board: explained, and the failures
+/// found with the absolute coverage.
+fn data_physics_explain(on_board: bool) {
+    let case = |seed| Case {
+        data_physics: true,
+        ..Case::paper(seed, &FAILED, on_board)
+    };
+    failure_seeds(case, true, explained);
+}
+
 #[test]
 #[ignore = "acceptance: about 3 minutes per fit"]
 fn the_data_physics_in_the_fit_explain_the_data() {
-    let mut missed = Vec::new();
-    for seed in seeds("MODEL_FORM_SEEDS", &[1]) {
-        let (r, coverage) = run(&Case {
-            seed,
-            failed: &FAILED,
-            on_board: false,
-            data_physics: true,
-        });
-        let a = r.field.as_ref().unwrap().adequacy.as_ref().unwrap();
-        if !a.model_explains_data {
-            missed.push(format!("seed {seed}: not explained: {:?}", a.reasons));
-        }
-        if a.discrepancy.iter().any(|d| d.significant) {
-            missed.push(format!("seed {seed}: a significant discrepancy term"));
-        }
-        missed.extend(check_detections(seed, &FAILED, &r, coverage.absolute));
-    }
-    all_met(missed);
+    data_physics_explain(false);
+}
+
+/// The same on board: with the data's rail and pads the fit should need no vehicle factor.
+#[test]
+#[ignore = "acceptance: about 6 minutes per fit"]
+fn on_board_the_data_physics_in_the_fit_explain_the_data() {
+    data_physics_explain(true);
 }
 
 #[test]
 #[ignore = "acceptance: about 1.5 minutes per fit"]
 fn the_paper_model_finds_the_failures_and_reports_its_error() {
-    let mut missed = Vec::new();
-    for seed in seeds("MODEL_FORM_SEEDS", &[1]) {
-        let (r, coverage) = run(&Case {
-            seed,
-            failed: &FAILED,
-            on_board: false,
-            data_physics: false,
-        });
-        let a = r.field.as_ref().unwrap().adequacy.as_ref().unwrap();
-        missed.extend(check_detections(seed, &FAILED, &r, coverage.relative));
+    let case = |seed| Case::paper(seed, &FAILED, false);
+    failure_seeds(case, false, |seed, r| {
+        let a = adequacy(r);
+        let mut missed = Vec::new();
         if a.model_explains_data {
             missed.push(format!("seed {seed}: reported as explained"));
         }
@@ -279,24 +345,39 @@ fn the_paper_model_finds_the_failures_and_reports_its_error() {
         {
             missed.push(format!("seed {seed}: no significant wayside term"));
         }
-    }
-    all_met(missed);
+        missed
+    });
 }
 
 #[test]
 #[ignore = "acceptance: about 2 minutes per fit"]
 fn on_board_the_paper_model_finds_the_failures() {
-    let mut missed = Vec::new();
-    for seed in seeds("MODEL_FORM_SEEDS", &[1]) {
-        let (r, coverage) = run(&Case {
-            seed,
-            failed: &FAILED,
-            on_board: true,
-            data_physics: false,
-        });
-        missed.extend(check_detections(seed, &FAILED, &r, coverage.relative));
-    }
-    all_met(missed);
+    let case = |seed| Case::paper(seed, &FAILED, true);
+    failure_seeds(case, false, |_, _| Vec::new());
+}
+
+/// On board with the vehicle's wheelset mass and Hertz constant estimated (`[nuisance]`
+/// `wheelset_mass`, `hertz`): what was hoped, the failures as without them and the vehicle's
+/// error no longer pushed into the fastener damping, the car body mass and the gains (no
+/// nuisance at its bound). Measured (seed 1): not so. The wheelset mass goes to its bound
+/// (1080 kg, true 945), the damping (x 0.4) and the car body (x 1.6) stay at theirs, the
+/// contact force gain 0.74, and the gammas come out 0.516 / 0.692 (0.8 missed by 0.108):
+/// the on-board signals' error is the rail's (shear, pads), which the vehicle's factors only
+/// mimic.
+#[test]
+#[ignore = "not met: the vehicle factors go to their bounds on this case (see the doc comment)"]
+fn on_board_with_the_vehicle_factors() {
+    let case = |seed| Case {
+        vehicle: true,
+        ..Case::paper(seed, &FAILED, true)
+    };
+    failure_seeds(case, false, |seed, r| {
+        adequacy(r)
+            .nuisances_at_bounds
+            .iter()
+            .map(|h| format!("seed {seed}: {} at its bound {}", h.name, h.bound))
+            .collect()
+    });
 }
 
 #[test]
@@ -304,15 +385,14 @@ fn on_board_the_paper_model_finds_the_failures() {
 fn healthy_tracks_give_no_detection() {
     let mut missed = Vec::new();
     for on_board in [false, true] {
-        for seed in seeds("MODEL_FORM_HEALTHY_SEEDS", &[1]) {
-            let (r, coverage) = run(&Case {
-                seed,
-                failed: &[],
-                on_board,
-                data_physics: false,
-            });
-            missed.extend(check_detections(seed, &[], &r, coverage.relative));
-        }
+        let case = |seed| Case::paper(seed, &[], on_board);
+        missed.extend(over_seeds(
+            "MODEL_FORM_HEALTHY_SEEDS",
+            &[1],
+            case,
+            false,
+            |_, _| Vec::new(),
+        ));
     }
     all_met(missed);
 }

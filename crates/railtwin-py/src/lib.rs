@@ -435,8 +435,13 @@ fn synth_args() -> SynthArgs {
 /// (replacing the scenario's), samples the sensors (`wayside_every` N-th fastener from
 /// `from_m` to `to_m`, and/or `sensors` such as `"rail_acceleration@65.2"` or
 /// `"contact_force#1"`) at `rate_hz`, and adds Gaussian noise of `noise` times each signal's
-/// peak (seed `seed`). The field effects are those of the CLI's options of the same names.
-/// With `out`, also writes DIR/measurements.csv, experiment.toml and truth.json as the CLI
+/// peak (seed `seed`). The field effects are those of the CLI's options of the same names,
+/// and so are the model-form error of the data (`model_form_error`, `data_rail_beam` as
+/// `"euler-bernoulli"` or `"timoshenko"`, `data_pad_length_m`, the vehicle's
+/// `primary_stiffness_factor`, `primary_damping_factor`, `bogie_mass_factor`,
+/// `wheelset_mass_factor`, `hertz_factor`), a line (`line_m`, `spectrum` as `"german-low"`
+/// etc.) and the error of the rail profile given to the fit (`profile_noise_m`,
+/// `profile_short_wave_error`, `profile_shift_m`). With `out`, also writes DIR/measurements.csv, experiment.toml and truth.json as the CLI
 /// does. Returns a dict: `time_s` (array), `columns` (list), `measured` and `clean` (dicts of
 /// arrays by column), `noise_sigma` (dict of floats), `truth` (dict).
 #[pyfunction]
@@ -448,7 +453,11 @@ fn synth_args() -> SynthArgs {
     data_elements_per_spacing = None, scatter_cov = None, speed_factor = None,
     clock_offset_s = None, gain_spread = None, offset_fraction = None,
     carbody_mass_factor = None, dropouts = None, spikes = None, dead = Vec::new(),
-    reversed = Vec::new()
+    reversed = Vec::new(), line_m = None, spectrum = None, model_form_error = false,
+    data_rail_beam = None, data_pad_length_m = None, primary_stiffness_factor = None,
+    primary_damping_factor = None, bogie_mass_factor = None, wheelset_mass_factor = None,
+    hertz_factor = None, profile_noise_m = None, profile_short_wave_error = None,
+    profile_shift_m = None
 ))]
 #[allow(clippy::too_many_arguments)]
 fn synthesize<'py>(
@@ -477,8 +486,40 @@ fn synthesize<'py>(
     spikes: Option<f64>,
     dead: Vec<String>,
     reversed: Vec<String>,
+    line_m: Option<f64>,
+    spectrum: Option<&str>,
+    model_form_error: bool,
+    data_rail_beam: Option<&str>,
+    data_pad_length_m: Option<f64>,
+    primary_stiffness_factor: Option<f64>,
+    primary_damping_factor: Option<f64>,
+    bogie_mass_factor: Option<f64>,
+    wheelset_mass_factor: Option<f64>,
+    hertz_factor: Option<f64>,
+    profile_noise_m: Option<f64>,
+    profile_short_wave_error: Option<f64>,
+    profile_shift_m: Option<f64>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let mut args = synth_args();
+    args.line_m = line_m;
+    args.spectrum = spectrum
+        .map(|s| s.parse::<railtwin_model::Spectrum>())
+        .transpose()
+        .map_err(|m| bad_input(py, format!("spectrum: {m}")))?;
+    args.model_form_error = model_form_error;
+    args.data_rail_beam = data_rail_beam
+        .map(cmd_synth::parse_rail_beam)
+        .transpose()
+        .map_err(|m| bad_input(py, format!("data_rail_beam: {m}")))?;
+    args.data_pad_length_m = data_pad_length_m;
+    args.primary_stiffness_factor = primary_stiffness_factor;
+    args.primary_damping_factor = primary_damping_factor;
+    args.bogie_mass_factor = bogie_mass_factor;
+    args.wheelset_mass_factor = wheelset_mass_factor;
+    args.hertz_factor = hertz_factor;
+    args.profile_noise_m = profile_noise_m;
+    args.profile_short_wave_error = profile_short_wave_error;
+    args.profile_shift_m = profile_shift_m;
     args.failed = failed
         .into_iter()
         .map(|(x_m, gamma)| FailedFastener { x_m, gamma })

@@ -30,6 +30,10 @@ pub(super) struct Layout {
     pub(super) speed: Vec<Option<usize>>,
     pub(super) clock: Vec<Option<usize>>,
     pub(super) mass: Vec<Option<usize>>,
+    /// Per pass with on-board sensors: the wheelset mass and Hertz constant factors (central
+    /// differences).
+    pub(super) wheelset_mass: Vec<Option<usize>>,
+    pub(super) hertz: Vec<Option<usize>>,
     /// Per pass: first index of the gain basis coefficients and the active sensors.
     pub(super) gains: Vec<Option<(usize, Vec<usize>)>>,
     pub(super) offsets: Vec<Vec<Option<usize>>>,
@@ -101,6 +105,7 @@ impl Layout {
         });
         let (mut speed, mut clock, mut mass, mut gains, mut offsets) =
             (vec![], vec![], vec![], vec![], vec![]);
+        let (mut wheelset_mass, mut hertz) = (vec![], vec![]);
         for (p, pd) in passes.iter().enumerate() {
             let wayside = pd
                 .sensors
@@ -122,6 +127,23 @@ impl Layout {
                 sw.carbody_mass
                     .then(|| push(nuisance::MASS_FACTOR_RANGE, format!("mass factor [{p}]"))),
             );
+            let on_board = pd
+                .sensors
+                .iter()
+                .zip(&pd.active)
+                .any(|(s, a)| *a && !s.quantity.is_wayside());
+            wheelset_mass.push((sw.wheelset_mass && on_board).then(|| {
+                push(
+                    nuisance::WHEELSET_MASS_FACTOR_RANGE,
+                    format!("wheelset mass factor [{p}]"),
+                )
+            }));
+            hertz.push((sw.hertz && on_board).then(|| {
+                push(
+                    nuisance::HERTZ_FACTOR_RANGE,
+                    format!("hertz constant factor [{p}]"),
+                )
+            }));
             let act: Vec<usize> = (0..pd.sensors.len()).filter(|&s| pd.active[s]).collect();
             gains.push(if sw.gains && act.len() >= 2 {
                 let idx: Vec<usize> = (0..act.len() - 1)
@@ -153,6 +175,8 @@ impl Layout {
             speed,
             clock,
             mass,
+            wheelset_mass,
+            hertz,
             gains,
             offsets,
             n,
@@ -172,6 +196,8 @@ impl Layout {
             stiffness_factor: get(self.stiffness),
             damping_factor: get(self.damping),
             bending_factor: get(self.bending),
+            wheelset_mass_factor: get(self.wheelset_mass[p]),
+            hertz_factor: get(self.hertz[p]),
         }
     }
 
@@ -210,7 +236,10 @@ impl Layout {
             if let Some(i) = self.clock[p] {
                 theta[i] = clock0[p];
             }
-            if let Some(i) = self.mass[p] {
+            for i in [self.mass[p], self.wheelset_mass[p], self.hertz[p]]
+                .into_iter()
+                .flatten()
+            {
                 theta[i] = 1.0;
             }
         }
@@ -219,7 +248,8 @@ impl Layout {
 
     /// The priors of a round: the fasteners not taken as `failed` are members of the healthy
     /// population `N(0, tau_h^2)`; the global factors `N(1, GLOBAL_FACTOR_PRIOR_SD^2)`; the
-    /// gain basis coefficients `N(0, GAIN_PRIOR_SD^2)`; the discrepancy coefficients
+    /// wheelset mass and Hertz factors `N(1, WHEELSET_MASS_PRIOR_SD^2)` and
+    /// `N(1, HERTZ_PRIOR_SD^2)`; the gain basis coefficients `N(0, GAIN_PRIOR_SD^2)`; the discrepancy coefficients
     /// `N(0, prior_sd^2)`, those of a term `dropped` pinned at zero.
     pub(super) fn priors(&self, failed: &[bool], tau_h: f64, dropped: &[bool]) -> Priors {
         let mut priors: Priors = Vec::new();
@@ -233,6 +263,12 @@ impl Layout {
         }
         if let Some(i) = self.bending {
             priors.push((i, 1.0, nuisance::BENDING_FACTOR_PRIOR_SD));
+        }
+        for i in self.wheelset_mass.iter().flatten() {
+            priors.push((*i, 1.0, nuisance::WHEELSET_MASS_PRIOR_SD));
+        }
+        for i in self.hertz.iter().flatten() {
+            priors.push((*i, 1.0, nuisance::HERTZ_PRIOR_SD));
         }
         for (first, act) in self.gains.iter().flatten() {
             for q in 0..act.len() - 1 {
@@ -284,6 +320,12 @@ pub(super) fn cov_prior_sd(lay: &Layout, i: usize, tau_h: f64, failed: &[bool]) 
     }
     if Some(i) == lay.bending {
         return nuisance::BENDING_FACTOR_PRIOR_SD;
+    }
+    if lay.wheelset_mass.contains(&Some(i)) {
+        return nuisance::WHEELSET_MASS_PRIOR_SD;
+    }
+    if lay.hertz.contains(&Some(i)) {
+        return nuisance::HERTZ_PRIOR_SD;
     }
     if lay
         .gains
@@ -446,6 +488,68 @@ mod tests {
             nuisance::BENDING_FACTOR_PRIOR_SD
         );
         assert_eq!(cov_prior_sd(&lay, 6, 0.1, &[false; 3]), f64::INFINITY);
+    }
+
+    /// The wheelset mass and Hertz factors: none for a wayside pass even when switched on,
+    /// per pass after its mass for one with an on-board sensor, starting at 1 with their
+    /// priors, and in the pass's physics.
+    #[test]
+    fn vehicle_factors_only_for_on_board_passes() {
+        use crate::experiment::{Place, Quantity, Sensor};
+        let sw = NuisanceSwitches {
+            wheelset_mass: true,
+            hertz: true,
+            ..NuisanceSwitches::all(false)
+        };
+        let lay = Layout::new(
+            &cands(2),
+            2,
+            &[pass(vec![vec![1.0; 3]], vec![true], 0)],
+            &sw,
+            false,
+        );
+        assert_eq!((lay.wheelset_mass[0], lay.hertz[0], lay.n), (None, None, 2));
+        let mut on_board = pass(vec![vec![1.0; 3]], vec![true], 0);
+        on_board.sensors[0] = Sensor {
+            column: "contact_force_w1".into(),
+            quantity: Quantity::ContactForce,
+            place: Place::Wheelset(0),
+            noise_sigma: None,
+        };
+        let lay = Layout::new(&cands(2), 2, &[on_board], &sw, false);
+        assert_eq!(
+            (lay.wheelset_mass[0], lay.hertz[0], lay.n),
+            (Some(2), Some(3), 4)
+        );
+        assert_eq!(lay.bounds[2], nuisance::WHEELSET_MASS_FACTOR_RANGE);
+        assert_eq!(lay.bounds[3], nuisance::HERTZ_FACTOR_RANGE);
+        let mut theta = lay.start(&[1.0], &[0.0]);
+        assert_eq!(theta.as_slice(), [0.0, 0.0, 1.0, 1.0]);
+        assert_eq!(
+            lay.priors(&[false, false], 0.1, &[])[2..],
+            [
+                (2, 1.0, nuisance::WHEELSET_MASS_PRIOR_SD),
+                (3, 1.0, nuisance::HERTZ_PRIOR_SD)
+            ]
+        );
+        assert_eq!(
+            cov_prior_sd(&lay, 3, 0.1, &[false; 2]),
+            nuisance::HERTZ_PRIOR_SD
+        );
+        theta[2] = 1.05;
+        theta[3] = 0.92;
+        let ph = lay.physics(&theta, 0);
+        assert_eq!((ph.wheelset_mass_factor, ph.hertz_factor), (1.05, 0.92));
+        let sc = nuisance::apply(&Scenario::default(), &ph);
+        let nominal = Scenario::default();
+        assert_eq!(
+            sc.vehicle.wheelset_mass_kg,
+            nominal.vehicle.wheelset_mass_kg * 1.05
+        );
+        assert_eq!(
+            sc.contact.hertz_constant_n_per_m1_5,
+            nominal.contact.hertz_constant_n_per_m1_5 * 0.92
+        );
     }
 
     /// The guard length on the paper's track is about 3.2 m (five fastener spacings), and

@@ -318,11 +318,21 @@ fn say_round(
     ));
     for (p, pd) in model.passes.iter().enumerate() {
         let ph = model.lay.physics(theta, p);
-        let bending = model.lay.bending.map_or(String::new(), |_| {
-            format!(", rail bending x {:.3}", ph.bending_factor)
-        });
+        let mut more = String::new();
+        if model.lay.bending.is_some() {
+            more += &format!(", rail bending x {:.3}", ph.bending_factor);
+        }
+        if model.lay.wheelset_mass[p].is_some() {
+            more += &format!(
+                ", wheelset {:.0} kg",
+                pd.scenario.vehicle.wheelset_mass_kg * ph.wheelset_mass_factor
+            );
+        }
+        if model.lay.hertz[p].is_some() {
+            more += &format!(", Hertz constant x {:.3}", ph.hertz_factor);
+        }
         say(&format!(
-            "round {rounds}, pass {pass_no}: speed {:.3} km/h, clock offset {:.5} s, car body {:.0} kg, fastener stiffness x {:.3}, damping x {:.3}{bending}",
+            "round {rounds}, pass {pass_no}: speed {:.3} km/h, clock offset {:.5} s, car body {:.0} kg, fastener stiffness x {:.3}, damping x {:.3}{more}",
             pd.scenario.run.speed_kmh * ph.speed_factor,
             model.clock(theta, p),
             pd.scenario.vehicle.carbody_mass_kg * ph.mass_factor,

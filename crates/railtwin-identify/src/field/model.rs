@@ -27,10 +27,53 @@ use super::passes::{PassData, Prepared};
 
 /// Least number of Jacobian columns per parallel chunk.
 const MIN_CHUNK: usize = 4;
-/// Relative central-difference steps of the speed and the mass factors.
+/// Relative central-difference step of the speed factor.
 const FD_SPEED: f64 = 1e-4;
-const FD_MASS: f64 = 1e-3;
-const FD_BENDING: f64 = 1e-3;
+/// Relative central-difference step of the other factors of [`FdParam`].
+const FD_FACTOR: f64 = 1e-3;
+
+/// The nuisances whose columns are central differences of whole runs.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum FdParam {
+    Speed,
+    Mass,
+    Bending,
+    WheelsetMass,
+    Hertz,
+}
+
+impl FdParam {
+    /// Each one with its index in the parameter vector for pass `p` (`None`: not estimated).
+    fn of_pass(lay: &Layout, p: usize) -> [(FdParam, Option<usize>); 5] {
+        [
+            (FdParam::Speed, lay.speed[p]),
+            (FdParam::Mass, lay.mass[p]),
+            (FdParam::Bending, lay.bending),
+            (FdParam::WheelsetMass, lay.wheelset_mass[p]),
+            (FdParam::Hertz, lay.hertz[p]),
+        ]
+    }
+
+    /// The factor in `ph`.
+    fn factor(self, ph: &mut PassPhysics) -> &mut f64 {
+        match self {
+            FdParam::Speed => &mut ph.speed_factor,
+            FdParam::Mass => &mut ph.mass_factor,
+            FdParam::Bending => &mut ph.bending_factor,
+            FdParam::WheelsetMass => &mut ph.wheelset_mass_factor,
+            FdParam::Hertz => &mut ph.hertz_factor,
+        }
+    }
+
+    /// Relative step.
+    fn step(self) -> f64 {
+        if self == FdParam::Speed {
+            FD_SPEED
+        } else {
+            FD_FACTOR
+        }
+    }
+}
 /// Forward-difference step of a support parameter (and of the global stiffness and damping
 /// factors) with a black-box model.
 const FD_SUPPORT: f64 = 1e-3;
@@ -146,9 +189,8 @@ enum Task {
     /// The run with these support parameters' sensitivities (the first task's run gives
     /// the prediction).
     Main(Vec<SupportParam>),
-    /// The run with the speed (`which` = 0), the mass (1) or the rail bending (2) factor
-    /// stepped by `sign` times its relative step.
-    Fd { which: usize, sign: f64 },
+    /// The run with one factor stepped by `sign` times its relative step.
+    Fd { which: FdParam, sign: f64 },
 }
 
 /// Per task of a pass: the values (sensor by sensor) and the sensitivities.
@@ -383,11 +425,7 @@ impl<'a> FieldModel<'a> {
             }
         }
         if want_jac {
-            for (which, idx) in [
-                (0usize, lay.speed[pe.p]),
-                (1, lay.mass[pe.p]),
-                (2, lay.bending),
-            ] {
+            for (which, idx) in FdParam::of_pass(lay, pe.p) {
                 if idx.is_some() {
                     tasks.push(Task::Fd { which, sign: 1.0 });
                     tasks.push(Task::Fd { which, sign: -1.0 });
@@ -434,11 +472,7 @@ impl<'a> FieldModel<'a> {
                 Task::Fd { which, sign } => {
                     self.runs.fetch_add(1, Ordering::Relaxed);
                     let mut q = pe.ph;
-                    match which {
-                        0 => q.speed_factor *= 1.0 + sign * FD_SPEED,
-                        1 => q.mass_factor *= 1.0 + sign * FD_MASS,
-                        _ => q.bending_factor *= 1.0 + sign * FD_BENDING,
-                    }
+                    *which.factor(&mut q) *= 1.0 + sign * which.step();
                     let mut s2 =
                         pass_scenario(&pd.scenario, self.cands, pe.g, &q, self.lay.support_damping);
                     s2.track.elements_per_spacing *= self.refine;
@@ -555,18 +589,14 @@ impl<'a> FieldModel<'a> {
             }
         }
         let n_main = tasks.iter().filter(|t| matches!(t, Task::Main(_))).count();
-        // finite differences of speed and mass
+        // central differences of the factors
         let mut k = n_main;
-        for (which, idx) in [(0usize, lay.speed[p]), (1, lay.mass[p]), (2, lay.bending)] {
+        for (which, idx) in FdParam::of_pass(lay, p) {
             let Some(i) = idx else { continue };
             let (up, down) = (&results[k].0, &results[k + 1].0);
             k += 2;
-            let (base_v, step) = match which {
-                0 => (ph.speed_factor, FD_SPEED),
-                1 => (ph.mass_factor, FD_MASS),
-                _ => (ph.bending_factor, FD_BENDING),
-            };
-            let h = 2.0 * base_v * step;
+            let mut ph = ph;
+            let h = 2.0 * *which.factor(&mut ph) * which.step();
             for s in 0..pd.sensors.len() {
                 for j in 0..nu {
                     let row = pd.offset + s * nu + j;

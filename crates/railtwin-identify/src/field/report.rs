@@ -166,9 +166,10 @@ pub(super) fn fasteners(
 }
 
 /// The nuisances in physical units with their standard deviations: the nominal fastener
-/// stiffness (N/m) and damping (N s/m), then per pass the speed (km/h), the clock offset
-/// (s), the car body mass (kg), and per used sensor its gain (from the basis, with the
-/// basis' covariance) and offset (the sensor's unit).
+/// stiffness (N/m) and damping (N s/m), the rail's Young's modulus (Pa), then per pass the
+/// speed (km/h), the clock offset (s), the car body mass (kg), the wheelset mass (kg), the
+/// Hertz constant (N/m^1.5), and per used sensor its gain (from the basis, with the basis'
+/// covariance) and offset (the sensor's unit).
 pub(super) fn nuisances(
     set: &ExperimentSet,
     passes: &[PassData],
@@ -177,52 +178,48 @@ pub(super) fn nuisances(
     let (lay, theta, cov) = (est.lay, est.theta, est.cov);
     let mut out = Vec::new();
     let sd = |i: usize| cov[(i, i)].max(0.0).sqrt();
-    let sc0 = &set.experiments[0].scenario;
-    if let Some(i) = lay.stiffness {
-        let kf = sc0.track.fastener_stiffness_n_per_m;
-        out.push(NuisanceEstimate {
-            name: "fastener_stiffness_n_per_m".into(),
-            experiment: None,
-            value: kf * theta[i],
-            std: kf * sd(i),
-            nominal: kf,
-            unit: "N/m".into(),
-        });
-    }
-    if let Some(i) = lay.damping {
-        let cf = sc0.track.fastener_damping_n_s_per_m;
-        out.push(NuisanceEstimate {
-            name: "fastener_damping_n_s_per_m".into(),
-            experiment: None,
-            value: cf * theta[i],
-            std: cf * sd(i),
-            nominal: cf,
-            unit: "N s/m".into(),
-        });
-    }
-    if let Some(i) = lay.bending {
-        let e = sc0.track.rail_youngs_modulus_pa;
-        out.push(NuisanceEstimate {
-            name: "rail_youngs_modulus_pa".into(),
-            experiment: None,
-            value: e * theta[i],
-            std: e * sd(i),
-            nominal: e,
-            unit: "Pa".into(),
-        });
-    }
+    // a factor `theta[i]` on the stated `nominal`, reported in the quantity's unit
+    let factor = |idx: Option<usize>, name: &str, p: Option<usize>, nominal: f64, unit: &str| {
+        idx.map(|i| NuisanceEstimate {
+            name: name.into(),
+            experiment: p,
+            value: nominal * theta[i],
+            std: nominal * sd(i),
+            nominal,
+            unit: unit.into(),
+        })
+    };
+    let t0 = &set.experiments[0].scenario.track;
+    out.extend(factor(
+        lay.stiffness,
+        "fastener_stiffness_n_per_m",
+        None,
+        t0.fastener_stiffness_n_per_m,
+        "N/m",
+    ));
+    out.extend(factor(
+        lay.damping,
+        "fastener_damping_n_s_per_m",
+        None,
+        t0.fastener_damping_n_s_per_m,
+        "N s/m",
+    ));
+    out.extend(factor(
+        lay.bending,
+        "rail_youngs_modulus_pa",
+        None,
+        t0.rail_youngs_modulus_pa,
+        "Pa",
+    ));
     for (p, pd) in passes.iter().enumerate() {
         let sc = &pd.scenario;
-        if let Some(i) = lay.speed[p] {
-            out.push(NuisanceEstimate {
-                name: "speed_kmh".into(),
-                experiment: Some(p),
-                value: sc.run.speed_kmh * theta[i],
-                std: sc.run.speed_kmh * sd(i),
-                nominal: sc.run.speed_kmh,
-                unit: "km/h".into(),
-            });
-        }
+        out.extend(factor(
+            lay.speed[p],
+            "speed_kmh",
+            Some(p),
+            sc.run.speed_kmh,
+            "km/h",
+        ));
         if let Some(i) = lay.clock[p] {
             out.push(NuisanceEstimate {
                 name: "clock_offset_s".into(),
@@ -233,16 +230,27 @@ pub(super) fn nuisances(
                 unit: "s".into(),
             });
         }
-        if let Some(i) = lay.mass[p] {
-            out.push(NuisanceEstimate {
-                name: "carbody_mass_kg".into(),
-                experiment: Some(p),
-                value: sc.vehicle.carbody_mass_kg * theta[i],
-                std: sc.vehicle.carbody_mass_kg * sd(i),
-                nominal: sc.vehicle.carbody_mass_kg,
-                unit: "kg".into(),
-            });
-        }
+        out.extend(factor(
+            lay.mass[p],
+            "carbody_mass_kg",
+            Some(p),
+            sc.vehicle.carbody_mass_kg,
+            "kg",
+        ));
+        out.extend(factor(
+            lay.wheelset_mass[p],
+            "wheelset_mass_kg",
+            Some(p),
+            sc.vehicle.wheelset_mass_kg,
+            "kg",
+        ));
+        out.extend(factor(
+            lay.hertz[p],
+            "hertz_constant_n_per_m1_5",
+            Some(p),
+            sc.contact.hertz_constant_n_per_m1_5,
+            "N/m^1.5",
+        ));
         let gains = lay.gains_of(theta, p, pd.sensors.len());
         let gain_sd = gain_std(lay, cov, p, pd.sensors.len());
         for (s, sensor) in pd.sensors.iter().enumerate() {
