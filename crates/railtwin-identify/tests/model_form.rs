@@ -201,12 +201,12 @@ fn run(c: &Case) -> (IdentifyResult, Coverage) {
 /// the true support within two standard deviations for at least 90 % of the fasteners
 /// (`coverage`: the absolute one when the fit has the data's physics, the one against the
 /// healthy medians for the paper's model, which fits an equivalent track whose level as a
-/// whole differs from the true one); the points missed, as messages.
+/// whole differs from the true one; `None`: not checked); the points missed, as messages.
 fn check_detections(
     seed: u64,
     failed: &[(f64, f64)],
     r: &IdentifyResult,
-    coverage: f64,
+    coverage: Option<f64>,
 ) -> Vec<String> {
     let mut missed = Vec::new();
     for d in &r.detections {
@@ -223,8 +223,8 @@ fn check_detections(
             Some(_) => {}
         }
     }
-    if coverage < 0.9 {
-        missed.push(format!("seed {seed}: coverage {coverage:.3}"));
+    if let Some(c) = coverage.filter(|&c| c < 0.9) {
+        missed.push(format!("seed {seed}: coverage {c:.3}"));
     }
     missed
 }
@@ -249,7 +249,7 @@ fn over_seeds(
         } else {
             coverage.relative
         };
-        missed.extend(check_detections(seed, c.failed, &r, cov));
+        missed.extend(check_detections(seed, c.failed, &r, Some(cov)));
         missed.extend(extra(seed, &r));
     }
     missed
@@ -302,11 +302,13 @@ fn explained(seed: u64, r: &IdentifyResult) -> Vec<String> {
     missed
 }
 
-/// The data's rail and pads in the fit, wayside or on board: explained, and the failures
-/// found with the absolute coverage.
+/// The data's rail and pads in the fit, wayside or on board (there with the vehicle's
+/// wheelset mass and Hertz constant estimated too): explained, and the failures found with
+/// the absolute coverage.
 fn data_physics_explain(on_board: bool) {
     let case = |seed| Case {
         data_physics: true,
+        vehicle: on_board,
         ..Case::paper(seed, &FAILED, on_board)
     };
     failure_seeds(case, true, explained);
@@ -318,9 +320,15 @@ fn the_data_physics_in_the_fit_explain_the_data() {
     data_physics_explain(false);
 }
 
-/// The same on board: with the data's rail and pads the fit should need no vehicle factor.
+/// The same on board, the vehicle's factors estimated. Measured (seed 1) with them: the
+/// wheelset mass at its bound (x 1.2, true 1.05) from the first round on, the damping x 1.5
+/// (stopped after 3 rounds, about 80 s each). Without them: both
+/// failures (0.631, 0.843), no false detection, absolute coverage 0.938, no nuisance at a
+/// bound, but not explained: the acceleration residuals structured (lag-1 0.57, 0.64) and
+/// the contact force's term 5.9 x its noise (2.8 % of the signal), what the nominal vehicle
+/// leaves (263 s).
 #[test]
-#[ignore = "acceptance: about 6 minutes per fit"]
+#[ignore = "not met: the vehicle factors go to their bounds (see the doc comment)"]
 fn on_board_the_data_physics_in_the_fit_explain_the_data() {
     data_physics_explain(true);
 }
@@ -393,6 +401,75 @@ fn healthy_tracks_give_no_detection() {
             false,
             |_, _| Vec::new(),
         ));
+    }
+    all_met(missed);
+}
+
+/// The vehicle's factors measure what they claim: on-board data of the paper's physics whose
+/// only errors are a wheelset 10 % heavier and a contact 20 % softer than stated (healthy
+/// scatter CoV 10 %, 2 % noise), fitted with `wheelset_mass` and `hertz` on: both factors
+/// within 5 % of the truth, both failures found within 0.1, nothing else. Measured: not so.
+/// The wheelset factor goes to its bound (1.2 +- 0.046), the Hertz factor to 0.875 +- 0.095,
+/// and with them the fastener stiffness to x 0.69, the damping to its bound 0.4 and the car
+/// body to +15 %; one failure (78.95 m, 0.591 +- 0.089) found, the other lost (183 s). With
+/// a free offset per sensor the on-board signals give the static wheel load only through
+/// their dynamic part, where the load, the track's stiffness and damping, the unsprung mass
+/// and the contact stiffness trade off.
+#[test]
+#[ignore = "not met: the vehicle factors are not determined by these signals (see the doc comment)"]
+fn on_board_vehicle_factors_recover_the_vehicle() {
+    let dir = tempfile::tempdir().unwrap();
+    let sc = common::scenario(&FAILED);
+    let nominal = sc.clone();
+    let field = FieldEffects {
+        scatter_cov: 0.1,
+        scatter_failed: false,
+        wheelset_mass_factor: 1.1,
+        hertz_factor: 0.8,
+        ..FieldEffects::default()
+    };
+    let (mut set, _) = common::make_field(
+        dir.path(),
+        sc,
+        common::on_board(),
+        0.02,
+        1,
+        field,
+        (common::X_FROM_M, common::X_TO_M),
+    );
+    set.search.field.switches.wheelset_mass = true;
+    set.search.field.switches.hertz = true;
+    let mut opts = Options::from_set(&set);
+    opts.progress = Some(std::sync::Arc::new(|m: &str| eprintln!("  {m}")));
+    let r = identify(&set, &InProcessModel::new(&set), &opts)
+        .unwrap()
+        .result;
+    let value = |name: &str| {
+        r.field
+            .as_ref()
+            .unwrap()
+            .nuisances
+            .iter()
+            .find(|n| n.name == name)
+            .map(|n| (n.value, n.std))
+            .unwrap()
+    };
+    let (m, m_sd) = value("wheelset_mass_kg");
+    let (h, h_sd) = value("hertz_constant_n_per_m1_5");
+    let m_factor = m / nominal.vehicle.wheelset_mass_kg;
+    let h_factor = h / nominal.contact.hertz_constant_n_per_m1_5;
+    eprintln!(
+        "wheelset x {m_factor:.4} +- {:.4} (true 1.1), Hertz x {h_factor:.4} +- {:.4} (true 0.8); detections {:?}",
+        m_sd / nominal.vehicle.wheelset_mass_kg,
+        h_sd / nominal.contact.hertz_constant_n_per_m1_5,
+        r.detections
+    );
+    let mut missed = check_detections(1, &FAILED, &r, None);
+    if (m_factor / 1.1 - 1.0).abs() > 0.05 {
+        missed.push(format!("wheelset mass factor {m_factor:.4}, true 1.1"));
+    }
+    if (h_factor / 0.8 - 1.0).abs() > 0.05 {
+        missed.push(format!("Hertz factor {h_factor:.4}, true 0.8"));
     }
     all_met(missed);
 }

@@ -97,17 +97,16 @@ pub(super) fn spread_too_wide(tau: f64, tau0: f64) -> Option<String> {
 }
 
 /// The mesh correction's relative change per round (`changes`, the first 1: from none):
-/// the reason if the last one is above [`MESH_TOLERANCE`] or a change above the round-off
-/// level is not smaller than the one before.
+/// the reason if the last one is above [`MESH_TOLERANCE`], or above the round-off level and
+/// not smaller than the one before (still rising as the rounds end). A rise in earlier
+/// rounds that the later ones bring down to round-off has settled.
 pub(super) fn mesh_not_settling(changes: &[f64]) -> Option<String> {
     let last = *changes.last()?;
-    let rising = changes
-        .windows(2)
-        .any(|w| w[1] > MESH_FLOOR && w[1] >= w[0]);
+    let rising = changes.len() >= 2 && last > MESH_FLOOR && last >= changes[changes.len() - 2];
     (last > MESH_TOLERANCE || rising).then(|| {
-        let list: Vec<String> = changes.iter().map(|c| format!("{:.0} %", 100.0 * c)).collect();
+        let list: Vec<String> = changes.iter().map(|c| format!("{:.1} %", 100.0 * c)).collect();
         format!(
-            "the mesh-error correction did not settle: it changed by {} in its rounds (the last must be below {:.0} %, each smaller than the one before)",
+            "the mesh-error correction did not settle: it changed by {} in its rounds (the last must be below {:.0} % and smaller than the one before)",
             list.join(", "),
             100.0 * MESH_TOLERANCE
         )
@@ -522,14 +521,18 @@ mod tests {
     }
 
     /// The board's rounds (100 %, 56 %, 33 %, 31 %) did not settle; 100 %, 4.5 %, 0.4 % did;
-    /// a change rising above round-off is reported even when small.
+    /// a last change rising above round-off is reported even when small; a rise in earlier
+    /// rounds brought down to round-off afterwards (a line's pilot: 100, 10, 12, then 0.0 %)
+    /// has settled.
     #[test]
     fn mesh_correction_settling() {
         let r = mesh_not_settling(&[1.0, 0.56, 0.33, 0.31]).unwrap();
-        assert!(r.contains("100 %, 56 %, 33 %, 31 %"), "{r}");
+        assert!(r.contains("100.0 %, 56.0 %, 33.0 %, 31.0 %"), "{r}");
         assert!(mesh_not_settling(&[1.0, 0.045, 0.004]).is_none());
         assert!(mesh_not_settling(&[1.0, 0.02, 0.03]).is_some());
         assert!(mesh_not_settling(&[1.0, 0.02, 0.0005, 0.0006]).is_none());
+        assert!(mesh_not_settling(&[1.0, 0.10, 0.12, 0.0004, 0.0003]).is_none());
+        assert!(mesh_not_settling(&[1.0, 0.10, 0.12, 0.002, 0.003]).is_some());
         assert!(mesh_not_settling(&[]).is_none());
     }
 }
