@@ -26,7 +26,7 @@
 //! ignored in the test command, run with
 //! `cargo test --release -p railtwin-identify --test model_form -- --ignored --test-threads 1`
 //! (`MODEL_FORM_SEEDS=1,2,3` for more seeds, `MODEL_FORM_HEALTHY_SEEDS=1,2,...,10` for the
-//! healthy tracks).
+//! healthy tracks, `MODEL_FORM_SIDES=on-board` for one side of them).
 
 mod common;
 
@@ -392,7 +392,15 @@ fn on_board_with_the_vehicle_factors() {
 #[ignore = "acceptance: 1.5 to 2 minutes per fit"]
 fn healthy_tracks_give_no_detection() {
     let mut missed = Vec::new();
+    // MODEL_FORM_SIDES: "wayside", "on-board" or both (the default)
+    let sides = std::env::var("MODEL_FORM_SIDES").unwrap_or_default();
+    let mut ran = 0;
     for on_board in [false, true] {
+        let name = if on_board { "on-board" } else { "wayside" };
+        if !sides.is_empty() && !sides.split(',').any(|s| s.trim() == name) {
+            continue;
+        }
+        ran += 1;
         let case = |seed| Case::paper(seed, &[], on_board);
         missed.extend(over_seeds(
             "MODEL_FORM_HEALTHY_SEEDS",
@@ -402,6 +410,10 @@ fn healthy_tracks_give_no_detection() {
             |_, _| Vec::new(),
         ));
     }
+    assert!(
+        ran > 0,
+        "MODEL_FORM_SIDES={sides}: allowed wayside, on-board"
+    );
     all_met(missed);
 }
 
