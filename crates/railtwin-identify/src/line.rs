@@ -627,12 +627,19 @@ pub fn segment_set(
         }
     }
     if !pilot {
-        nuisance::scale_carbody(&mut sc, shared.carbody_mass_factor);
-        sc.track.fastener_stiffness_n_per_m *= shared.stiffness_factor;
-        sc.track.fastener_damping_n_s_per_m *= shared.damping_factor;
-        sc.track.rail_youngs_modulus_pa *= shared.bending_factor;
-        sc.vehicle.wheelset_mass_kg *= shared.wheelset_mass_factor;
-        sc.contact.hertz_constant_n_per_m1_5 *= shared.hertz_factor;
+        // the speed is the shared one already
+        sc = nuisance::apply(
+            &sc,
+            &nuisance::PassPhysics {
+                speed_factor: 1.0,
+                mass_factor: shared.carbody_mass_factor,
+                stiffness_factor: shared.stiffness_factor,
+                damping_factor: shared.damping_factor,
+                bending_factor: shared.bending_factor,
+                wheelset_mass_factor: shared.wheelset_mass_factor,
+                hertz_factor: shared.hertz_factor,
+            },
+        );
     }
     sc.validate().map_err(|source| IdentifyError::BadScenario {
         path: set.path.clone(),
@@ -970,9 +977,9 @@ pub fn adequacy_warnings(segments: &[SegmentOutcome]) -> Vec<String> {
         .iter()
         .filter(|s| s.detections_reliable == Some(false))
         .collect();
-    let unexplained = segments
+    let only_term = segments
         .iter()
-        .filter(|s| s.model_explains_data == Some(false))
+        .filter(|s| s.model_explains_data == Some(false) && s.detections_reliable == Some(true))
         .count();
     let mut out = Vec::new();
     if !unreliable.is_empty() {
@@ -989,7 +996,6 @@ pub fn adequacy_warnings(segments: &[SegmentOutcome]) -> Vec<String> {
             list.join("; ")
         ));
     }
-    let only_term = unexplained - unreliable.len().min(unexplained);
     if only_term > 0 {
         out.push(format!(
             "in {only_term} of {fitted} segment(s) only the discrepancy terms fired: the model's physics leave an error, which the terms carry; the detections there hold"

@@ -65,6 +65,11 @@ impl FdParam {
         }
     }
 
+    /// The factor's value in `ph`.
+    fn value(self, mut ph: PassPhysics) -> f64 {
+        *self.factor(&mut ph)
+    }
+
     /// Relative step.
     fn step(self) -> f64 {
         if self == FdParam::Speed {
@@ -595,8 +600,7 @@ impl<'a> FieldModel<'a> {
             let Some(i) = idx else { continue };
             let (up, down) = (&results[k].0, &results[k + 1].0);
             k += 2;
-            let mut ph = ph;
-            let h = 2.0 * *which.factor(&mut ph) * which.step();
+            let h = 2.0 * which.value(ph) * which.step();
             for s in 0..pd.sensors.len() {
                 for j in 0..nu {
                     let row = pd.offset + s * nu + j;
