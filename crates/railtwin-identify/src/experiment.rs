@@ -212,6 +212,7 @@ struct RawSearch {
     false_alarm_rate: Option<Spanned<f64>>,
     robust: Option<bool>,
     discrepancy: Option<bool>,
+    profile_sd_m: Option<Spanned<f64>>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -566,6 +567,20 @@ fn search_settings(
     }
     if let Some(d) = s.discrepancy {
         field.discrepancy = d;
+    }
+    if let Some(a) = &s.profile_sd_m {
+        let v = *a.get_ref();
+        if !(v > 0.0 && v <= crate::field::PROFILE_SD_MAX_M) {
+            return Err(src.at(
+                a.span(),
+                "search.profile_sd_m",
+                format!(
+                    "{v} m is not allowed: 0 < profile_sd_m <= {} m (a rail profile's measurement error, in metres: 0.05 mm = 5e-5)",
+                    crate::field::PROFILE_SD_MAX_M
+                ),
+            ));
+        }
+        field.profile_sd_m = Some(v);
     }
     Ok((threshold, method, field))
 }

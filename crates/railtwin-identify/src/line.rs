@@ -221,6 +221,10 @@ pub struct SharedNuisances {
     pub wheelset_mass_factor: f64,
     #[serde(default = "one")]
     pub hertz_factor: f64,
+    /// Shift of the given rail profile along the rail, m (the model rolls over
+    /// `given(x + shift)`).
+    #[serde(default)]
+    pub profile_shift_m: f64,
     /// Per sensor (the experiment's order): gain and offset (quantity's unit).
     pub gains: Vec<f64>,
     pub offsets: Vec<f64>,
@@ -481,6 +485,7 @@ pub fn stated(set: &ExperimentSet) -> SharedNuisances {
         bending_factor: 1.0,
         wheelset_mass_factor: 1.0,
         hertz_factor: 1.0,
+        profile_shift_m: 0.0,
         gains: vec![1.0; e.sensors.len()],
         offsets: vec![0.0; e.sensors.len()],
         estimates: Vec::new(),
@@ -638,6 +643,7 @@ pub fn segment_set(
                 bending_factor: shared.bending_factor,
                 wheelset_mass_factor: shared.wheelset_mass_factor,
                 hertz_factor: shared.hertz_factor,
+                profile_shift_m: shared.profile_shift_m,
             },
         );
     }
@@ -701,6 +707,9 @@ pub fn segment_set(
     // the segment's own clock offset: what the pass's speed leaves of its position along
     // the line (a speed error of 1e-4 moves a segment 1 km on by 0.1 m)
     search.field.switches.clock = set.search.field.switches.clock;
+    // and its own shift of the rail profile (a measured profile's chainage error drifts
+    // along the line as odometry does), from the pass's
+    search.field.switches.profile_shift = set.search.field.switches.profile_shift;
     search.field.on_board_clock = true;
     // a pilot's position is the record speed's: its error grows with the distance down the
     // line, and with a rail profile the lag to the nominal run is searched that far
@@ -925,6 +934,7 @@ pub fn combine_pilots(
             "hertz_constant_n_per_m1_5" => {
                 out.hertz_factor = est.value / sc.contact.hertz_constant_n_per_m1_5
             }
+            "profile_shift_m" => out.profile_shift_m = est.value,
             other => {
                 let col = |prefix: &str| {
                     other
@@ -1084,7 +1094,8 @@ pub fn needs_pilots(set: &ExperimentSet, settings: &LineSettings) -> bool {
             || s.fastener_damping
             || s.rail_bending
             || s.wheelset_mass
-            || s.hertz)
+            || s.hertz
+            || s.profile_shift)
 }
 
 /// The pilot segments of a line of `n_segments` (their indices; none when the file

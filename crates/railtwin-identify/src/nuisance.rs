@@ -13,6 +13,7 @@
 //! | rail bending stiffness | global | 0.5 .. 1.5 x | factor on `track.rail_youngs_modulus_pa` |
 //! | wheelset (unsprung) mass | per pass with on-board sensors | 0.8 .. 1.2 x | factor on `vehicle.wheelset_mass_kg` |
 //! | Hertz constant | per pass with on-board sensors | 0.5 .. 1.5 x | factor on `contact.hertz_constant_n_per_m1_5` |
+//! | rail profile shift | per pass with a rail profile | +-0.3 m | the model rolls over `given(x + shift)` |
 //!
 //! The rail bending stiffness is the effective one of the model's beam: a real rail's shear
 //! deformation and pads of finite length make the deflection basin under a wheel deeper and
@@ -27,6 +28,13 @@
 //! softer than the nominal one. A wayside sensor sees the quasi-static wheel load, which
 //! neither changes, so they are estimated only for passes with on-board sensors.
 //!
+//! The rail profile shift (off unless switched on) is the error of a measured profile's
+//! chainage: a profile recorded by a track recording vehicle, or by the same train on an
+//! earlier run, is placed along the rail by odometry, and centimetres of misplacement turn
+//! its short wavelengths into a response the fasteners would otherwise have to explain. The
+//! sign is that of `railtwin synth --profile-shift-m`: the given profile is the true one
+//! shifted by `shift` (given(x) = true(x - shift)), so the model rolls over given(x + shift).
+//!
 //! A common gain of all sensors moves every signal like the axle load (and, weakly, like the
 //! fastener stiffness): the relative gains are constrained to average 1, so that the load is
 //! determined by the data and the gains only by their differences.
@@ -35,7 +43,8 @@ use railtwin_model::Scenario;
 use serde::{Deserialize, Serialize};
 
 /// Which nuisance parameters are estimated (the experiment file's `[nuisance]` table; every
-/// key defaults to `true` but `rail_bending`, `wheelset_mass` and `hertz`, which are `false`).
+/// key defaults to `true` but `rail_bending`, `wheelset_mass`, `hertz` and `profile_shift`,
+/// which are `false`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct NuisanceSwitches {
@@ -61,6 +70,9 @@ pub struct NuisanceSwitches {
     /// Per pass with on-board sensors: the Hertz constant of the wheel/rail contact (off
     /// unless switched on).
     pub hertz: bool,
+    /// Per pass with a rail profile: the shift of the given profile along the rail (off
+    /// unless switched on).
+    pub profile_shift: bool,
 }
 
 impl Default for NuisanceSwitches {
@@ -76,6 +88,7 @@ impl Default for NuisanceSwitches {
             rail_bending: false,
             wheelset_mass: false,
             hertz: false,
+            profile_shift: false,
         }
     }
 }
@@ -94,6 +107,7 @@ impl NuisanceSwitches {
             rail_bending: on,
             wheelset_mass: on,
             hertz: on,
+            profile_shift: on,
         }
     }
 }
@@ -123,6 +137,11 @@ pub const HERTZ_FACTOR_RANGE: (f64, f64) = (0.5, 1.5);
 /// Prior standard deviation of the Hertz constant factor: worn wheel and rail profiles
 /// change the contact's constant by up to +-20 % (two standard deviations).
 pub const HERTZ_PRIOR_SD: f64 = 0.1;
+/// Bounds of the rail profile shift, m.
+pub const PROFILE_SHIFT_RANGE_M: (f64, f64) = (-0.3, 0.3);
+/// Prior standard deviation of the rail profile shift, m: a measured profile placed along
+/// the rail within +-0.2 m (two standard deviations) by its odometry.
+pub const PROFILE_SHIFT_PRIOR_SD_M: f64 = 0.1;
 /// Prior standard deviation of the global stiffness and damping factors (the issue's +-30 %
 /// as two standard deviations).
 pub const GLOBAL_FACTOR_PRIOR_SD: f64 = 0.15;
@@ -146,6 +165,9 @@ pub struct PassPhysics {
     pub wheelset_mass_factor: f64,
     /// Factor on the Hertz constant.
     pub hertz_factor: f64,
+    /// Shift of the given rail profile along the rail, m (the model rolls over
+    /// `given(x + shift)`).
+    pub profile_shift_m: f64,
 }
 
 impl Default for PassPhysics {
@@ -158,6 +180,7 @@ impl Default for PassPhysics {
             bending_factor: 1.0,
             wheelset_mass_factor: 1.0,
             hertz_factor: 1.0,
+            profile_shift_m: 0.0,
         }
     }
 }
@@ -178,5 +201,74 @@ pub fn apply(sc: &Scenario, p: &PassPhysics) -> Scenario {
     s.track.rail_youngs_modulus_pa *= p.bending_factor;
     s.vehicle.wheelset_mass_kg *= p.wheelset_mass_factor;
     s.contact.hertz_constant_n_per_m1_5 *= p.hertz_factor;
+    if p.profile_shift_m != 0.0 {
+        shift_profile(&mut s, p.profile_shift_m);
+    }
     s
+}
+
+/// Replaces the rail profile of `sc` (if any) by `given(x + shift_m)`: the given profile's
+/// points (a generated one's, on the grid the model samples it over the rail, the same for
+/// every shift so that the prediction is continuous in it) moved by `-shift_m` along the
+/// rail.
+fn shift_profile(sc: &mut Scenario, shift_m: f64) {
+    let (x0, x1) = (sc.track.x_start_m, sc.track.x_end_m);
+    if let Some(irr) = sc.irregularity.as_mut() {
+        let prof = irr.profile(x0, x1);
+        irr.points = prof
+            .x_m
+            .iter()
+            .zip(&prof.z_m)
+            .map(|(x, z)| [x - shift_m, *z])
+            .collect();
+        irr.spectrum = None;
+        irr.file = None;
+        irr.amplitude_scale = 1.0;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The shifted profile is the given one read `shift` further on: at every point of the
+    /// rail, `given(x + shift)`, where both are defined; a generated profile is shifted as
+    /// the model samples it.
+    #[test]
+    fn a_profile_shift_reads_the_given_profile_further_on() {
+        let mut sc = Scenario::default();
+        let (x0, x1) = (sc.track.x_start_m, sc.track.x_end_m);
+        let irr = railtwin_model::IrregularityParams {
+            points: (0..=400)
+                .map(|i| {
+                    let x = x0 + (x1 - x0) * f64::from(i) / 400.0;
+                    [x, 1e-3 * (0.7 * x).sin() + 2e-4 * (5.3 * x).cos()]
+                })
+                .collect(),
+            ..Default::default()
+        };
+        sc.irregularity = Some(irr.clone());
+        for shift in [0.05, -0.123] {
+            let p = PassPhysics {
+                profile_shift_m: shift,
+                ..PassPhysics::default()
+            };
+            let moved = apply(&sc, &p);
+            moved.validate().expect("a shifted profile is valid");
+            let (given, model) = (
+                irr.profile(x0, x1),
+                moved.irregularity.as_ref().expect("kept").profile(x0, x1),
+            );
+            for i in 1..200 {
+                let x = x0 + 0.5 + (x1 - x0 - 1.0) * f64::from(i) / 200.0;
+                let (a, b) = (model.at(x), given.at(x + shift));
+                assert!(
+                    (a - b).abs() < 1e-15,
+                    "x = {x} m, shift {shift} m: {a} vs {b}"
+                );
+            }
+        }
+        // no shift: the scenario as it was
+        assert_eq!(apply(&sc, &PassPhysics::default()), sc);
+    }
 }

@@ -62,6 +62,12 @@ pub struct FieldSettings {
     /// dropped from the rounds that follow, so data the model explains are fitted as without
     /// it.
     pub discrepancy: bool,
+    /// The standard deviation of the given rail profile's error, m (the experiment file's
+    /// `search.profile_sd_m`; `None`: the profile is taken as exact). With it the fit
+    /// estimates a correction of the profile of each pass with a profile, on hats every
+    /// [`crate::field::PROFILE_HAT_SPACING_M`] under the wheels' path, each with this prior
+    /// standard deviation (in-process model only).
+    pub profile_sd_m: Option<f64>,
 }
 
 impl Default for FieldSettings {
@@ -80,6 +86,7 @@ impl Default for FieldSettings {
             on_board_lag_search_s: 0.0,
             support_damping: true,
             discrepancy: true,
+            profile_sd_m: None,
         }
     }
 }

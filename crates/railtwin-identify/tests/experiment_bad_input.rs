@@ -239,6 +239,26 @@ fn false_alarm_rate_out_of_range() {
     );
 }
 
+#[test]
+fn profile_sd_out_of_range() {
+    for v in ["0", "0.01", "-5e-5"] {
+        let toml = EXPERIMENT.replace(
+            "x_max_m = 17.7",
+            &format!("x_max_m = 17.7\nprofile_sd_m = {v}"),
+        );
+        bad(
+            &toml,
+            CSV,
+            &[
+                "e.toml",
+                "search.profile_sd_m",
+                "0 < profile_sd_m <= 0.001 m",
+                "column",
+            ],
+        );
+    }
+}
+
 /// The field method fits what it can: a missing value is masked and a record longer than
 /// the run is fitted where it overlaps (both reported by the identification), not refused.
 #[test]

@@ -232,6 +232,63 @@ fn a_line_with_every_nuisance() {
     );
 }
 
+/// The shift of a measured rail profile (`[nuisance] profile_shift`) where it is the only
+/// error of the profile: the 100 m line of [`two_segments_of_an_on_board_line`] with the
+/// profile given to the fit 5 cm off (`ProfileError::shift_m`: given(x) = true(x - 0.05)),
+/// written as points every 0.25 m, and every other nuisance fixed at its stated (true)
+/// value, the clock estimated: the pilot finds the shift within 1 cm, and the map is
+/// that of the true profile (every failure, nothing else). Env `LINE_PROFILE_SHIFT_M`: the
+/// shift (m); `LINE_PROFILE_SHIFT_FIXED`: the same fit without the shift (the comparison).
+///
+/// Not met (seed 3, 130 s): the pilot's shift 0.0674 +- 0.0009 m for the true 0.05, its
+/// clock 1.9 ms (4 cm of rail) the other way: on board, the rail profile's response fixes
+/// where the profile is under the wheels, and only the fasteners' pattern fixes where the
+/// fasteners are, which it does to a few centimetres; the standard deviation (0.9 mm) does
+/// not show that near-degeneracy. Both failures found (0.896 +- 0.033 at 58.95 m, true 0.8;
+/// 0.586 +- 0.036 at 90.825 m, true 0.6), nothing else, healthy spreads 0.112 / 0.113.
+/// Without the shift (`LINE_PROFILE_SHIFT_FIXED`, 77 s): the 0.6 at 90.825 m missed, the
+/// spread of its segment 0.170.
+#[test]
+#[ignore = "not met: the shift found to 1.7 cm, not 1 cm (see the doc comment)"]
+fn a_shifted_profile_is_found_by_the_pilots() {
+    use railtwin_identify::line::PilotPlacement;
+    let dir = tempfile::tempdir().unwrap();
+    let failed = [(fastener_x(30), 0.8), (fastener_x(81), 0.6)];
+    let mut spec = synth::line_spec(100.0, &failed, 3);
+    let shift_m = std::env::var("LINE_PROFILE_SHIFT_M").map_or(0.05, |v| v.parse().unwrap());
+    spec.field.profile_error.shift_m = shift_m;
+    let (mut set, data) = make_line_with(dir.path(), spec);
+    let sw = &mut set.search.field.switches;
+    *sw = railtwin_identify::NuisanceSwitches::all(false);
+    sw.clock = true;
+    sw.profile_shift = std::env::var("LINE_PROFILE_SHIFT_FIXED").is_err();
+    let settings = LineSettings {
+        pilot_segments: 1,
+        pilot_placement: PilotPlacement::First,
+        ..LineSettings::default()
+    };
+    let r = line::identify_line(&set, &opts(&set), &settings, &line::Quiet).unwrap();
+    report(&r);
+    if !set.search.field.switches.profile_shift {
+        return check(&r, &failed, &data);
+    }
+    let s = r
+        .nuisances
+        .iter()
+        .find(|n| n.name == "profile_shift_m")
+        .expect("the shift is estimated");
+    eprintln!(
+        "  profile shift {:.4} +- {:.4} m (true {shift_m})",
+        s.value, s.std
+    );
+    assert!(
+        (s.value - shift_m).abs() <= 0.01,
+        "profile shift {} m, true {shift_m} m",
+        s.value
+    );
+    check(&r, &failed, &data);
+}
+
 /// Segmented against unsegmented on a 200 m on-board line (four segments of 50 m against
 /// one field fit of all 320 fasteners on the whole rail): the same detections, gamma within
 /// 0.01. Both fit the fasteners with the nuisances fixed at their stated values (the data

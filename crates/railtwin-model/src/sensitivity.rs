@@ -62,9 +62,33 @@ pub struct FastenerTerm {
 /// matrix with `track.pad_length_m > 0`, [`crate::rail::RailBeam::support_pattern`]). The invalidation
 /// factor of one fastener is one term with `dk = -factor k_f`, `dc = -damping_factor c_f`; a
 /// global stiffness scale is a term on every fastener.
+///
+/// A parameter can move the rail profile too ([`ProfileHat`]): the profile under the wheels
+/// becomes `r(x) + p phi(x)`, the way a correction of a measured profile enters the model.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct SupportParam {
     pub terms: Vec<FastenerTerm>,
+    /// The parameter's hat on the rail profile (`None`: it does not move the profile).
+    pub profile: Option<ProfileHat>,
+}
+
+/// A hat function on the rail profile: `phi(x) = max(0, 1 - |x - x_m| / half_width_m)`, m of
+/// profile (downward positive) per unit of the parameter. Hats `half_width_m` apart
+/// interpolate a correction linearly between their centres.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ProfileHat {
+    /// Centre, m.
+    pub x_m: f64,
+    /// Half width, m (> 0).
+    pub half_width_m: f64,
+}
+
+impl ProfileHat {
+    /// `phi(x)` at `x` (m).
+    #[inline]
+    pub fn at(&self, x: f64) -> f64 {
+        (1.0 - (x - self.x_m).abs() / self.half_width_m).max(0.0)
+    }
 }
 
 impl SupportParam {
@@ -99,6 +123,7 @@ impl SupportParam {
                     },
                 })
                 .collect(),
+            profile: None,
         }
     }
 }
@@ -113,8 +138,10 @@ const ROW_SLACK_M: f64 = 2.0;
 struct Param {
     /// (row DOF, column DOF, `-dk/dp` N/m, `-dc/dp` N s/m); both triangles listed.
     terms: Vec<(usize, usize, f64, f64)>,
-    /// Positions of its first and last fastener, m.
+    /// Positions of its first and last fastener (and of its profile hat's ends), m.
     x_range: (f64, f64),
+    /// Its hat on the rail profile.
+    profile: Option<ProfileHat>,
 }
 
 /// Forward sensitivities `d(state)/d(gamma_k)` for a list of fasteners, in step with a
@@ -295,6 +322,7 @@ impl Sensitivities {
                         dc_n_s_per_m: -f.map_or(1.0, |f| f.damping_factor)
                             * t.fastener_damping_n_s_per_m,
                     }],
+                    profile: None,
                 }
             })
             .collect::<Vec<_>>();
@@ -345,7 +373,24 @@ impl Sensitivities {
                     }
                 }
             }
-            params.push(Param { terms, x_range });
+            if let Some(h) = sp.profile {
+                if !(h.half_width_m > 0.0 && h.half_width_m.is_finite() && h.x_m.is_finite()) {
+                    return Err(ModelError::InvalidParameter {
+                        key: "profile hat".into(),
+                        value: format!("centre {} m, half width {} m", h.x_m, h.half_width_m),
+                        allowed: "a finite centre and a finite half width > 0".into(),
+                    });
+                }
+                x_range = (
+                    x_range.0.min(h.x_m - h.half_width_m),
+                    x_range.1.max(h.x_m + h.half_width_m),
+                );
+            }
+            params.push(Param {
+                terms,
+                x_range,
+                profile: sp.profile,
+            });
         }
         let not_pd = |what: &str| ModelError::InvalidParameter {
             key: "track".into(),
@@ -469,8 +514,13 @@ impl Sensitivities {
         let chol = k_rr
             .cholesky()
             .ok_or_else(|| mismatch("the sprung vehicle's stiffness is not positive definite"))?;
+        let x0 = sim.wheelset_x_m();
         for p in 0..m {
-            let dzw = Vector4::from_fn(|j, _| interpolate_col(&self.points[j], &self.sq, m, p));
+            // the wheels sit on the rail and on the profile under them
+            let hat = self.params[p].profile;
+            let dzw = Vector4::from_fn(|j, _| {
+                interpolate_col(&self.points[j], &self.sq, m, p) + hat.map_or(0.0, |h| h.at(x0[j]))
+            });
             let dzr = chol.solve(&(-(k_rw * dzw)));
             for r in 0..6 {
                 self.tz[(r, p)] = dzr[r];
@@ -790,9 +840,15 @@ impl Sensitivities {
         let jac = Matrix4::identity() + a * Matrix4::from_diagonal(&kc);
         let lu = jac.lu();
         let s_free = &self.work2;
+        let wheel_x = sim.wheelset_x_m();
         for p in cols.iter().flat_map(|c| c.clone()) {
+            // d = z_free - u_free - r(x): a profile hat lowers the approach where it lifts the
+            // rail's top
+            let hat = self.params[p].profile;
             let dd = Vector4::from_fn(|j, _| {
-                z_free[(wheel_dof(j), p)] - interpolate_col(&self.points[j], s_free, m, p)
+                z_free[(wheel_dof(j), p)]
+                    - interpolate_col(&self.points[j], s_free, m, p)
+                    - hat.map_or(0.0, |h| h.at(wheel_x[j]))
             });
             let ddelta = lu.solve(&dd).ok_or_else(|| ModelError::NonFinite {
                 time_s: sim.time_s(),

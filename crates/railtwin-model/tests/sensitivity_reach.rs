@@ -40,6 +40,7 @@ fn run(reach: Option<f64>, rows: Option<f64>) -> (Vec<Vec<f64>>, Vec<usize>) {
                 dk_n_per_m: -kf,
                 dc_n_s_per_m: -cf,
             }],
+            profile: None,
         })
         .collect();
     params.push(SupportParam::stiffness_scale(&rail, 1.0));

@@ -102,6 +102,41 @@ fn richardson<Y>(runs: &[(f64, Y, Y)], read: impl Fn(&Y) -> f64) -> f64 {
     (16.0 * r2 - r1) / 15.0
 }
 
+/// Every read-out of the sensitivities, in the order of [`outputs`]: per sensor point the
+/// rail displacement and acceleration, per wheelset the contact force, the wheelset
+/// acceleration and the rail deflection under the wheel; one value per parameter each.
+fn read_all(sens: &Sensitivities, pts: &[railtwin_model::rail::RailPoint]) -> Vec<Vec<f64>> {
+    let mut rows = Vec::new();
+    let mut buf = vec![0.0; sens.n_params()];
+    for pt in pts {
+        sens.rail_displacement(pt, &mut buf);
+        rows.push(buf.clone());
+        sens.rail_acceleration(pt, &mut buf);
+        rows.push(buf.clone());
+    }
+    for w in 0..4 {
+        sens.contact_force(w, &mut buf);
+        rows.push(buf.clone());
+        sens.wheelset_acceleration(w, &mut buf);
+        rows.push(buf.clone());
+        sens.rail_displacement_under_wheel(w, &mut buf);
+        rows.push(buf.clone());
+    }
+    rows
+}
+
+/// The natural size of each read-out's sensitivities: the largest over time and parameters.
+fn scales(exact: &[Vec<Vec<f64>>]) -> Vec<f64> {
+    (0..exact[0].len())
+        .map(|series| {
+            exact
+                .iter()
+                .flat_map(|row| row[series].iter())
+                .fold(0.0f64, |a, v| a.max(v.abs()))
+        })
+        .collect()
+}
+
 #[test]
 fn sensitivities_match_central_finite_differences() {
     let sc = small_case();
@@ -117,29 +152,9 @@ fn sensitivities_match_central_finite_differences() {
     // the model, so central differences need gamma > h); the formulas are the same at 0
     let xs = [10.2, 11.45, -2.3];
     let idx: Vec<usize> = xs.iter().map(|&x| index_at(x)).collect();
-    let m = idx.len();
     let mut sens = Sensitivities::new(&sim, &idx).unwrap();
     let sensor_points: Vec<_> = SENSORS_X_M.iter().map(|&x| rail.locate(x)).collect();
-    let read = |sens: &Sensitivities| {
-        let mut rows = Vec::new();
-        let mut buf = vec![0.0; m];
-        for pt in &sensor_points {
-            sens.rail_displacement(pt, &mut buf);
-            rows.push(buf.clone());
-            sens.rail_acceleration(pt, &mut buf);
-            rows.push(buf.clone());
-        }
-        for w in 0..4 {
-            sens.contact_force(w, &mut buf);
-            rows.push(buf.clone());
-            sens.wheelset_acceleration(w, &mut buf);
-            rows.push(buf.clone());
-            sens.rail_displacement_under_wheel(w, &mut buf);
-            rows.push(buf.clone());
-        }
-        rows
-    };
-    let exact = carry(&mut sim, &mut sens, read);
+    let exact = carry(&mut sim, &mut sens, |sens| read_all(sens, &sensor_points));
 
     let h = 0.04;
     let mut names: Vec<String> = SENSORS_X_M
@@ -162,15 +177,7 @@ fn sensitivities_match_central_finite_differences() {
     }
     let n_series = exact[0].len();
     assert_eq!(names.len(), n_series);
-    // The natural size of each read-out's sensitivities: the largest over time and fasteners.
-    let scale: Vec<f64> = (0..n_series)
-        .map(|series| {
-            exact
-                .iter()
-                .flat_map(|row| row[series].iter())
-                .fold(0.0f64, |a, v| a.max(v.abs()))
-        })
-        .collect();
+    let scale = scales(&exact);
     let mut worst = 0.0f64;
     for (p, &x) in xs.iter().enumerate() {
         let gamma0 = sc
@@ -242,6 +249,7 @@ fn support_parameter_sensitivities_match_finite_differences() {
                 dk_n_per_m: f1.stiffness_n_per_m,
                 dc_n_s_per_m: f1.damping_n_s_per_m,
             }],
+            profile: None,
         },
     ];
     let m = params.len();
@@ -310,4 +318,84 @@ fn support_parameter_sensitivities_match_finite_differences() {
         }
     }
     eprintln!("support parameters: worst relative difference {worst:e}");
+}
+
+/// Parameters of the rail profile ([`railtwin_model::ProfileHat`]): hats of half width
+/// 0.25 m on a profile given as points every 0.05 m (so that `r + p phi` is a profile of the
+/// same points, exactly), under the front wheelset's start (the static start moves with it),
+/// on its path over a fastener and under the rear bogie's path.
+/// Checked against Richardson-extrapolated central differences of the profile's points, as
+/// above, to 1e-6 relative, on every read-out.
+#[test]
+#[allow(clippy::needless_range_loop)] // p indexes the parameters of both sides
+fn profile_hat_sensitivities_match_finite_differences() {
+    use railtwin_model::{IrregularityParams, ProfileHat, SupportParam};
+    let mut sc = small_case();
+    // a smooth profile of 1 mm amplitude, given every 0.05 m
+    let points: Vec<[f64; 2]> = (0..=1_300)
+        .map(|k| {
+            let x = -30.0 + 0.05 * f64::from(k);
+            [x, 1e-3 * (0.9 * x).sin() + 3e-4 * (4.1 * x + 0.3).cos()]
+        })
+        .collect();
+    sc.irregularity = Some(IrregularityParams {
+        points: points.clone(),
+        ..Default::default()
+    });
+    let mut sim = Simulation::new(&sc).unwrap();
+    let rail = sim.rail().clone();
+    let hats = [
+        ProfileHat {
+            x_m: 10.0,
+            half_width_m: 0.25,
+        },
+        ProfileHat {
+            x_m: 11.45,
+            half_width_m: 0.25,
+        },
+        ProfileHat {
+            x_m: 0.6,
+            half_width_m: 0.25,
+        },
+    ];
+    let params: Vec<SupportParam> = hats
+        .iter()
+        .map(|h| SupportParam {
+            terms: Vec::new(),
+            profile: Some(*h),
+        })
+        .collect();
+    let m = params.len();
+    let mut sens = Sensitivities::of_support(&sim, &params).unwrap();
+    let pts: Vec<_> = SENSORS_X_M.iter().map(|&x| rail.locate(x)).collect();
+    let exact = carry(&mut sim, &mut sens, |sens| read_all(sens, &pts));
+    // the scenario with the parameter p at value s: the profile's points + s phi
+    let at = |p: usize, s: f64| {
+        let mut c = sc.clone();
+        let h = hats[p];
+        c.irregularity.as_mut().unwrap().points =
+            points.iter().map(|&[x, z]| [x, z + s * h.at(x)]).collect();
+        run(&c)
+    };
+    let n_series = exact[0].len();
+    let scale = scales(&exact);
+    // a hat's unit is 1 m of profile: steps of 20 um against a profile of 1 mm
+    let h = 2e-5;
+    let mut worst = 0.0f64;
+    for p in 0..m {
+        let runs: Vec<_> = [h, h / 2.0, h / 4.0]
+            .iter()
+            .map(|&hh| (hh, at(p, hh), at(p, -hh)))
+            .collect();
+        for s in 0..n_series {
+            assert!(scale[s] > 0.0, "read-out {s} has no sensitivity");
+            let err = (0..=STEPS).fold(0.0f64, |a, t| {
+                a.max((exact[t][s][p] - richardson(&runs, |y: &Vec<Vec<f64>>| y[t][s])).abs())
+            });
+            let rel = err / scale[s];
+            worst = worst.max(rel);
+            assert!(rel <= 1e-6, "parameter {p}, read-out {s}: relative {rel:e}");
+        }
+    }
+    eprintln!("profile hats: worst relative difference {worst:e}");
 }

@@ -6,7 +6,7 @@
 
 use nalgebra::{DMatrix, DVector};
 use railtwin_model::rail::RailBeam;
-use railtwin_model::Scenario;
+use railtwin_model::{ProfileHat, Scenario};
 
 use crate::experiment::{Candidate, ExperimentSet};
 use crate::nuisance::{self, NuisanceSwitches, PassPhysics};
@@ -34,6 +34,8 @@ pub(super) struct Layout {
     /// differences).
     pub(super) wheelset_mass: Vec<Option<usize>>,
     pub(super) hertz: Vec<Option<usize>>,
+    /// Per pass with a rail profile: the shift of the given profile, m (central differences).
+    pub(super) profile_shift: Vec<Option<usize>>,
     /// Per pass: first index of the gain basis coefficients and the active sensors.
     pub(super) gains: Vec<Option<(usize, Vec<usize>)>>,
     pub(super) offsets: Vec<Vec<Option<usize>>>,
@@ -42,8 +44,27 @@ pub(super) struct Layout {
     pub(super) names: Vec<String>,
     /// Whether `g` scales the damping of a fastener as well as its stiffness.
     pub(super) support_damping: bool,
+    /// Per pass with a rail profile and `profile_sd_m`: the correction of its given profile.
+    pub(super) profile: Vec<Option<ProfileCorrection>>,
     /// The model-form discrepancy terms ([`super::discrepancy`]), their coefficients last.
     pub(super) discrepancy: Vec<Group>,
+}
+
+/// A correction of a pass's given rail profile: `r(x) + sum_j c_j phi_j(x)` with the hats
+/// `phi_j` ([`ProfileHat`]) every [`super::PROFILE_HAT_SPACING_M`] under the wheels' path,
+/// the coefficients `c_j` (m) at `first ..`, each with the prior `N(0, sd_m^2)`.
+#[derive(Debug, Clone)]
+pub(super) struct ProfileCorrection {
+    pub(super) first: usize,
+    pub(super) hats: Vec<ProfileHat>,
+    pub(super) sd_m: f64,
+}
+
+impl ProfileCorrection {
+    /// The coefficients' indices in the parameter vector.
+    pub(super) fn indices(&self) -> std::ops::Range<usize> {
+        self.first..self.first + self.hats.len()
+    }
 }
 
 /// Orthonormal basis of the zero-sum vectors of length `n` (Helmert): `n x (n - 1)`.
@@ -105,7 +126,7 @@ impl Layout {
         });
         let (mut speed, mut clock, mut mass, mut gains, mut offsets) =
             (vec![], vec![], vec![], vec![], vec![]);
-        let (mut wheelset_mass, mut hertz) = (vec![], vec![]);
+        let (mut wheelset_mass, mut hertz, mut profile_shift) = (vec![], vec![], vec![]);
         for (p, pd) in passes.iter().enumerate() {
             let wayside = pd
                 .sensors
@@ -144,6 +165,14 @@ impl Layout {
                     format!("hertz constant factor [{p}]"),
                 )
             }));
+            profile_shift.push(
+                (sw.profile_shift && pd.scenario.irregularity.is_some()).then(|| {
+                    push(
+                        nuisance::PROFILE_SHIFT_RANGE_M,
+                        format!("profile shift m [{p}]"),
+                    )
+                }),
+            );
             let act: Vec<usize> = (0..pd.sensors.len()).filter(|&s| pd.active[s]).collect();
             gains.push(if sw.gains && act.len() >= 2 {
                 let idx: Vec<usize> = (0..act.len() - 1)
@@ -177,14 +206,61 @@ impl Layout {
             mass,
             wheelset_mass,
             hertz,
+            profile_shift,
             gains,
             offsets,
             n,
             bounds,
             names,
             support_damping: true,
+            profile: vec![None; passes.len()],
             discrepancy: Vec::new(),
         }
+    }
+
+    /// Adds a correction of the given rail profile of every pass with one (hats every
+    /// [`super::PROFILE_HAT_SPACING_M`] from a rear wheelset's start to the front one's end,
+    /// prior sd `sd_m`), after the other parameters (before the discrepancy terms).
+    pub(super) fn add_profile_correction(&mut self, passes: &[PassData], sd_m: f64) {
+        let dx = super::PROFILE_HAT_SPACING_M;
+        for (p, pd) in passes.iter().enumerate() {
+            let sc = &pd.scenario;
+            if sc.irregularity.is_none() {
+                continue;
+            }
+            let off = sc.vehicle.wheelset_offsets_m();
+            let x0 = sc.run.x_front_start_m + off[3];
+            let x1 = sc.run.x_front_start_m + sc.run.distance_m;
+            let (k0, k1) = ((x0 / dx).floor() as i64, (x1 / dx).ceil() as i64);
+            let hats: Vec<ProfileHat> = (k0..=k1)
+                .map(|k| ProfileHat {
+                    x_m: k as f64 * dx,
+                    half_width_m: dx,
+                })
+                .collect();
+            let first = self.bounds.len();
+            for h in &hats {
+                self.bounds.push((
+                    -super::PROFILE_SD_MAX_M * 10.0,
+                    super::PROFILE_SD_MAX_M * 10.0,
+                ));
+                self.names
+                    .push(format!("profile correction m [{:.3} m] [{p}]", h.x_m));
+            }
+            self.n = self.bounds.len();
+            self.profile[p] = Some(ProfileCorrection { first, hats, sd_m });
+        }
+    }
+
+    /// The profile correction of pass `p` at `theta`: its hats and coefficients (m).
+    pub(super) fn profile_of<'t>(
+        &'t self,
+        theta: &'t DVector<f64>,
+        p: usize,
+    ) -> Option<(&'t [ProfileHat], Vec<f64>)> {
+        self.profile[p]
+            .as_ref()
+            .map(|c| (&c.hats[..], c.indices().map(|i| theta[i]).collect()))
     }
 
     /// The physical nuisances of pass `p` at `theta` (1 where not estimated).
@@ -198,6 +274,7 @@ impl Layout {
             bending_factor: get(self.bending),
             wheelset_mass_factor: get(self.wheelset_mass[p]),
             hertz_factor: get(self.hertz[p]),
+            profile_shift_m: self.profile_shift[p].map_or(0.0, |i| theta[i]),
         }
     }
 
@@ -249,7 +326,7 @@ impl Layout {
     /// The priors of a round: the fasteners not taken as `failed` are members of the healthy
     /// population `N(0, tau_h^2)`; the global factors `N(1, GLOBAL_FACTOR_PRIOR_SD^2)`; the
     /// wheelset mass and Hertz factors `N(1, WHEELSET_MASS_PRIOR_SD^2)` and
-    /// `N(1, HERTZ_PRIOR_SD^2)`; the gain basis coefficients `N(0, GAIN_PRIOR_SD^2)`; the discrepancy coefficients
+    /// `N(1, HERTZ_PRIOR_SD^2)`; the profile shift `N(0, PROFILE_SHIFT_PRIOR_SD_M^2)`; the gain basis coefficients `N(0, GAIN_PRIOR_SD^2)`; the discrepancy coefficients
     /// `N(0, prior_sd^2)`, those of a term `dropped` pinned at zero.
     pub(super) fn priors(&self, failed: &[bool], tau_h: f64, dropped: &[bool]) -> Priors {
         let mut priors: Priors = Vec::new();
@@ -269,6 +346,14 @@ impl Layout {
         }
         for i in self.hertz.iter().flatten() {
             priors.push((*i, 1.0, nuisance::HERTZ_PRIOR_SD));
+        }
+        for i in self.profile_shift.iter().flatten() {
+            priors.push((*i, 0.0, nuisance::PROFILE_SHIFT_PRIOR_SD_M));
+        }
+        for c in self.profile.iter().flatten() {
+            for i in c.indices() {
+                priors.push((i, 0.0, c.sd_m));
+            }
         }
         for (first, act) in self.gains.iter().flatten() {
             for q in 0..act.len() - 1 {
@@ -326,6 +411,17 @@ pub(super) fn cov_prior_sd(lay: &Layout, i: usize, tau_h: f64, failed: &[bool]) 
     }
     if lay.hertz.contains(&Some(i)) {
         return nuisance::HERTZ_PRIOR_SD;
+    }
+    if lay.profile_shift.contains(&Some(i)) {
+        return nuisance::PROFILE_SHIFT_PRIOR_SD_M;
+    }
+    if let Some(c) = lay
+        .profile
+        .iter()
+        .flatten()
+        .find(|c| c.indices().contains(&i))
+    {
+        return c.sd_m;
     }
     if lay
         .gains

@@ -76,6 +76,13 @@ pub use crate::result::{FieldReport, NuisanceEstimate};
 pub use crate::settings::FieldSettings;
 pub use signal::noise_from_data;
 
+/// Spacing of the hats of a rail profile's correction (`search.profile_sd_m`), m: the
+/// correction is linear between them, so it carries wavelengths from about twice this up,
+/// those of a measured profile's error that move the on-board signals most (1-3 m).
+pub const PROFILE_HAT_SPACING_M: f64 = 0.5;
+/// The largest `search.profile_sd_m` accepted, m.
+pub const PROFILE_SD_MAX_M: f64 = 1e-3;
+
 pub(crate) use layout::guard_length_m;
 pub(crate) use start::on_board_speed_m_s;
 
@@ -139,6 +146,18 @@ pub fn identify_field(
     };
     let mut lay = Layout::new(&cands, n_test, passes, &switches, settings.on_board_clock);
     lay.support_damping = settings.support_damping && runner.is_none();
+    if let Some(sd) = settings.profile_sd_m {
+        if runner.is_none() {
+            lay.add_profile_correction(passes, sd);
+            let n: usize = lay.profile.iter().flatten().map(|c| c.hats.len()).sum();
+            say(&format!(
+                "the given rail profile corrected on {n} hats every {PROFILE_HAT_SPACING_M} m (prior sd {:.3} mm)",
+                sd * 1e3
+            ));
+        } else {
+            say("search.profile_sd_m: a black box's profile is not corrected (in-process model only)");
+        }
+    }
     if settings.discrepancy {
         lay.add_discrepancy(passes, &prep.speed0, &prep.clock0);
     }
@@ -330,6 +349,13 @@ fn say_round(
         }
         if model.lay.hertz[p].is_some() {
             more += &format!(", Hertz constant x {:.3}", ph.hertz_factor);
+        }
+        if model.lay.profile_shift[p].is_some() {
+            more += &format!(", profile shift {:+.4} m", ph.profile_shift_m);
+        }
+        if let Some((_, c)) = model.lay.profile_of(theta, p) {
+            let rms = (c.iter().map(|v| v * v).sum::<f64>() / c.len().max(1) as f64).sqrt();
+            more += &format!(", profile corrected by {:.4} mm RMS", rms * 1e3);
         }
         say(&format!(
             "round {rounds}, pass {pass_no}: speed {:.3} km/h, clock offset {:.5} s, car body {:.0} kg, fastener stiffness x {:.3}, damping x {:.3}{more}",

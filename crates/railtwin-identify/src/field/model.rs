@@ -10,7 +10,7 @@ use std::sync::atomic::{AtomicU64, Ordering};
 
 use nalgebra::{DMatrix, DVector};
 use railtwin_model::rail::RailBeam;
-use railtwin_model::{FastenerStiffness, FastenerTerm, Scenario, SupportParam};
+use railtwin_model::{FastenerStiffness, FastenerTerm, ProfileHat, Scenario, SupportParam};
 use rayon::prelude::*;
 
 use crate::error::IdentifyError;
@@ -31,6 +31,8 @@ const MIN_CHUNK: usize = 4;
 const FD_SPEED: f64 = 1e-4;
 /// Relative central-difference step of the other factors of [`FdParam`].
 const FD_FACTOR: f64 = 1e-3;
+/// Central-difference step of the rail profile shift, m.
+const FD_SHIFT_M: f64 = 1e-3;
 
 /// The nuisances whose columns are central differences of whole runs.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -40,17 +42,19 @@ enum FdParam {
     Bending,
     WheelsetMass,
     Hertz,
+    ProfileShift,
 }
 
 impl FdParam {
     /// Each one with its index in the parameter vector for pass `p` (`None`: not estimated).
-    fn of_pass(lay: &Layout, p: usize) -> [(FdParam, Option<usize>); 5] {
+    fn of_pass(lay: &Layout, p: usize) -> [(FdParam, Option<usize>); 6] {
         [
             (FdParam::Speed, lay.speed[p]),
             (FdParam::Mass, lay.mass[p]),
             (FdParam::Bending, lay.bending),
             (FdParam::WheelsetMass, lay.wheelset_mass[p]),
             (FdParam::Hertz, lay.hertz[p]),
+            (FdParam::ProfileShift, lay.profile_shift[p]),
         ]
     }
 
@@ -62,6 +66,7 @@ impl FdParam {
             FdParam::Bending => &mut ph.bending_factor,
             FdParam::WheelsetMass => &mut ph.wheelset_mass_factor,
             FdParam::Hertz => &mut ph.hertz_factor,
+            FdParam::ProfileShift => &mut ph.profile_shift_m,
         }
     }
 
@@ -70,12 +75,33 @@ impl FdParam {
         *self.factor(&mut ph)
     }
 
-    /// Relative step.
+    /// Relative step of a factor.
     fn step(self) -> f64 {
         if self == FdParam::Speed {
             FD_SPEED
         } else {
             FD_FACTOR
+        }
+    }
+
+    /// `ph` with the parameter stepped by `sign` times its step: relative for a factor,
+    /// [`FD_SHIFT_M`] for the profile shift.
+    fn stepped(self, mut ph: PassPhysics, sign: f64) -> PassPhysics {
+        let v = self.factor(&mut ph);
+        if self == FdParam::ProfileShift {
+            *v += sign * FD_SHIFT_M;
+        } else {
+            *v *= 1.0 + sign * self.step();
+        }
+        ph
+    }
+
+    /// The distance between the two central-difference points at `ph`.
+    fn span(self, ph: PassPhysics) -> f64 {
+        if self == FdParam::ProfileShift {
+            2.0 * FD_SHIFT_M
+        } else {
+            2.0 * self.value(ph) * self.step()
         }
     }
 }
@@ -118,14 +144,60 @@ pub(super) fn pass_scenario(
     sc
 }
 
-/// The support parameters of the Jacobian: the candidates' `g`, then the global stiffness
-/// and damping factors when estimated.
+/// `sc`'s rail profile with the correction `sum_j c_j phi_j` added: at its points (a
+/// generated profile's on the grid the model samples it) and at the correction's knots (the
+/// hats' centres and the outer hats' ends), the sum of both (both are linear between these
+/// points, so the corrected profile is exact). The hats are those of a
+/// [`super::layout::ProfileCorrection`]: one half width apart, in order.
+pub(super) fn correct_profile(sc: &mut Scenario, hats: &[ProfileHat], c: &[f64]) {
+    let (x0, x1) = (sc.track.x_start_m, sc.track.x_end_m);
+    let Some(irr) = sc.irregularity.as_mut() else {
+        return;
+    };
+    let Some(h0) = hats.first() else {
+        return;
+    };
+    let prof = irr.profile(x0, x1);
+    let dx = h0.half_width_m;
+    let correction = |x: f64| {
+        let k = ((x - h0.x_m) / dx).floor();
+        let mut v = 0.0;
+        for j in [k, k + 1.0] {
+            if j >= 0.0 && (j as usize) < hats.len() {
+                v += c[j as usize] * hats[j as usize].at(x);
+            }
+        }
+        v
+    };
+    // the knots of the correction: the hats' centres and the outer hats' ends
+    let ends = [h0.x_m - dx, hats[hats.len() - 1].x_m + dx];
+    let mut xs: Vec<f64> = prof
+        .x_m
+        .iter()
+        .copied()
+        .chain(hats.iter().map(|h| h.x_m))
+        .chain(ends)
+        .collect();
+    xs.sort_by(f64::total_cmp);
+    xs.dedup_by(|a, b| (*a - *b).abs() <= 1e-9);
+    irr.points = xs
+        .into_iter()
+        .map(|x| [x, prof.at(x) + correction(x)])
+        .collect();
+    irr.spectrum = None;
+    irr.file = None;
+    irr.amplitude_scale = 1.0;
+}
+
+/// The support parameters of the Jacobian of pass `p`: the candidates' `g`, then the global
+/// stiffness and damping factors when estimated, then the hats of its profile correction.
 fn support_params(
     sc: &Scenario,
     base: &Scenario,
     cands: &[Candidate],
     lay: &Layout,
     ph: &PassPhysics,
+    p: usize,
 ) -> Vec<SupportParam> {
     let tol = 1e-6 * sc.track.fastener_spacing_m;
     let base_factor = |x: f64| {
@@ -149,6 +221,7 @@ fn support_params(
                         0.0
                     },
                 }],
+                profile: None,
             }
         })
         .collect();
@@ -160,6 +233,12 @@ fn support_params(
         if lay.damping.is_some() {
             out.push(SupportParam::damping_scale(&rail, ph.damping_factor));
         }
+    }
+    if let Some(c) = &lay.profile[p] {
+        out.extend(c.hats.iter().map(|h| SupportParam {
+            terms: Vec::new(),
+            profile: Some(*h),
+        }));
     }
     out
 }
@@ -315,11 +394,26 @@ impl<'a> FieldModel<'a> {
         self.lay.clock[p].map_or(self.clock_fixed[p], |i| theta[i])
     }
 
-    /// Indices of the support columns.
+    /// Indices of the support columns: the candidates, the global stiffness and damping,
+    /// the profile corrections' hats (exact sensitivities, all of them).
     pub(super) fn support_indices(&self) -> Vec<usize> {
+        let mut out = self.support_indices_of(None);
+        for c in self.lay.profile.iter().flatten() {
+            out.extend(c.indices());
+        }
+        out
+    }
+
+    /// The support columns of pass `p` (`None`: those every pass shares), in the order of
+    /// [`support_params`].
+    fn support_indices_of(&self, p: Option<usize>) -> Vec<usize> {
+        let hats = p
+            .and_then(|p| self.lay.profile[p].as_ref())
+            .map(|c| c.indices());
         (0..self.lay.nc)
             .chain(self.lay.stiffness)
             .chain(self.lay.damping)
+            .chain(hats.into_iter().flatten())
             .collect()
     }
 
@@ -369,6 +463,9 @@ impl<'a> FieldModel<'a> {
         let pd = &self.passes[p];
         let ph = lay.physics(theta, p);
         let mut sc = pass_scenario(&pd.scenario, self.cands, g, &ph, lay.support_damping);
+        if let Some((hats, c)) = lay.profile_of(theta, p) {
+            correct_profile(&mut sc, hats, &c);
+        }
         sc.track.elements_per_spacing *= self.refine;
         let dt = sc.run.dt_s;
         let tau = self.clock(theta, p);
@@ -402,7 +499,7 @@ impl<'a> FieldModel<'a> {
         // the support parameters asked for, and their columns in the Jacobian
         let (dests, support): (Vec<usize>, Vec<SupportParam>) =
             if want_jac && !fresh.is_empty() && self.runner.is_none() {
-                self.support_indices()
+                self.support_indices_of(Some(pe.p))
                     .into_iter()
                     .zip(support_params(
                         &pe.sc,
@@ -410,6 +507,7 @@ impl<'a> FieldModel<'a> {
                         self.cands,
                         lay,
                         &pe.ph,
+                        pe.p,
                     ))
                     .filter(|(i, _)| fresh.contains(i))
                     .unzip()
@@ -476,10 +574,12 @@ impl<'a> FieldModel<'a> {
                 }
                 Task::Fd { which, sign } => {
                     self.runs.fetch_add(1, Ordering::Relaxed);
-                    let mut q = pe.ph;
-                    *which.factor(&mut q) *= 1.0 + sign * which.step();
+                    let q = which.stepped(pe.ph, *sign);
                     let mut s2 =
                         pass_scenario(&pd.scenario, self.cands, pe.g, &q, self.lay.support_damping);
+                    if let Some((hats, c)) = self.lay.profile_of(pe.theta, p) {
+                        correct_profile(&mut s2, hats, &c);
+                    }
                     s2.track.elements_per_spacing *= self.refine;
                     let tm1: Vec<f64> = pd.times_s.iter().map(|t| t + pe.tau).collect();
                     match self.runner {
@@ -600,7 +700,7 @@ impl<'a> FieldModel<'a> {
             let Some(i) = idx else { continue };
             let (up, down) = (&results[k].0, &results[k + 1].0);
             k += 2;
-            let h = 2.0 * which.value(ph) * which.step();
+            let h = which.span(ph);
             for s in 0..pd.sensors.len() {
                 for j in 0..nu {
                     let row = pd.offset + s * nu + j;
@@ -734,5 +834,295 @@ mod tests {
         assert_eq!(get(&sc), [(x[0], 0.4, 0.45), (x[1], 0.0, 0.0)]);
         let sc = pass_scenario(&base, &cands, &[-0.5, 0.25], &ph, false);
         assert_eq!(get(&sc), [(x[0], 0.8 * 1.5, 0.9), (x[1], 0.75, 1.0)]);
+    }
+
+    /// A corrected profile is the given one plus the hats' sum everywhere on the rail (not
+    /// only at the points), for a profile given as points off the hats' grid and for a
+    /// generated one.
+    #[test]
+    fn a_corrected_profile_is_the_given_one_plus_the_hats() {
+        use railtwin_model::{IrregularityParams, Spectrum};
+        let mut sc = Scenario::default();
+        let (x0, x1) = (sc.track.x_start_m, sc.track.x_end_m);
+        let hats: Vec<ProfileHat> = (0..20)
+            .map(|k| ProfileHat {
+                x_m: 3.0 + 0.5 * f64::from(k),
+                half_width_m: 0.5,
+            })
+            .collect();
+        let c: Vec<f64> = (0..20).map(|k| 1e-5 * (f64::from(k) * 1.7).sin()).collect();
+        let sum = |x: f64| hats.iter().zip(&c).map(|(h, c)| c * h.at(x)).sum::<f64>();
+        for irr in [
+            IrregularityParams {
+                points: (0..=200)
+                    .map(|i| {
+                        let x = x0 + 0.137 + 0.3 * f64::from(i);
+                        [x, 1e-3 * (0.8 * x).sin()]
+                    })
+                    .collect(),
+                ..Default::default()
+            },
+            IrregularityParams {
+                spectrum: Some(Spectrum::GermanLow),
+                ..Default::default()
+            },
+        ] {
+            sc.irregularity = Some(irr.clone());
+            let mut corrected = sc.clone();
+            correct_profile(&mut corrected, &hats, &c);
+            corrected.validate().expect("a corrected profile is valid");
+            let (given, got) = (
+                irr.profile(x0, x1),
+                corrected
+                    .irregularity
+                    .as_ref()
+                    .expect("kept")
+                    .profile(x0, x1),
+            );
+            for i in 0..2_000 {
+                let x = 1.0 + 0.0071 * f64::from(i);
+                let want = given.at(x) + sum(x);
+                assert!(
+                    (got.at(x) - want).abs() < 1e-15,
+                    "x = {x} m: {} vs {want}",
+                    got.at(x)
+                );
+            }
+        }
+    }
+
+    /// Checks the Jacobian of [`FieldModel::eval`] column by column against a central
+    /// difference of the whole prediction that the same `eval` returns at `theta +- h e_i`,
+    /// with every nuisance switched on: an on-board pass (contact force, wheelset
+    /// acceleration and rail deflection under the front wheelset, which give the wheelset
+    /// mass and Hertz factors, and a wayside rail displacement sensor, which gives the
+    /// clock) over 3 m of a generated rail profile (which gives the profile shift and a
+    /// correction of the profile), at a generic point: supports, factors, clock offset,
+    /// profile shift, profile correction and gains off their start values, the clock
+    /// between two model steps.
+    ///
+    /// The reference is independent of the Jacobian's own computation: the support columns,
+    /// the global stiffness and damping factors and the profile correction's hats are the
+    /// model's forward sensitivities,
+    /// the gains' and offsets' analytic, and the central differences that `eval` makes
+    /// itself (speed, car body mass, rail bending, wheelset mass, Hertz constant, profile
+    /// shift; the clock over one model step) are made here at other points, with half their
+    /// steps: less truncation than the model's own, so that what disagrees is the
+    /// Jacobian's. Rows are weighed by their sensor's peak predicted value (a sensor's noise
+    /// and so its weight in the fit scale with it), so that no unit hides another's error.
+    #[test]
+    fn jacobian_matches_central_differences_of_the_prediction() {
+        use crate::experiment::{Place, Quantity, Sensor};
+        use crate::nuisance::NuisanceSwitches;
+        use railtwin_model::{IrregularityParams, Spectrum};
+
+        /// Relative error allowed on a (weighed) column: a Jacobian within 1 % serves the
+        /// Gauss-Newton steps and the covariance as an exact one; a wrong index, sign or
+        /// scale is off by O(1).
+        const TOL: f64 = 1e-2;
+        /// The columns that move the response along the rail (speed, clock, profile
+        /// shift) on the rows of the contact force and the wheelset acceleration: these
+        /// carry the rail's pinned-pinned ringing (about 1.4 kHz for the 0.625 m spacing,
+        /// 16 mm of rail at 80 km/h), which differences over a model step (the clock: omega
+        /// dt = 0.88, seen about 13 % low; measured 0.13 / 0.05 / 0.027 at dt = 1e-4 / 5e-5
+        /// / 2.5e-5 s) or over millimetres of rail (the shift, the speed; and the profile's
+        /// points, every 1 mm here, put kinks in the prediction at that scale) do not
+        /// resolve. The rows of the displacements, which do not ring, are held to TOL.
+        const TOL_RINGING: f64 = 0.2;
+
+        // 30 m of rail; the front wheelset over 10 .. 13 m at 80 km/h
+        let mut sc = Scenario::default();
+        sc.track.failed_fasteners.clear();
+        sc.track.x_start_m = -9.8;
+        sc.track.x_end_m = 20.2;
+        sc.run.x_front_start_m = 10.0;
+        sc.run.distance_m = 3.0;
+        // a generated profile, given as points every millimetre (a generated profile's own
+        // grid, 15.6 mm, makes the prediction kink in speed and shift at that scale)
+        let generated = IrregularityParams {
+            spectrum: Some(Spectrum::GermanLow),
+            seed: 3,
+            ..Default::default()
+        }
+        .profile(sc.track.x_start_m, sc.track.x_end_m);
+        sc.irregularity = Some(IrregularityParams {
+            points: (0..=30_000)
+                .map(|k| {
+                    let x = sc.track.x_start_m + 1e-3 * f64::from(k);
+                    [x, generated.at(x)]
+                })
+                .collect(),
+            ..Default::default()
+        });
+        let cands: Vec<Candidate> = RailBeam::new(&sc)
+            .fasteners
+            .iter()
+            .enumerate()
+            .filter(|(_, f)| f.x_m > 10.5 && f.x_m < 13.0)
+            .map(|(index, f)| Candidate { index, x_m: f.x_m })
+            .collect();
+        let mut sensors = crate::synth::on_board_sensors(&[0]);
+        sensors.push(Sensor {
+            column: "rail_displacement".into(),
+            quantity: Quantity::RailDisplacement,
+            place: Place::Rail { x_m: cands[1].x_m },
+            noise_sigma: None,
+        });
+        let dt = sc.run.dt_s;
+        let dur = sc.run.n_steps() as f64 * dt;
+        // 1 kHz from 5 ms to 20 ms before the run's end
+        let times_s: Vec<f64> = (5..)
+            .map(|k| f64::from(k) * 1e-3)
+            .take_while(|t| t + 0.02 < dur)
+            .collect();
+        let (ns, nu) = (sensors.len(), times_s.len());
+        let passes = [PassData {
+            scenario: sc,
+            sensors,
+            times_s,
+            keep: (0..nu).collect(),
+            meas: vec![vec![0.0; nu]; ns],
+            present: vec![vec![true; nu]; ns],
+            active: vec![true; ns],
+            noise_data: vec![1.0; ns],
+            masked: vec![0; ns],
+            offset: 0,
+        }];
+        let sw = NuisanceSwitches::all(true);
+        let mut lay = Layout::new(&cands, cands.len(), &passes, &sw, false);
+        lay.add_profile_correction(&passes, 5e-5);
+        let lay = lay;
+        let row_sensor: Vec<(usize, usize)> = (0..ns)
+            .flat_map(|s| std::iter::repeat_n((0, s), nu))
+            .collect();
+        // exact sensitivities (no truncation)
+        let model = FieldModel::new(
+            &cands,
+            None,
+            &passes,
+            &lay,
+            vec![0.0],
+            row_sensor,
+            Truncation::default(),
+            None,
+            0,
+        );
+        let at = |i: Option<usize>| i.expect("estimated");
+        let (stiffness, damping) = (at(lay.stiffness), at(lay.damping));
+        let bending = at(lay.bending);
+        let (speed, clock, mass) = (at(lay.speed[0]), at(lay.clock[0]), at(lay.mass[0]));
+        let (wheelset, hertz) = (at(lay.wheelset_mass[0]), at(lay.hertz[0]));
+        let shift = at(lay.profile_shift[0]);
+        let gain = lay.gains[0].as_ref().expect("gains").0;
+        let offset = at(lay.offsets[0][0]);
+        // three hats of the profile's correction: under the front wheelset's start, on its
+        // path, under the rear bogie's path
+        let hats = lay.profile[0].as_ref().expect("a profile to correct");
+        let hat_at = |x: f64| {
+            hats.first
+                + hats
+                    .hats
+                    .iter()
+                    .position(|h| (h.x_m - x).abs() < 1e-9)
+                    .expect("a hat there")
+        };
+        let hat = [hat_at(10.0), hat_at(11.5), hat_at(-1.0)];
+
+        let mut theta = lay.start(&[1.0], &[0.0]);
+        for (k, g) in [0.05, -0.03, 0.1, 0.02].into_iter().enumerate() {
+            theta[k] = g;
+        }
+        for (i, v) in [
+            (stiffness, 0.97),
+            (damping, 1.1),
+            (bending, 1.03),
+            (speed, 1.01),
+            (clock, 0.37 * dt),
+            (mass, 1.1),
+            (wheelset, 1.02),
+            (hertz, 0.95),
+            (shift, 0.02),
+            (gain, 0.01),
+            (hat[0], 2e-5),
+            (hat[1], -3e-5),
+            (hat[2], 1e-5),
+        ] {
+            theta[i] = v;
+        }
+        let (pred, jac) = model
+            .eval(&theta, true, &model.support_indices())
+            .expect("the pass runs");
+        let jac = jac.expect("asked for");
+        let peak: Vec<f64> = (0..ns).map(|s| pred.rows(s * nu, nu).amax()).collect();
+        let weigh = |v: DVector<f64>| DVector::from_fn(v.len(), |r, _| v[r] / peak[r / nu]);
+
+        // (parameter, step of the reference, tolerance)
+        let mut checks: Vec<(usize, f64, f64)> = (0..lay.nc).map(|k| (k, 1e-3, TOL)).collect();
+        checks.extend([
+            (stiffness, 3e-3 * theta[stiffness], TOL),
+            (damping, 3e-3 * theta[damping], TOL),
+            (bending, 0.5 * FD_FACTOR * theta[bending], TOL),
+            (speed, 0.5 * FD_SPEED * theta[speed], TOL_RINGING),
+            (clock, 0.5 * dt, TOL_RINGING),
+            (mass, 0.5 * FD_FACTOR * theta[mass], TOL),
+            (wheelset, 0.5 * FD_FACTOR * theta[wheelset], TOL),
+            (hertz, 0.5 * FD_FACTOR * theta[hertz], TOL),
+            (shift, 0.5 * FD_SHIFT_M, TOL_RINGING),
+            (gain, 1e-2, TOL),
+            (offset, 1e-3 * peak[0], TOL),
+            (hat[0], 1e-6, TOL),
+            (hat[1], 1e-6, TOL),
+            (hat[2], 1e-6, TOL),
+        ]);
+        let columns: Vec<&str> = passes[0].sensors.iter().map(|s| &s.column[..]).collect();
+        eprintln!(
+            "{:<30} {:>9} {:>9}  per sensor ({})",
+            "parameter",
+            "step",
+            "rel. err",
+            columns.join(", ")
+        );
+        let mut off = Vec::new();
+        for (i, h, tol) in checks {
+            let at_step = |sign: f64| {
+                let mut t = theta.clone();
+                t[i] += sign * h;
+                model.eval(&t, false, &[]).expect("the pass runs").0
+            };
+            let fd = weigh((at_step(1.0) - at_step(-1.0)) / (2.0 * h));
+            let col = weigh(jac.column(i).into_owned());
+            // over `n` rows from `r0`
+            let rel = |r0: usize, n: usize| {
+                let (a, b) = (col.rows(r0, n), fd.rows(r0, n));
+                (a - b).norm() / (b.norm() + 1e-12)
+            };
+            let err = rel(0, ns * nu);
+            let per: Vec<String> = (0..ns)
+                .map(|s| format!("{:.1e}", rel(s * nu, nu)))
+                .collect();
+            let name = &lay.names[i];
+            eprintln!("{name:<30} {h:>9.2e} {err:>9.2e}  {}", per.join(" "));
+            if err > tol {
+                off.push(format!("{name}: {err:.2e} (allowed {tol:.0e})"));
+            }
+            if tol == TOL_RINGING {
+                // the displacements' rows, which do not ring
+                for (s, sensor) in passes[0].sensors.iter().enumerate() {
+                    let e = rel(s * nu, nu);
+                    let displacement = matches!(
+                        sensor.quantity,
+                        Quantity::RailDisplacement | Quantity::RailDeflectionUnderWheel
+                    );
+                    if displacement && e > TOL {
+                        off.push(format!("{name}, {}: {e:.2e}", sensor.column));
+                    }
+                }
+            }
+        }
+        assert!(
+            off.is_empty(),
+            "Jacobian columns off the central differences of the prediction: {}",
+            off.join("; ")
+        );
     }
 }

@@ -115,10 +115,15 @@ impl Jacobian for FieldProblem<'_, '_> {
 /// included) has moved by more than [`REUSE_SUPPORT`] (a fastener's sensitivity depends on
 /// its own support and its neighbours', hardly on far ones); the global columns whenever
 /// any is; every column when a global factor has moved (by more than [`REUSE_DAMPING`] for
-/// the damping) or more than a quarter of the fasteners have.
+/// the damping) or more than a quarter of the fasteners have. `sup` holds the `nc`
+/// fasteners, then the `n_global` global factors, then the hats of a profile correction:
+/// these are refreshed only with every column (the response to the profile hardly depends
+/// on the other parameters, and they are the most numerous).
+#[allow(clippy::too_many_arguments)]
 pub(super) fn fresh_support(
     sup: &[usize],
     nc: usize,
+    n_global: usize,
     damping: Option<usize>,
     cands: &[Candidate],
     spacing_m: f64,
@@ -131,7 +136,7 @@ pub(super) fn fresh_support(
             let moved: Vec<usize> = (0..nc)
                 .filter(|&i| (t0[i] - theta[i]).abs() > REUSE_SUPPORT)
                 .collect();
-            let globals_moved = sup[nc..].iter().any(|&i| {
+            let globals_moved = sup[nc..nc + n_global].iter().any(|&i| {
                 let reuse = if Some(i) == damping {
                     REUSE_DAMPING
                 } else {
@@ -152,7 +157,7 @@ pub(super) fn fresh_support(
                             .any(|&i| (cands[i].x_m - cands[k].x_m).abs() <= reach)
                     })
                     .collect();
-                f.extend(&sup[nc..]);
+                f.extend(&sup[nc..nc + n_global]);
                 f
             }
         }
@@ -171,9 +176,12 @@ impl FieldModel<'_> {
         frozen: &Frozen,
     ) -> Result<(DVector<f64>, DMatrix<f64>), IdentifyError> {
         let sup = self.support_indices();
+        let n_global =
+            usize::from(self.lay.stiffness.is_some()) + usize::from(self.lay.damping.is_some());
         let fresh = fresh_support(
             &sup,
             self.lay.nc,
+            n_global,
             self.lay.damping,
             self.cands,
             self.spacing_m(),
@@ -310,15 +318,18 @@ mod tests {
     }
 
     /// Nothing moved: nothing recomputed; one support moved: its neighbours within two
-    /// spacings and the globals; the damping moved within its wider tolerance: nothing; a
-    /// global or more than a quarter of the supports moved, or no reference: everything.
+    /// spacings and the globals (not the profile's hats); the damping moved within its wider
+    /// tolerance: nothing; a global or more than a quarter of the supports moved, or no
+    /// reference: everything, the hats too.
     #[test]
     fn support_columns_refreshed_near_what_moved() {
         let (nc, cs) = (8, cands(8));
-        let sup: Vec<usize> = (0..10).collect();
-        let t0 = DVector::from_fn(10, |i, _| if i >= nc { 1.0 } else { 0.0 });
-        let fresh =
-            |theta: &DVector<f64>| fresh_support(&sup, nc, Some(9), &cs, 0.625, Some(&t0), theta);
+        // 8 fasteners, stiffness and damping, two hats of a profile correction
+        let sup: Vec<usize> = (0..12).collect();
+        let t0 = DVector::from_fn(12, |i, _| if (nc..10).contains(&i) { 1.0 } else { 0.0 });
+        let fresh = |theta: &DVector<f64>| {
+            fresh_support(&sup, nc, 2, Some(9), &cs, 0.625, Some(&t0), theta)
+        };
         assert!(fresh(&t0).is_empty());
         let mut t = t0.clone();
         t[3] = 0.1;
@@ -333,7 +344,14 @@ mod tests {
         t[4] = 0.1;
         t[7] = 0.1;
         assert_eq!(fresh(&t), sup);
-        assert_eq!(fresh_support(&sup, nc, Some(9), &cs, 0.625, None, &t0), sup);
+        assert_eq!(
+            fresh_support(&sup, nc, 2, Some(9), &cs, 0.625, None, &t0),
+            sup
+        );
+        // a hat moved alone: nothing
+        let mut t = t0.clone();
+        t[10] = 1e-4;
+        assert!(fresh(&t).is_empty());
     }
 
     /// The residual: the weighted data rows, then a row `(theta_i - mean) / sd` per prior.

@@ -251,6 +251,16 @@ pub(super) fn nuisances(
             sc.contact.hertz_constant_n_per_m1_5,
             "N/m^1.5",
         ));
+        if let Some(i) = lay.profile_shift[p] {
+            out.push(NuisanceEstimate {
+                name: "profile_shift_m".into(),
+                experiment: Some(p),
+                value: theta[i],
+                std: sd(i),
+                nominal: 0.0,
+                unit: "m".into(),
+            });
+        }
         let gains = lay.gains_of(theta, p, pd.sensors.len());
         let gain_sd = gain_std(lay, cov, p, pd.sensors.len());
         for (s, sensor) in pd.sensors.iter().enumerate() {
