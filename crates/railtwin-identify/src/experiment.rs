@@ -570,13 +570,13 @@ fn search_settings(
     }
     if let Some(a) = &s.profile_sd_m {
         let v = *a.get_ref();
-        if !(v > 0.0 && v <= crate::field::PROFILE_SD_MAX_M) {
+        if !(v > 0.0 && v <= crate::settings::PROFILE_SD_MAX_M) {
             return Err(src.at(
                 a.span(),
                 "search.profile_sd_m",
                 format!(
                     "{v} m is not allowed: 0 < profile_sd_m <= {} m (a rail profile's measurement error, in metres: 0.05 mm = 5e-5)",
-                    crate::field::PROFILE_SD_MAX_M
+                    crate::settings::PROFILE_SD_MAX_M
                 ),
             ));
         }

@@ -6,6 +6,13 @@
 
 use crate::nuisance::NuisanceSwitches;
 
+/// Spacing of the hats of a rail profile's correction (`search.profile_sd_m`), m: the
+/// correction is linear between them, so it carries wavelengths from about twice this up,
+/// those of a measured profile's error that move the on-board signals most (1-3 m).
+pub const PROFILE_HAT_SPACING_M: f64 = 0.5;
+/// The largest `search.profile_sd_m` accepted, m.
+pub const PROFILE_SD_MAX_M: f64 = 1e-3;
+
 /// Settings of the field method (the experiment file's `[nuisance]` and `[search]` keys).
 #[derive(Debug, Clone, PartialEq)]
 pub struct FieldSettings {
@@ -65,7 +72,7 @@ pub struct FieldSettings {
     /// The standard deviation of the given rail profile's error, m (the experiment file's
     /// `search.profile_sd_m`; `None`: the profile is taken as exact). With it the fit
     /// estimates a correction of the profile of each pass with a profile, on hats every
-    /// [`crate::field::PROFILE_HAT_SPACING_M`] under the wheels' path, each with this prior
+    /// [`PROFILE_HAT_SPACING_M`] under the wheels' path, each with this prior
     /// standard deviation (in-process model only).
     pub profile_sd_m: Option<f64>,
 }

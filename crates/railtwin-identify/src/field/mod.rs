@@ -74,14 +74,8 @@ use crate::result::Identification;
 
 pub use crate::result::{FieldReport, NuisanceEstimate};
 pub use crate::settings::FieldSettings;
+pub use crate::settings::{PROFILE_HAT_SPACING_M, PROFILE_SD_MAX_M};
 pub use signal::noise_from_data;
-
-/// Spacing of the hats of a rail profile's correction (`search.profile_sd_m`), m: the
-/// correction is linear between them, so it carries wavelengths from about twice this up,
-/// those of a measured profile's error that move the on-board signals most (1-3 m).
-pub const PROFILE_HAT_SPACING_M: f64 = 0.5;
-/// The largest `search.profile_sd_m` accepted, m.
-pub const PROFILE_SD_MAX_M: f64 = 1e-3;
 
 pub(crate) use layout::guard_length_m;
 pub(crate) use start::on_board_speed_m_s;
