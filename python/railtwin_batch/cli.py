@@ -252,6 +252,10 @@ def build_parser() -> argparse.ArgumentParser:
                     help="test at R false alarms per km of line (0 < R < 1: the threshold of "
                          "one km's fasteners, whatever the line's length); default: the "
                          "file's false_alarm_rate is the probability of any on the map")
+    li.add_argument("--fresh", action="store_true",
+                    help="fit every segment again: without it, the segments of an earlier run "
+                         "of the same inputs in DIR/segments (written as each segment ends) "
+                         "are reused, so a stopped run resumes where it was")
     li.add_argument("--scheduler", default=None, metavar="tcp://HOST:PORT",
                     help="Dask scheduler of a running cluster (default: an in-process LocalCluster)")
     li.add_argument("--workers", type=int, default=2,
@@ -644,6 +648,7 @@ def cmd_identify_line(args) -> int:
     try:
         run = run_line(args.experiment, out, settings, scheduler=args.scheduler,
                        n_workers=args.workers, model_threads=args.model_threads, plan=plan,
+                       resume=not args.fresh,
                        progress=not args.no_progress and sys.stderr.isatty(),
                        log=lambda s: print(s, file=sys.stderr))
     except (OSError, TimeoutError) as e:

@@ -119,12 +119,32 @@ def describe(outcome: dict, pilot: bool) -> str:
 
 def _gather(client, experiment: str, plans: List[dict], indices: List[int], shared: dict,
             pilot: bool, settings: dict, bar, log: Callable[[str], None],
-            workers: Dict[int, str], fastener_bar=None, live: bool = False) -> List[dict]:
+            workers: Dict[int, str], fastener_bar=None, live: bool = False,
+            store=None) -> List[dict]:
     """Submits the segments ``indices`` and collects their outcomes as they complete; a
     task that raises or is lost becomes a failed outcome with its message. ``live``: a line
-    per running segment with its fit's progress."""
-    batch = uuid.uuid4().hex[:8]
+    per running segment with its fit's progress. ``store`` (a ``railtwin.LineStore``): the
+    segments it holds (fitted with ``shared``) are taken from it, not submitted, and every
+    outcome collected is saved to it at once."""
     kind = "pilot" if pilot else "segment"
+    reused = []
+    if store is not None:
+        todo = []
+        for j in indices:
+            out = store.take(j, shared, pilot=pilot)
+            if out is None:
+                todo.append(j)
+                continue
+            reused.append(out)
+            workers[j] = ""
+            log(describe(out, pilot) + " (reused)")
+            bar.update()
+            if fastener_bar is not None:
+                fastener_bar.update(plans[j]["core_fasteners"])
+        indices = todo
+    if not indices:
+        return reused
+    batch = uuid.uuid4().hex[:8]
     topic = f"railtwin-line-{kind}-{batch}" if live else None
     running = _Running(kind)
     if topic:
@@ -135,17 +155,20 @@ def _gather(client, experiment: str, plans: List[dict], indices: List[int], shar
         f = client.submit(segment_task, experiment, j, shared, pilot, settings, topic,
                           key=f"railtwin-line-{kind}-{batch}-{j}", pure=False, retries=0)
         futures[f.key] = (f, j)
+    save = None if store is None else (lambda out: store.save(out, shared, pilot=pilot))
     try:
-        return _collect(futures, plans, kind, t_submit, bar, log, workers, fastener_bar,
-                        running)
+        return reused + _collect(futures, plans, kind, t_submit, bar, log, workers,
+                                 fastener_bar, running, save)
     finally:
         if topic:
             client.unsubscribe_topic(topic)
         running.close()
 
 
-def _collect(futures, plans, kind, t_submit, bar, log, workers, fastener_bar, running):
-    """The outcomes of ``futures`` as they complete (see ``_gather``)."""
+def _collect(futures, plans, kind, t_submit, bar, log, workers, fastener_bar, running,
+             save=None):
+    """The outcomes of ``futures`` as they complete (see ``_gather``), each passed to
+    ``save`` first when given."""
     import railtwin
     from distributed import as_completed
 
@@ -162,6 +185,8 @@ def _collect(futures, plans, kind, t_submit, bar, log, workers, fastener_bar, ru
                                                time.perf_counter() - t_submit)
             worker = ""
         workers[j] = worker
+        if save is not None:
+            save(out)
         outcomes.append(out)
         log(describe(out, pilot) + (f" [{worker}]" if worker else ""))
         bar.update()
@@ -174,14 +199,18 @@ def run_line(experiment: str, out_dir: Optional[Path], settings: Optional[dict] 
              scheduler: Optional[str] = None, n_workers: int = 2, threads_per_worker: int = 1,
              progress: bool = False, log: Callable[[str], None] = print,
              client=None, model_threads: Optional[int] = None,
-             plan: Optional[dict] = None) -> LineRun:
+             plan: Optional[dict] = None, resume: bool = True) -> LineRun:
     """Identifies the line of ``experiment`` on Dask (an in-process LocalCluster of
     ``n_workers`` processes x ``threads_per_worker`` threads, the cluster at ``scheduler``,
     or ``client``): the pilots, the pass's nuisances, every other segment, the stitched map
     (written to ``out_dir`` when given). ``model_threads``: the model's threads in each
     LocalCluster worker (RAYON_NUM_THREADS; default 1: a worker fits one segment at a time,
     its Jacobian in one chunk; the map does not depend on it). ``plan``: ``railtwin.line_plan(experiment, **settings)`` if already made. ``settings``: ``segment_m``, ``overlap_m``,
-    ``lead_in_m``, ``pilot_segments`` (missing ones: ``railtwin.line_defaults()``). Raises
+    ``lead_in_m``, ``pilot_segments`` (missing ones: ``railtwin.line_defaults()``).
+    With ``out_dir``, each segment's outcome is written to ``out_dir/segments`` as it comes
+    back (``railtwin.LineStore``, the files of ``railtwin identify-line``), and with
+    ``resume`` (the default) the segments already there from an earlier run of the same
+    inputs are reused, not fitted again: a run that stopped resumes where it was. Raises
     ``railtwin.BadInputError`` for a bad experiment or setting, ``railtwin.RunError`` when
     a pilot fails (no segment can be fitted without the pass's nuisances)."""
     import railtwin
@@ -197,6 +226,10 @@ def run_line(experiment: str, out_dir: Optional[Path], settings: Optional[dict] 
     plans = plan["segments"]
     pilots = plan["pilots"]
     workers: Dict[int, str] = {}
+    store = None
+    if out_dir is not None:
+        store = railtwin.LineStore(str(out_dir), experiment, resume=resume, **kw)
+        _announce(store, log)
     with contextlib.ExitStack() as stack:
         if client is None:
             env = {"RAYON_NUM_THREADS": str(model_threads or 1)}
@@ -208,7 +241,8 @@ def run_line(experiment: str, out_dir: Optional[Path], settings: Optional[dict] 
             with tqdm(total=len(pilots), desc="pilots", unit="segment",
                       disable=not progress) as bar:
                 pilot_outcomes = _gather(client, experiment, plans, pilots, shared, True, kw,
-                                         bar, _writer(log, progress), workers, live=progress)
+                                         bar, _writer(log, progress), workers, live=progress,
+                                         store=store)
             shared = railtwin.line_combine(experiment, shared, pilot_outcomes)
         t2 = time.perf_counter()
         with contextlib.ExitStack() as bars:
@@ -224,7 +258,8 @@ def run_line(experiment: str, out_dir: Optional[Path], settings: Optional[dict] 
             order = sorted((j for j in range(len(plans)) if j not in pilots),
                            key=lambda j: -plans[j]["core_fasteners"])
             outcomes = _gather(client, experiment, plans, order, shared, False, kw, bar,
-                               _writer(log, progress), workers, fbar, live=progress)
+                               _writer(log, progress), workers, fbar, live=progress,
+                               store=store)
             outcomes += pilot_outcomes
         t3 = time.perf_counter()
     result = railtwin.line_stitch(experiment, shared, pilots, outcomes, time.perf_counter() - t0,
@@ -232,6 +267,18 @@ def run_line(experiment: str, out_dir: Optional[Path], settings: Optional[dict] 
                                   false_alarm_rate_per_km=kw.get("false_alarm_rate_per_km"))
     return LineRun(result=result, workers=workers, startup_s=t1 - t0, pilots_s=t2 - t1,
                    segments_s=t3 - t2, wall_s=time.perf_counter() - t0)
+
+
+def _announce(store, log: Callable[[str], None]) -> None:
+    """Says what a run takes over from the segment files of its output directory."""
+    f = store.found
+    if f["reusable"]:
+        again = f" ({f['failed']} that failed fitted again)" if f["failed"] else ""
+        log(f"resuming: {f['reusable']} segment(s) done by an earlier run of the same inputs, "
+            f"reused from {store.dir}{again}")
+    if f["removed"]:
+        log(f"{store.dir}: {f['removed']} segment file(s) of other inputs (or a --fresh run) "
+            "removed")
 
 
 def _writer(log: Callable[[str], None], progress: bool) -> Callable[[str], None]:

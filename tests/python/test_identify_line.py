@@ -52,6 +52,17 @@ def line20(tmp_path_factory, railtwin_cli) -> pathlib.Path:
     return exp
 
 
+@pytest.fixture(scope="module")
+def cli_map(line20, railtwin_cli, tmp_path_factory) -> pathlib.Path:
+    """The CLI's map of the 20 m line (one pilot), run once without interruption."""
+    out = tmp_path_factory.mktemp("cli_map") / "map"
+    c = subprocess.run([railtwin_cli, "identify-line", "--experiment", str(line20), "--out",
+                        str(out), *SEG, "--pilot-segments", "1", "--no-plots"],
+                       capture_output=True, text=True, timeout=900)
+    assert c.returncode == 0, c.stderr
+    return out
+
+
 def _rows(path: pathlib.Path):
     with open(path, newline="") as f:
         return list(csv.DictReader(f))
@@ -62,17 +73,13 @@ def _batch(*args, cwd=None):
                           text=True, cwd=cwd, timeout=900)
 
 
-def test_dask_equals_the_cli(line20, railtwin_cli, tmp_path):
+def test_dask_equals_the_cli(line20, cli_map, tmp_path):
     """Two Dask workers fit the segments that the CLI fits on its threads, through the same
     Rust function with the same inputs (the pilot's outcome is its segment's in both), so
     the map is the same to the last bit: fasteners.csv (every value written in full,
     shortest round-trip form) is byte-identical, and so are the segments' rows and the
     summary but for the wall times."""
-    cli_out, dask_out = tmp_path / "cli", tmp_path / "dask"
-    c = subprocess.run([railtwin_cli, "identify-line", "--experiment", str(line20), "--out",
-                        str(cli_out), *SEG, "--pilot-segments", "1", "--no-plots"],
-                       capture_output=True, text=True, timeout=900)
-    assert c.returncode == 0, c.stderr
+    cli_out, dask_out = cli_map, tmp_path / "dask"
     d = _batch(line20, "--out", dask_out, *SEG, "--pilot-segments", "1", "--workers", "2")
     assert d.returncode == 0, d.stderr
     # the failure is found (at its fastener), in both
@@ -99,6 +106,177 @@ def test_dask_equals_the_cli(line20, railtwin_cli, tmp_path):
     assert sum(line.startswith("pilot 1 ") for line in lines) == 1, d.stderr
     assert sum(line.startswith("segment 0 ") for line in lines) == 1, d.stderr
     assert not any(line.startswith("segment 1 ") for line in lines), d.stderr
+
+
+def _without_wall(rows):
+    for r in rows:
+        r.pop("wall_s")
+    return rows
+
+
+def test_a_killed_cli_run_resumes_where_it_was(line20, railtwin_cli, cli_map, tmp_path):
+    """`railtwin identify-line` is killed (SIGKILL: nothing of it runs after) once the pilot
+    has ended and while the other segment is being fitted. Restarted, it says that it
+    resumes, takes the pilot from DIR/segments instead of fitting it, fits the other segment
+    with the pass's nuisances combined from the stored pilot, and gives the map of the
+    uninterrupted run byte for byte (fasteners.csv; segments.csv but for the wall times)."""
+    import signal
+    import time
+
+    out = tmp_path / "map"
+    cmd = [railtwin_cli, "identify-line", "--experiment", str(line20), "--out", str(out),
+           *SEG, "--pilot-segments", "1", "--no-plots", "--jobs", "1"]
+    run = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    pilot_file = out / "segments" / "segment_0001.json"
+    t0 = time.monotonic()
+    while not pilot_file.exists() and run.poll() is None and time.monotonic() - t0 < 600:
+        time.sleep(0.05)
+    run.send_signal(signal.SIGKILL)
+    run.wait()
+    assert pilot_file.exists()
+    # killed mid-run: the other segment and the map were not written
+    assert not (out / "segments" / "segment_0000.json").exists()
+    assert not (out / "fasteners.csv").exists()
+    r = subprocess.run(cmd, capture_output=True, text=True, timeout=900)
+    assert r.returncode == 0, r.stderr
+    assert "resuming: 1 segment done by an earlier run of the same inputs" in r.stderr, r.stderr
+    lines = r.stderr.splitlines()
+    assert sum("pilot 1 (" in x and x.endswith("(reused)") for x in lines) == 1, r.stderr
+    assert sum("segment 0 (" in x and "detection(s)" in x and not x.endswith("(reused)")
+               for x in lines) == 1, r.stderr
+    assert (out / "fasteners.csv").read_bytes() == (cli_map / "fasteners.csv").read_bytes()
+    assert _without_wall(_rows(out / "segments.csv")) == \
+        _without_wall(_rows(cli_map / "segments.csv"))
+
+
+def test_the_store_keeps_only_segments_of_the_same_inputs(line20, cli_map, tmp_path):
+    """railtwin.LineStore (the store of the CLI's DIR/segments): the two segments of the
+    same inputs are reusable; a segment is taken only with the nuisances it was fitted with
+    (the pilot with the plan's start, not the other segment) and only once; opened with
+    other settings, the files describe another map and are removed; a copied experiment
+    (same content, another path) is the same inputs."""
+    import shutil
+
+    out = tmp_path / "map"
+    shutil.copytree(cli_map / "segments", out / "segments")
+    kw = {"segment_m": 10.0, "pilot_segments": 1}
+    plan = railtwin.line_plan(str(line20), **kw)
+    moved = tmp_path / "moved"
+    shutil.copytree(line20.parent, moved)
+    store = railtwin.LineStore(str(out), str(moved / "experiment.toml"), **kw)
+    assert store.found == {"reusable": 2, "failed": 0, "removed": 0}
+    assert store.take(0, plan["start"]) is None  # fitted with the pilot's nuisances
+    pilot = store.take(1, plan["start"], pilot=True)
+    stored = json.loads((out / "segments" / "segment_0001.json").read_text())
+    assert pilot == stored["outcome"] and stored["pilot"] is True
+    assert store.take(1, plan["start"], pilot=True) is None  # taken once
+    other = railtwin.LineStore(str(out), str(line20), segment_m=12.0, pilot_segments=1)
+    assert other.found == {"reusable": 0, "failed": 0, "removed": 2}
+    assert list((out / "segments").iterdir()) == []
+
+
+def test_a_dask_run_survives_a_killed_worker_and_resumes(line20, cli_map, tmp_path):
+    """On a LocalCluster of two worker processes, the worker fitting the line's second
+    segment is killed (SIGKILL) in the middle of its fit: Dask runs the task again on a
+    live worker and the map is the uninterrupted CLI's, byte for byte. Then the run is
+    resumed with that segment's file removed (a run stopped before it ended): the pilot is
+    reused from DIR/segments, the segment fitted again, the map the same."""
+    import signal
+    import threading
+    import time
+
+    from distributed import Client, LocalCluster
+
+    out = tmp_path / "dask"
+    kw = {"segment_m": 10.0, "pilot_segments": 1}
+    killed = {}
+
+    def kill_the_segment_worker(client):
+        # the pilot's file is written when its outcome is back; then segment 0 is submitted
+        t0 = time.monotonic()
+        while time.monotonic() - t0 < 600:
+            busy = [w for w, keys in client.processing().items()
+                    if any("railtwin-line-segment-" in str(k) for k in keys)]
+            if busy:
+                time.sleep(2.0)  # well inside the fit (about 10 s)
+                pid = client.run(os.getpid, workers=busy[:1])[busy[0]]
+                os.kill(pid, signal.SIGKILL)
+                killed["pid"] = pid
+                return
+            time.sleep(0.05)
+
+    logs = []
+    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
+                      dashboard_address=None) as cluster, Client(cluster) as client:
+        killer = threading.Thread(target=kill_the_segment_worker, args=(client,))
+        killer.start()
+        run = batch_line.run_line(str(line20), out, kw, client=client, log=logs.append)
+        killer.join()
+        assert "pid" in killed, logs
+        # segment 0 came back from another worker process than the killed one
+        assert not run.workers[0].endswith(f":{killed['pid']}"), (run.workers, killed)
+        assert not any("FAILED" in x for x in logs), logs
+        assert (out / "fasteners.csv").read_bytes() == (cli_map / "fasteners.csv").read_bytes()
+        (out / "segments" / "segment_0000.json").unlink()
+        (out / "fasteners.csv").unlink()
+        logs.clear()
+        batch_line.run_line(str(line20), out, kw, client=client, log=logs.append)
+    assert any(x.startswith("resuming: 1 segment(s) done by an earlier run") for x in logs), logs
+    assert [x.startswith("pilot 1 (") and x.endswith("(reused)") for x in logs[1:]] == \
+        [True, False], logs
+    assert (out / "fasteners.csv").read_bytes() == (cli_map / "fasteners.csv").read_bytes()
+
+
+def test_two_passes_are_fused(line20, railtwin_cli, cli_map, tmp_path):
+    """A second pass over the same 20 m line (the same track: scatter and profile from the
+    same --seed; its own recorder: --pass-seed 2) fused with the first. The first pass's
+    segments are those of the CLI's map, copied into DIR/pass_1/segments: that pass is
+    resumed, not fitted, and its map is the CLI's. The fused map checked against the
+    fusion's formula computed here from the passes' segment files (each fastener's
+    data-only estimates combined by their precisions, z = g / sqrt(tau^2 + v) with tau
+    the passes' mean healthy spread): every z to 1e-9, the failure found, nothing else, and
+    each fastener's data-only std below both passes'."""
+    import math
+    import shutil
+
+    p2 = tmp_path / "p2"
+    subprocess.run([railtwin_cli, "synth", "--line-m", "20", "--failed", "50.2:1",
+                    "--data-elements-per-spacing", "4", "--scatter-cov", "0.1",
+                    "--spectrum", "german-low", "--pass-seed", "2", "--out", str(p2)],
+                   check=True, capture_output=True)
+    (p2 / "experiment.toml").write_text((p2 / "experiment.toml").read_text() + NUISANCE)
+    assert (p2 / "truth.json").read_text() == (line20.parent / "truth.json").read_text()
+    out = tmp_path / "fused"
+    shutil.copytree(cli_map / "segments", out / "pass_1" / "segments")
+    r = subprocess.run([railtwin_cli, "identify-line", "--experiment", str(line20),
+                        "--experiment", str(p2 / "experiment.toml"), "--out", str(out), *SEG,
+                        "--pilot-segments", "1", "--no-plots"],
+                       capture_output=True, text=True, timeout=900)
+    assert r.returncode == 0, r.stderr
+    assert "fused 2 passes" in r.stdout, r.stdout
+    assert "resuming: 2 segments done by an earlier run" in r.stderr, r.stderr
+    assert (out / "pass_1" / "fasteners.csv").read_bytes() == (cli_map / "fasteners.csv").read_bytes()
+    passes = _rows(out / "passes.csv")
+    assert [p["pass"] for p in passes] == ["1", "2"]
+    summary = json.loads((out / "summary.json").read_text())
+    z_thr = summary["test"]["z_threshold"]
+    fused = {float(f["x_m"]): f for f in _rows(out / "fasteners.csv")}
+    assert len(fused) == 32
+    for j in (0, 1):
+        segs = [json.loads((out / f"pass_{k}" / "segments" / f"segment_{j:04d}.json").read_text())
+                ["outcome"] for k in (1, 2)]
+        tau = sum(s["healthy_scatter"] for s in segs) / 2
+        for a, b in zip(segs[0]["fasteners"], segs[1]["fasteners"]):
+            assert a["x_m"] == b["x_m"]
+            prec = a["gamma_data_std"] ** -2 + b["gamma_data_std"] ** -2
+            g = (a["gamma_data"] * a["gamma_data_std"] ** -2
+                 + b["gamma_data"] * b["gamma_data_std"] ** -2) / prec
+            z = g / math.sqrt(tau ** 2 + 1 / prec)
+            f = fused[a["x_m"]]
+            assert abs(float(f["z"]) - z) < 1e-9, (a["x_m"], f["z"], z)
+            assert (f["detected"] == "true") == (z > z_thr)
+            assert prec ** -0.5 < min(a["gamma_data_std"], b["gamma_data_std"])
+    assert [x for x, f in fused.items() if f["detected"] == "true"] == [50.2]
 
 
 def test_the_map_does_not_depend_on_the_threads(line20, railtwin_cli, tmp_path):

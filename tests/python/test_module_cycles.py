@@ -19,7 +19,7 @@ def check(src: str) -> subprocess.CompletedProcess:
     )
 
 
-@pytest.mark.parametrize("src", ["crates/railtwin-identify/src", "fmu/src"])
+@pytest.mark.parametrize("src", ["crates/railtwin-identify/src", "fmu/src", "crates/railtwin-cli/src"])
 def test_no_module_cycle(src):
     r = check(src)
     assert r.returncode == 0 and "no cycle" in r.stdout, r.stdout + r.stderr

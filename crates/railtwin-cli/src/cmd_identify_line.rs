@@ -11,6 +11,8 @@ use indicatif::{MultiProgress, ProgressBar, ProgressStyle};
 use railtwin_identify::line::{
     self, LineObserver, LineResult, LineSettings, PilotPlacement, SegmentOutcome, SegmentPlan,
 };
+use railtwin_identify::line_fuse;
+use railtwin_identify::line_store::SegmentStore;
 use railtwin_identify::{ExperimentSet, Method, Options};
 
 use crate::cmd_identify::cli_error;
@@ -26,8 +28,11 @@ use crate::CliError;
 pub struct IdentifyLineArgs {
     /// Experiment file (TOML) of one on-board pass over the line, as for `railtwin
     /// identify` (its [search] range is the line's fasteners; `method` is taken as "field").
-    #[arg(long, value_name = "FILE.toml")]
-    pub experiment: PathBuf,
+    /// Repeat it for several passes over the same line (other trains, speeds, days): each
+    /// pass is mapped on its own into DIR/pass_K, with its own nuisances, and the maps are
+    /// fused into DIR (each fastener's estimates combined by their precisions).
+    #[arg(long, value_name = "FILE.toml", required = true)]
+    pub experiment: Vec<PathBuf>,
     /// Output directory: fasteners.csv, segments.csv, summary.json, map.png and a zoom
     /// on each detection (detection_K_XXm.png).
     #[arg(long, value_name = "DIR", default_value = "line")]
@@ -69,6 +74,11 @@ pub struct IdentifyLineArgs {
     /// With --follow: the record has ended once it has not grown for this long, s.
     #[arg(long, value_name = "S", default_value_t = 30.0)]
     pub follow_timeout_s: f64,
+    /// Fit every segment again: without it, a run into an output directory that holds the
+    /// segments of an earlier run of the same inputs (DIR/segments, written as each
+    /// segment ends) reuses them, so a stopped run resumes where it was.
+    #[arg(long)]
+    pub fresh: bool,
     /// Segments fitted at once (default: the number of cores).
     #[arg(long, value_name = "N")]
     pub jobs: Option<usize>,
@@ -95,6 +105,14 @@ Outputs (DIR):
                   standard deviations, totals, warnings
   map.png         support along the line (km) with its +-2 std band and the detections
   detection_*.png support within 15 m of each detection
+  segments/       each finished segment (segment_NNNN.json), written as it ends: run the
+                  same command again after a stop and it resumes (--fresh: from nothing)
+
+Several passes of the same line (--experiment repeated: other trains, speeds, days): each
+pass is mapped into DIR/pass_K with its own nuisances, and DIR holds the fused map (each
+fastener's estimates from the passes combined by their precisions) and passes.csv. More
+passes shrink each fastener's std as 1/sqrt(N); the healthy fasteners' own spread stays in
+the test (compare campaigns with `railtwin compare-maps` to cancel it).
 
 A healthy line gives a false detection with probability false_alarm_rate ([search],
 default 0.01): each segment tests its fasteners at that rate times its share of them, and
@@ -144,6 +162,18 @@ impl Bars {
     }
 }
 
+impl Bars {
+    /// A segment's line above the bars (or in the log), and one more segment done.
+    fn ended(&self, line: String) {
+        if self.visible {
+            self.multi.suspend(|| eprintln!("{line}"));
+        } else {
+            eprintln!("{:7.1} s  {line}", self.t0.elapsed().as_secs_f64());
+        }
+        self.all.inc(1);
+    }
+}
+
 impl LineObserver for Bars {
     fn started(&self, plan: &SegmentPlan, pilot: bool, opts: &mut Options) {
         let name = format!(
@@ -182,67 +212,81 @@ impl LineObserver for Bars {
             pb.finish_and_clear();
             self.multi.remove(&pb);
         }
-        let line = o.summary_line(pilot);
-        if self.visible {
-            self.multi.suspend(|| eprintln!("{line}"));
-        } else {
-            eprintln!("{:7.1} s  {line}", self.t0.elapsed().as_secs_f64());
-        }
         // a pilot's fit is its segment's
-        self.all.inc(1);
+        self.ended(o.summary_line(pilot));
+    }
+
+    fn reused(&self, o: &SegmentOutcome, pilot: bool) {
+        self.ended(format!("{} (reused)", o.summary_line(pilot)));
     }
 }
 
-pub fn run(args: IdentifyLineArgs) -> Result<(), CliError> {
-    let settings = LineSettings {
+/// The line's settings from the command line (checked).
+pub(crate) fn settings(args: &IdentifyLineArgs) -> Result<LineSettings, CliError> {
+    check_rate_per_km(args.false_alarm_rate_per_km)?;
+    Ok(LineSettings {
         segment_m: args.segment_m,
         overlap_m: args.overlap_m,
         lead_in_m: args.lead_in_m,
         pilot_segments: args.pilot_segments,
         false_alarm_rate_per_km: args.false_alarm_rate_per_km,
         pilot_placement: pilot_placement(args.pilots.as_deref(), args.follow)?,
-    };
-    check_rate_per_km(args.false_alarm_rate_per_km)?;
-    if args.follow {
-        return crate::cmd_identify_line_follow::run(&args, &settings);
-    }
-    let mut set = ExperimentSet::load(&args.experiment).map_err(cli_error)?;
-    set.search.method = Method::Field;
-    let plans = line::plan(&set, &settings).map_err(cli_error)?;
+    })
+}
+
+/// `railtwin identify-line` without --follow (with it: `cmd_identify_line_follow::run`).
+pub fn run(args: IdentifyLineArgs) -> Result<(), CliError> {
+    let settings = settings(&args)?;
     if args.jobs == Some(0) {
         return Err(CliError::BadFile {
             path: PathBuf::from("command line"),
             message: "--jobs: 0: allowed an integer >= 1".into(),
         });
     }
+    // every pass read and checked, every output checked, before the first fit
+    let mut sets = Vec::with_capacity(args.experiment.len());
+    for e in &args.experiment {
+        let mut set = ExperimentSet::load(e).map_err(cli_error)?;
+        set.search.method = Method::Field;
+        line::plan(&set, &settings).map_err(cli_error)?;
+        sets.push(set);
+    }
     crate::outputs::check_dir("--out", &args.out)?;
-    eprintln!(
-        "{}: {} fasteners from {} to {} m in {} of {:.1} m{}",
-        args.experiment.display(),
-        set.candidates.len(),
-        set.search.x_min_m,
-        set.search.x_max_m,
-        count(plans.len(), "segment"),
-        plans.first().map_or(0.0, |p| p.core_to_m - p.core_from_m),
-        if line::needs_pilots(&set, &settings) {
-            format!(
-                "; the pass's nuisances from {} pilot segment(s)",
-                settings.pilot_segments.min(plans.len())
-            )
-        } else {
-            String::new()
-        }
-    );
-    let bars = Bars::new(plans.len());
-    let opts = Options::from_set(&set);
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(args.jobs.unwrap_or(0))
         .build()
         .map_err(|e| CliError::Other(format!("cannot start the worker threads: {e}")))?;
-    let r = pool.install(|| line::identify_line(&set, &opts, &settings, &bars));
-    bars.all.finish_and_clear();
-    let r = r.map_err(cli_error)?;
-    r.write(&args.out).map_err(cli_error)?;
+    let r = if sets.len() == 1 {
+        map_pass(&sets[0], &args.out, &args, &settings, &pool)?
+    } else {
+        let refs: Vec<&ExperimentSet> = sets.iter().collect();
+        line_fuse::check_same_line(&refs).map_err(cli_error)?;
+        let t0 = Instant::now();
+        let mut maps = Vec::with_capacity(sets.len());
+        for (k, set) in sets.iter().enumerate() {
+            let dir = pass_dir(&args.out, k);
+            eprintln!(
+                "pass {} of {}: {} -> {}",
+                k + 1,
+                sets.len(),
+                set.path.display(),
+                dir.display()
+            );
+            maps.push(map_pass(set, &dir, &args, &settings, &pool)?);
+        }
+        let fused = line_fuse::fuse(&sets[0], &settings, &maps, t0.elapsed().as_secs_f64())
+            .map_err(cli_error)?;
+        fused.write(&args.out).map_err(cli_error)?;
+        let csv = passes_csv(&sets, &maps);
+        railtwin_identify::synth::write_atomic(&args.out.join("passes.csv"), csv.as_bytes())
+            .map_err(cli_error)?;
+        println!(
+            "fused {} passes (each pass's map in {}/pass_K, passes.csv lists them):",
+            sets.len(),
+            args.out.display()
+        );
+        fused
+    };
     print_summary(&r);
     if !args.no_plots {
         let n = draw_map(&args.out, &r)?;
@@ -253,6 +297,97 @@ pub fn run(args: IdentifyLineArgs) -> Result<(), CliError> {
         args.out.display()
     );
     no_failed_segment(&r)
+}
+
+/// The directory of pass `k`'s own map (0-based `k`): DIR/pass_K, K from 1.
+pub(crate) fn pass_dir(out: &Path, k: usize) -> PathBuf {
+    out.join(format!("pass_{}", k + 1))
+}
+
+/// passes.csv: one row per fused pass.
+fn passes_csv(sets: &[ExperimentSet], maps: &[LineResult]) -> String {
+    let mut out = String::from(
+        "pass,experiment,fasteners,detections,support_std_median,failed_segments,wall_s\n",
+    );
+    for (k, (set, m)) in sets.iter().zip(maps).enumerate() {
+        let mut stds: Vec<f64> = m.fasteners.iter().map(|f| f.support_std).collect();
+        stds.sort_by(f64::total_cmp);
+        let median = stds.get(stds.len() / 2).copied().unwrap_or(f64::NAN);
+        out += &format!(
+            "{},\"{}\",{},{},{},{},{}\n",
+            k + 1,
+            set.path.display().to_string().replace('"', "\"\""),
+            m.fasteners.len(),
+            m.detections.len(),
+            median,
+            m.segments.iter().filter(|s| s.error.is_some()).count(),
+            m.wall_s
+        );
+    }
+    out
+}
+
+/// Maps one pass of `set` into `out` (its segments kept in out/segments: a stopped run
+/// resumes), and returns the map.
+fn map_pass(
+    set: &ExperimentSet,
+    out: &Path,
+    args: &IdentifyLineArgs,
+    settings: &LineSettings,
+    pool: &rayon::ThreadPool,
+) -> Result<LineResult, CliError> {
+    let plans = line::plan(set, settings).map_err(cli_error)?;
+    crate::outputs::check_dir("--out", out)?;
+    eprintln!(
+        "{}: {} fasteners from {} to {} m in {} of {:.1} m{}",
+        set.path.display(),
+        set.candidates.len(),
+        set.search.x_min_m,
+        set.search.x_max_m,
+        count(plans.len(), "segment"),
+        plans.first().map_or(0.0, |p| p.core_to_m - p.core_from_m),
+        if line::needs_pilots(set, settings) {
+            format!(
+                "; the pass's nuisances from {} pilot segment(s)",
+                settings.pilot_segments.min(plans.len())
+            )
+        } else {
+            String::new()
+        }
+    );
+    let store = SegmentStore::open(out, set, settings, !args.fresh).map_err(cli_error)?;
+    announce_store(&store);
+    let bars = Bars::new(plans.len());
+    let opts = Options::from_set(set);
+    let r = pool.install(|| line::identify_line_cached(set, &opts, settings, &bars, Some(&store)));
+    bars.all.finish_and_clear();
+    let r = r.map_err(cli_error)?;
+    r.write(out).map_err(cli_error)?;
+    Ok(r)
+}
+
+/// Says what a run takes over from the segment files in its output directory.
+fn announce_store(store: &SegmentStore) {
+    let f = store.found();
+    if f.reusable > 0 {
+        eprintln!(
+            "resuming: {} done by an earlier run of the same inputs, reused from {}{}",
+            count(f.reusable, "segment"),
+            store.dir().display(),
+            if f.failed > 0 {
+                format!(" ({} that failed fitted again)", count(f.failed, "segment"))
+            } else {
+                String::new()
+            }
+        );
+    }
+    if f.removed > 0 {
+        eprintln!(
+            "{}: {} of other inputs (or a --fresh run) removed",
+            store.dir().display(),
+            count(f.removed, "segment file")
+        );
+    }
 }
 
 /// The exit of a finished map: an error when segments failed (their fasteners are missing),

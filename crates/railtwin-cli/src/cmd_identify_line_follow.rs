@@ -3,7 +3,6 @@
 
 use std::path::PathBuf;
 
-use railtwin_identify::line::LineSettings;
 use railtwin_identify::line_follow::{self, FollowSettings};
 use railtwin_identify::Method;
 
@@ -13,7 +12,17 @@ use crate::cmd_identify_line::{
 };
 use crate::CliError;
 
-pub fn run(args: &IdentifyLineArgs, settings: &LineSettings) -> Result<(), CliError> {
+pub fn run(args: &IdentifyLineArgs) -> Result<(), CliError> {
+    let settings = &crate::cmd_identify_line::settings(args)?;
+    if args.experiment.len() != 1 {
+        return Err(CliError::BadFile {
+            path: PathBuf::from("command line"),
+            message: format!(
+                "--follow: {} --experiment files: a growing record is one pass (give one)",
+                args.experiment.len()
+            ),
+        });
+    }
     let t = args.follow_timeout_s;
     if !(t.is_finite() && t > 0.0) {
         return Err(CliError::BadFile {
@@ -35,7 +44,7 @@ pub fn run(args: &IdentifyLineArgs, settings: &LineSettings) -> Result<(), CliEr
     };
     eprintln!(
         "{}: following the record (ends at its marker .end or after {t} s without growth)",
-        args.experiment.display()
+        args.experiment[0].display()
     );
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(args.jobs.unwrap_or(0))
@@ -44,7 +53,7 @@ pub fn run(args: &IdentifyLineArgs, settings: &LineSettings) -> Result<(), CliEr
     let bars = Bars::new(0);
     let prepare = |s: &mut railtwin_identify::ExperimentSet| s.search.method = Method::Field;
     let f = line_follow::follow_line(
-        &args.experiment,
+        &args.experiment[0],
         &prepare,
         settings,
         &follow,

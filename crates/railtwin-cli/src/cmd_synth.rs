@@ -211,6 +211,15 @@ pub struct SynthArgs {
         help_heading = "Field effects (the data differ from the model written to experiment.toml)"
     )]
     pub scatter_cov: Option<f64>,
+    /// Seed of this pass's recorder (noise, gains, offsets, dropouts, spikes): passes over
+    /// one track (same --seed: same healthy scatter and profile) with different pass
+    /// seeds, for `identify-line` with several passes. Default: from --seed.
+    #[arg(
+        long,
+        value_name = "SEED",
+        help_heading = "Field effects (the data differ from the model written to experiment.toml)"
+    )]
+    pub pass_seed: Option<u64>,
     /// True speed / stated speed (1.02 = 2 % faster than the experiment file says).
     #[arg(
         long,
@@ -304,6 +313,7 @@ fn field_effects(
         }
         f.elements_per_spacing = Some(n);
     }
+    f.pass_seed = args.pass_seed;
     if let Some(v) = check(
         "--scatter-cov",
         args.scatter_cov,

@@ -5,8 +5,8 @@ use std::process::ExitCode;
 use clap::{Parser, Subcommand};
 
 use railtwin_cli::{
-    cmd_bench, cmd_fmu, cmd_identify, cmd_identify_line, cmd_monitor, cmd_paper, cmd_profile,
-    cmd_simulate, cmd_synth, cmd_verify, scenario_file, CliError,
+    cmd_bench, cmd_fmu, cmd_identify, cmd_identify_line, cmd_identify_line_follow, cmd_monitor,
+    cmd_paper, cmd_profile, cmd_simulate, cmd_synth, cmd_verify, scenario_file, CliError,
 };
 
 /// Simulate a metro vehicle running over a direct-fixation track whose rail fasteners may
@@ -114,6 +114,7 @@ fn run(cli: Cli) -> Result<(), CliError> {
         Command::Profile(args) => cmd_profile::run(args),
         Command::Bench(args) => cmd_bench::run(args),
         Command::Identify(args) => cmd_identify::run(args),
+        Command::IdentifyLine(args) if args.follow => cmd_identify_line_follow::run(&args),
         Command::IdentifyLine(args) => cmd_identify_line::run(args),
         Command::CompareMaps(args) => cmd_monitor::run_compare(args),
         Command::Report(args) => cmd_monitor::run_report(args),

@@ -34,6 +34,8 @@ pub mod forward;
 pub mod identify;
 pub mod line;
 pub mod line_follow;
+pub mod line_fuse;
+pub mod line_store;
 pub mod monitor;
 pub mod nuisance;
 pub mod options;

@@ -1130,6 +1130,24 @@ pub trait LineObserver: Sync {
     fn started(&self, _plan: &SegmentPlan, _pilot: bool, _opts: &mut Options) {}
     /// A segment has ended (fitted or failed).
     fn done(&self, _outcome: &SegmentOutcome, _pilot: bool) {}
+    /// A segment's stored outcome is taken instead of a fit (a resumed run).
+    fn reused(&self, outcome: &SegmentOutcome, pilot: bool) {
+        self.done(outcome, pilot)
+    }
+}
+
+/// Finished segments kept across runs ([`crate::line_store::SegmentStore`]): a run takes a
+/// segment's stored outcome instead of fitting it, and saves each outcome it fits.
+pub trait SegmentCache: Sync {
+    /// The stored outcome of segment `index` (a pilot or not) fitted with `shared`.
+    fn take(&self, index: usize, pilot: bool, shared: &SharedNuisances) -> Option<SegmentOutcome>;
+    /// Keeps the outcome of a segment fitted with `shared`.
+    fn save(
+        &self,
+        outcome: &SegmentOutcome,
+        pilot: bool,
+        shared: &SharedNuisances,
+    ) -> Result<(), IdentifyError>;
 }
 
 /// Observes nothing.
@@ -1144,13 +1162,37 @@ pub fn identify_line(
     settings: &LineSettings,
     observer: &dyn LineObserver,
 ) -> Result<LineResult, IdentifyError> {
+    identify_line_cached(set, opts, settings, observer, None)
+}
+
+/// [`identify_line`] with the segments' outcomes kept in `cache`: a segment stored there
+/// (fitted with the same nuisances) is taken instead of fitted, every other one is saved as
+/// soon as its fit ends. A segment that cannot be saved is a warning of the map (the map
+/// itself is whole).
+pub fn identify_line_cached(
+    set: &ExperimentSet,
+    opts: &Options,
+    settings: &LineSettings,
+    observer: &dyn LineObserver,
+    cache: Option<&dyn SegmentCache>,
+) -> Result<LineResult, IdentifyError> {
     use rayon::prelude::*;
     let t0 = Instant::now();
     let plans = plan(set, settings)?;
+    let unsaved = std::sync::Mutex::new(Vec::<String>::new());
     let fit = |p: &SegmentPlan, shared: &SharedNuisances, pilot: bool| {
+        if let Some(out) = cache.and_then(|c| c.take(p.index, pilot, shared)) {
+            observer.reused(&out, pilot);
+            return out;
+        }
         let mut o = opts.clone();
         observer.started(p, pilot, &mut o);
         let out = fit_segment(set, p, shared, settings, &o, pilot);
+        if let Some(Err(e)) = cache.map(|c| c.save(&out, pilot, shared)) {
+            if let Ok(mut u) = unsaved.lock() {
+                u.push(format!("segment {}: {e}", p.index));
+            }
+        }
         observer.done(&out, pilot);
         out
     };
@@ -1170,7 +1212,17 @@ pub fn identify_line(
         .map(|p| fit(p, &shared, false))
         .collect();
     segments.extend(pilot_outcomes);
-    Ok(stitch(set, &shared, pilots, segments, t0.elapsed().as_secs_f64()).with_test(set, settings))
+    let mut r =
+        stitch(set, &shared, pilots, segments, t0.elapsed().as_secs_f64()).with_test(set, settings);
+    let unsaved = unsaved.into_inner().unwrap_or_default();
+    if !unsaved.is_empty() {
+        r.warnings.push(format!(
+            "{} segment result(s) could not be kept for a resumed run (the map is whole): {}",
+            unsaved.len(),
+            unsaved.join("; ")
+        ));
+    }
+    Ok(r)
 }
 
 /// [`combine_pilots`], or the error of a pilot that failed (without the pass's nuisances

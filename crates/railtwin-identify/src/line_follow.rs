@@ -33,6 +33,7 @@ use crate::identify::Options;
 use crate::line::{
     self, LineObserver, LineResult, LineSettings, PilotPlacement, SegmentOutcome, SharedNuisances,
 };
+use crate::line_store::{self, SegmentFile};
 
 /// How a growing record is followed.
 #[derive(Debug, Clone, PartialEq)]
@@ -154,18 +155,6 @@ impl RecordReader {
     }
 }
 
-/// `segments/segment_NNNN.json`: a finished segment and when.
-#[derive(Serialize)]
-struct SegmentFile<'a> {
-    outcome: &'a SegmentOutcome,
-    pilot: bool,
-    /// Wall time since the start at which the record first covered the segment, and at
-    /// which its result was written, s.
-    data_arrived_s: f64,
-    written_s: f64,
-    lag_s: f64,
-}
-
 /// A finished segment: its lag from the arrival of its data to its result, s.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct FollowedSegment {
@@ -228,7 +217,7 @@ pub fn follow_line(
     let mut reader = RecordReader::new(&csv);
     let plans = line::plan(&set, settings)?;
     let n = plans.len();
-    let seg_dir = out.join("segments");
+    let seg_dir = out.join(line_store::SEGMENTS_DIR);
     std::fs::create_dir_all(&seg_dir).map_err(|source| IdentifyError::Io {
         path: seg_dir.clone(),
         source,
@@ -355,19 +344,17 @@ pub fn follow_line(
                     written_s,
                     lag_s: written_s - data_arrived_s,
                 };
-                let file = SegmentFile {
-                    outcome: &outcomes[&j],
-                    pilot,
-                    data_arrived_s,
-                    written_s,
-                    lag_s: f.lag_s,
-                };
-                let text = serde_json::to_string_pretty(&file).map_err(|e| {
-                    IdentifyError::Solver(format!("cannot encode segment {j}: {e}"))
-                })?;
-                crate::synth::write_atomic(
-                    &seg_dir.join(format!("segment_{j:04}.json")),
-                    text.as_bytes(),
+                line_store::write_segment(
+                    &seg_dir,
+                    &SegmentFile {
+                        outcome: outcomes[&j].clone(),
+                        pilot,
+                        inputs: None,
+                        nuisances_in: None,
+                        data_arrived_s: Some(data_arrived_s),
+                        written_s: Some(written_s),
+                        lag_s: Some(f.lag_s),
+                    },
                 )?;
                 timing.push(f);
                 // the pilots' nuisances once every pilot is in

@@ -34,6 +34,13 @@ pub struct FastenerEstimate {
     /// Field method: the probability that the fastener has failed.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub p_fail: Option<f64>,
+    /// Field method: what the data alone say of gamma (the estimate without the healthy
+    /// population's prior, and its standard deviation; the estimate itself for a fastener
+    /// taken as failed): what the test reads, and what passes over one line combine.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub gamma_data: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub gamma_data_std: Option<f64>,
 }
 
 /// A fastener whose gamma exceeds the threshold.

@@ -526,6 +526,8 @@ fn estimates(
             support_std: None,
             z: None,
             p_fail: None,
+            gamma_data: None,
+            gamma_data_std: None,
         });
     }
     fasteners

@@ -200,6 +200,10 @@ pub struct FieldEffects {
     /// The rail profile given to the fit (the experiment file's) differs from the data's by
     /// these errors (all 0: the experiment file states the data's profile as it is).
     pub profile_error: ProfileError,
+    /// Seed of this pass's recorder: its noise, gains, offsets, dropouts and spikes (None:
+    /// they follow the track's draws from the spec's seed). Passes of one track (the same
+    /// seed: the same healthy scatter and profile) recorded with different pass seeds.
+    pub pass_seed: Option<u64>,
 }
 
 /// Errors of the rail profile the experiment file gives the fit, as points: the true profile
@@ -304,6 +308,7 @@ impl Default for FieldEffects {
             wheelset_mass_factor: 1.0,
             hertz_factor: 1.0,
             profile_error: ProfileError::default(),
+            pass_seed: None,
         }
     }
 }
@@ -345,7 +350,11 @@ impl FieldEffects {
     }
 
     fn is_clean(&self) -> bool {
-        *self == Self::default()
+        // the recorder's seed alone changes only the draws
+        Self {
+            pass_seed: None,
+            ..self.clone()
+        } == Self::default()
     }
 }
 
@@ -517,6 +526,10 @@ pub fn synthesize(spec: &SynthSpec) -> Result<SynthData, IdentifyError> {
     let mut rng = StdRng::seed_from_u64(spec.seed);
     let sc = true_scenario(spec, &mut rng);
     sc.validate().map_err(bad_scenario)?;
+    if let Some(p) = fe.pass_seed {
+        // the track drawn (scatter), the recorder's own draws from here on
+        rng = StdRng::seed_from_u64(p ^ 0x5041_5353_5345_4544);
+    }
     // recorder times k / rate whose model time (+ clock offset) lies in the true run
     let duration = sc.run.n_steps() as f64 * sc.run.dt_s;
     let times_s: Vec<f64> = if fe.is_clean() {

@@ -403,6 +403,7 @@ fn synth_args() -> SynthArgs {
         field_like: false,
         data_elements_per_spacing: None,
         scatter_cov: None,
+        pass_seed: None,
         speed_factor: None,
         clock_offset_s: None,
         gain_spread: None,
@@ -441,7 +442,8 @@ fn synth_args() -> SynthArgs {
 /// `primary_stiffness_factor`, `primary_damping_factor`, `bogie_mass_factor`,
 /// `wheelset_mass_factor`, `hertz_factor`), a line (`line_m`, `spectrum` as `"german-low"`
 /// etc.) and the error of the rail profile given to the fit (`profile_noise_m`,
-/// `profile_short_wave_error`, `profile_shift_m`). With `out`, also writes DIR/measurements.csv, experiment.toml and truth.json as the CLI
+/// `profile_short_wave_error`, `profile_shift_m`), and `pass_seed` (the seed of this pass's
+/// recorder: passes over one track with one `seed`). With `out`, also writes DIR/measurements.csv, experiment.toml and truth.json as the CLI
 /// does. Returns a dict: `time_s` (array), `columns` (list), `measured` and `clean` (dicts of
 /// arrays by column), `noise_sigma` (dict of floats), `truth` (dict).
 #[pyfunction]
@@ -457,7 +459,7 @@ fn synth_args() -> SynthArgs {
     data_rail_beam = None, data_pad_length_m = None, primary_stiffness_factor = None,
     primary_damping_factor = None, bogie_mass_factor = None, wheelset_mass_factor = None,
     hertz_factor = None, profile_noise_m = None, profile_short_wave_error = None,
-    profile_shift_m = None
+    profile_shift_m = None, pass_seed = None
 ))]
 #[allow(clippy::too_many_arguments)]
 fn synthesize<'py>(
@@ -499,8 +501,10 @@ fn synthesize<'py>(
     profile_noise_m: Option<f64>,
     profile_short_wave_error: Option<f64>,
     profile_shift_m: Option<f64>,
+    pass_seed: Option<u64>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let mut args = synth_args();
+    args.pass_seed = pass_seed;
     args.line_m = line_m;
     args.spectrum = spectrum
         .map(|s| s.parse::<railtwin_model::Spectrum>())

@@ -11,7 +11,9 @@ use std::sync::Arc;
 use pyo3::prelude::*;
 use pythonize::{depythonize, pythonize};
 use railtwin_cli::cmd_identify::cli_error;
-use railtwin_identify::line::{self, LineSettings, SegmentOutcome, SegmentPlan, SharedNuisances};
+use railtwin_identify::line::{
+    self, LineSettings, SegmentCache, SegmentOutcome, SegmentPlan, SharedNuisances,
+};
 use railtwin_identify::{ExperimentSet, IdentifyError, Method, Options};
 use serde::de::DeserializeOwned;
 use serde::Serialize;
@@ -281,6 +283,100 @@ pub fn line_stitch<'py>(
     to_py(py, "the result", &result)
 }
 
+/// The finished segments of a line's run kept in `out_dir/segments` (as `railtwin
+/// identify-line` keeps them), so that a stopped run resumes where it was: each segment's
+/// file carries a fingerprint of the line's inputs (the experiment as read, the settings,
+/// the version) and of the pass's nuisances it was fitted with. Opening it with `resume`
+/// keeps the files of these inputs and removes the others (without `resume`: all of them).
+/// `found`: a dict `reusable`, `failed` (fitted again), `removed`.
+#[pyclass(frozen, module = "railtwin._railtwin")]
+pub struct LineStore {
+    store: railtwin_identify::line_store::SegmentStore,
+}
+
+#[pymethods]
+impl LineStore {
+    #[new]
+    #[pyo3(signature = (out_dir, experiment, *, resume = true, segment_m = None, overlap_m = None, lead_in_m = None, pilot_segments = None, false_alarm_rate_per_km = None))]
+    #[allow(clippy::too_many_arguments)]
+    fn new(
+        py: Python<'_>,
+        out_dir: PathBuf,
+        experiment: PathBuf,
+        resume: bool,
+        segment_m: Option<f64>,
+        overlap_m: Option<f64>,
+        lead_in_m: Option<f64>,
+        pilot_segments: Option<usize>,
+        false_alarm_rate_per_km: Option<f64>,
+    ) -> PyResult<Self> {
+        let settings = settings(
+            segment_m,
+            overlap_m,
+            lead_in_m,
+            pilot_segments,
+            false_alarm_rate_per_km,
+        );
+        let store = py
+            .detach(|| {
+                let set = load(&experiment)?;
+                railtwin_identify::line_store::SegmentStore::open(&out_dir, &set, &settings, resume)
+            })
+            .map_err(|e| id_err(py, e))?;
+        Ok(Self { store })
+    }
+
+    /// What the directory held when the store was opened.
+    #[getter]
+    fn found<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        let f = self.store.found();
+        let d = pyo3::types::PyDict::new(py);
+        d.set_item("reusable", f.reusable)?;
+        d.set_item("failed", f.failed)?;
+        d.set_item("removed", f.removed)?;
+        Ok(d.into_any())
+    }
+
+    /// The directory of the segment files.
+    #[getter]
+    fn dir(&self) -> PathBuf {
+        self.store.dir().to_path_buf()
+    }
+
+    /// The stored outcome of segment `index` (a pilot or not) fitted with `shared`, or None
+    /// (taken once).
+    #[pyo3(signature = (index, shared, *, pilot = false))]
+    fn take<'py>(
+        &self,
+        py: Python<'py>,
+        index: usize,
+        shared: &Bound<'py, PyAny>,
+        pilot: bool,
+    ) -> PyResult<Option<Bound<'py, PyAny>>> {
+        let shared: SharedNuisances = from_py(py, "shared", shared)?;
+        self.store
+            .take(index, pilot, &shared)
+            .map(|o| to_py(py, "the outcome", &o))
+            .transpose()
+    }
+
+    /// Writes a segment's outcome (fitted with `shared`) to its file, whole or not at all.
+    #[pyo3(signature = (outcome, shared, *, pilot = false))]
+    fn save(
+        &self,
+        py: Python<'_>,
+        outcome: &Bound<'_, PyAny>,
+        shared: &Bound<'_, PyAny>,
+        pilot: bool,
+    ) -> PyResult<()> {
+        let outcome: SegmentOutcome = from_py(py, "outcome", outcome)?;
+        let shared: SharedNuisances = from_py(py, "shared", shared)?;
+        self.store
+            .save(&outcome, pilot, &shared)
+            .map_err(|e| id_err(py, e))
+    }
+}
+
 /// Adds the line functions to the module.
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(line_defaults, m)?)?;
@@ -289,5 +385,6 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(line_failed_segment, m)?)?;
     m.add_function(wrap_pyfunction!(line_combine, m)?)?;
     m.add_function(wrap_pyfunction!(line_stitch, m)?)?;
+    m.add_class::<LineStore>()?;
     Ok(())
 }

@@ -12,15 +12,25 @@ use statrs::distribution::{Continuous, ContinuousCDF, Normal};
 const FAILURE_PRIOR: f64 = 1.0 / 51.0;
 
 /// The standard normal.
-pub(super) fn std_normal() -> Normal {
+pub(crate) fn std_normal() -> Normal {
     Normal::new(0.0, 1.0).expect("unit normal")
 }
 
 /// The test threshold on `z` for a probability `false_alarm_rate` of one or more false
 /// detections among `n_test` healthy candidates (Bonferroni): the standard normal's
 /// quantile at `1 - false_alarm_rate / n_test`.
-pub(super) fn z_threshold(normal: &Normal, false_alarm_rate: f64, n_test: usize) -> f64 {
+pub(crate) fn z_threshold(normal: &Normal, false_alarm_rate: f64, n_test: usize) -> f64 {
     normal.inverse_cdf(1.0 - false_alarm_rate / n_test.max(1) as f64)
+}
+
+/// The data-only estimate `(g_d, v_d)` of a posterior mean `g` and variance `v` under the
+/// prior `N(0, tau^2)` (none if `no_prior`: then `(g, v)` itself): `1/v_d = 1/v - 1/tau^2`,
+/// `g_d = g v_d / v`. What the data alone say of a fastener, so that independent passes
+/// combine by their precisions without counting the population's prior once per pass.
+pub(crate) fn data_only(g: f64, v: f64, tau: f64, no_prior: bool) -> (f64, f64) {
+    let prior_prec = if no_prior { 0.0 } else { 1.0 / (tau * tau) };
+    let pd_prec = (1.0 / v - prior_prec).max(1e-12);
+    (g / (v * pd_prec), 1.0 / pd_prec)
 }
 
 /// The test of one fastener against the healthy population: `(z, P(failed))` from its
@@ -28,17 +38,14 @@ pub(super) fn z_threshold(normal: &Normal, false_alarm_rate: f64, n_test: usize)
 /// The data-only estimate `g_d = g / (v / v_d)` and variance `v_d` (`1/v_d = 1/v - 1/tau^2`)
 /// give `z = g_d / sqrt(tau^2 + v_d)`; `P(failed)` weighs the healthy density `N(0, tau^2 +
 /// v_d)` against a failure uniform in [0, 1] at the prior odds [`FAILURE_PRIOR`].
-pub(super) fn failure_test(
+pub(crate) fn failure_test(
     normal: &Normal,
     g: f64,
     v: f64,
     tau: f64,
     no_prior: bool,
 ) -> (f64, f64) {
-    let prior_prec = if no_prior { 0.0 } else { 1.0 / (tau * tau) };
-    let pd_prec = (1.0 / v - prior_prec).max(1e-12);
-    let gd = g / (v * pd_prec);
-    let vd = 1.0 / pd_prec;
+    let (gd, vd) = data_only(g, v, tau, no_prior);
     let s = (tau * tau + vd).sqrt();
     let z = gd / s;
     let l1 = normal.cdf(z) - normal.cdf((gd - 1.0) / s);

@@ -82,7 +82,7 @@ pub(crate) use start::on_board_speed_m_s;
 
 mod adequacy;
 mod discrepancy;
-mod failure;
+pub(crate) mod failure;
 mod layout;
 mod mesh;
 mod model;
@@ -280,6 +280,8 @@ pub fn identify_field(
             z: &z,
             p_fail: &p_fail,
             z_crit,
+            tau: tau_h,
+            failed: &failed,
         },
         pred: &pred,
         target: &target,

@@ -29,6 +29,9 @@ pub(super) struct Estimates<'a> {
     pub(super) p_fail: &'a [f64],
     /// The threshold on `z`.
     pub(super) z_crit: f64,
+    /// The healthy spread and the candidates taken as failed (no prior) of the test.
+    pub(super) tau: f64,
+    pub(super) failed: &'a [bool],
 }
 
 /// Everything the report is made of.
@@ -143,6 +146,12 @@ pub(super) fn fasteners(
             }
             None => var_g,
         };
+        let (gd, vd) = super::failure::data_only(
+            g,
+            var_g.max(f64::MIN_POSITIVE),
+            est.tau,
+            est.failed.get(k).copied().unwrap_or(false),
+        );
         let e = FastenerEstimate {
             index: c.index,
             x_m: c.x_m,
@@ -152,6 +161,8 @@ pub(super) fn fasteners(
             support_std: Some(var_s.max(0.0).sqrt()),
             z: Some(est.z[k]),
             p_fail: Some(est.p_fail[k]),
+            gamma_data: Some(gd),
+            gamma_data_std: Some(vd.sqrt()),
         };
         if est.z[k] > est.z_crit {
             detections.push(Detection {
@@ -474,9 +485,19 @@ mod tests {
             z: &[1.0, 5.0],
             p_fail: &[0.01, 0.99],
             z_crit: 3.0,
+            tau: 0.2,
+            failed: &[false, true],
         };
         let set = set(Vec::new(), cs.clone());
         let (f, d) = fasteners(&set, &est);
+        // the data-only estimates: the prior N(0, 0.2^2) taken out of the first (precision
+        // 1/0.01 - 1/0.04 = 75, estimate 0.2 x 100 / 75), the second's own (taken as failed)
+        assert!((f[0].gamma_data.unwrap() - 0.2 * 100.0 / 75.0).abs() < 1e-12);
+        assert!((f[0].gamma_data_std.unwrap() - (1.0f64 / 75.0).sqrt()).abs() < 1e-12);
+        assert_eq!(
+            (f[1].gamma_data, f[1].gamma_data_std),
+            (Some(0.9), Some(0.2))
+        );
         assert!((f[0].support.unwrap() - 1.1 * 0.8).abs() < 1e-15);
         let var: f64 = 1.21 * 0.01 + 0.64 * 0.0025 - 2.0 * 1.1 * 0.8 * 0.002;
         assert!((f[0].support_std.unwrap() - var.sqrt()).abs() < 1e-15);

@@ -11,7 +11,7 @@ through the bindings equals `railtwin simulate` and an error has the CLI's messa
 long calls (`simulate`, `synthesize`, `identify`, `line_segment`) release the GIL, so
 threads run them in parallel. A whole line is identified segment by segment with `line_plan`,
 `line_segment`, `line_combine` and `line_stitch` (`railtwin-batch identify-line` places the
-segments on Dask). Units: m, s, N, rad; displacements positive downward.
+segments on Dask), the finished segments kept for a resumed run by `LineStore`. Units: m, s, N, rad; displacements positive downward.
 """
 
 from typing import TYPE_CHECKING
@@ -20,6 +20,7 @@ from ._errors import BadInputError, MissingDependencyError, RailtwinError, RunEr
 from ._railtwin import (
     Detection,
     Identification,
+    LineStore,
     Scenario,
     identify,
     line_combine,
@@ -40,6 +41,7 @@ __all__ = [
     "BadInputError",
     "Detection",
     "Identification",
+    "LineStore",
     "MissingDependencyError",
     "RailtwinError",
     "RunError",

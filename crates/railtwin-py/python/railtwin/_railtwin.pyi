@@ -189,3 +189,36 @@ def line_stitch(
     """The line's map (`railtwin identify-line`'s result) from every segment's outcome
     (the pilots' among them: a pilot's outcome is its segment's); with `out_dir`, also
     writes fasteners.csv, segments.csv and summary.json there."""
+
+class LineStore:
+    """The finished segments of a line's run in `out_dir/segments` (the files of `railtwin
+    identify-line`), each with fingerprints of the line's inputs and of the nuisances it
+    was fitted with: with `resume` the files of these inputs are kept (the others removed),
+    without it all are removed."""
+
+    def __init__(
+        self,
+        out_dir: PathLike,
+        experiment: PathLike,
+        *,
+        resume: bool = True,
+        segment_m: Optional[float] = None,
+        overlap_m: Optional[float] = None,
+        lead_in_m: Optional[float] = None,
+        pilot_segments: Optional[int] = None,
+        false_alarm_rate_per_km: Optional[float] = None,
+    ) -> None: ...
+    @property
+    def found(self) -> dict[str, int]:
+        """`reusable`, `failed` (fitted again) and `removed` files when it was opened."""
+    @property
+    def dir(self) -> str:
+        """The directory of the segment files."""
+    def take(
+        self, index: int, shared: Mapping[str, Any], *, pilot: bool = False
+    ) -> Optional[dict[str, Any]]:
+        """The stored outcome of segment `index` fitted with `shared`, or None (taken once)."""
+    def save(
+        self, outcome: Mapping[str, Any], shared: Mapping[str, Any], *, pilot: bool = False
+    ) -> None:
+        """Writes a segment's outcome (fitted with `shared`) to its file, whole or not at all."""
