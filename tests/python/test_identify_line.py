@@ -153,8 +153,9 @@ def test_the_store_keeps_only_segments_of_the_same_inputs(line20, cli_map, tmp_p
     """railtwin.LineStore (the store of the CLI's DIR/segments): the two segments of the
     same inputs are reusable; a segment is taken only with the nuisances it was fitted with
     (the pilot with the plan's start, not the other segment) and only once; opened with
-    other settings, the files describe another map and are removed; a copied experiment
-    (same content, another path) is the same inputs."""
+    other settings, the files describe another map and are removed, and so are all of them
+    for a fresh run; a copied experiment (same content, another path) is the same
+    inputs."""
     import shutil
 
     out = tmp_path / "map"
@@ -173,6 +174,11 @@ def test_the_store_keeps_only_segments_of_the_same_inputs(line20, cli_map, tmp_p
     other = railtwin.LineStore(str(out), str(line20), segment_m=12.0, pilot_segments=1)
     assert other.found == {"reusable": 0, "failed": 0, "removed": 2}
     assert list((out / "segments").iterdir()) == []
+    # a fresh run (--fresh) removes the files of the same inputs too
+    shutil.copytree(cli_map / "segments", out / "segments", dirs_exist_ok=True)
+    fresh = railtwin.LineStore(str(out), str(line20), resume=False, **kw)
+    assert fresh.found == {"reusable": 0, "failed": 0, "removed": 2}
+    assert fresh.take(1, plan["start"], pilot=True) is None
 
 
 def test_a_dask_run_survives_a_killed_worker_and_resumes(line20, cli_map, tmp_path):

@@ -307,20 +307,21 @@ pub(crate) fn pass_dir(out: &Path, k: usize) -> PathBuf {
 /// passes.csv: one row per fused pass.
 fn passes_csv(sets: &[ExperimentSet], maps: &[LineResult]) -> String {
     let mut out = String::from(
-        "pass,experiment,fasteners,detections,support_std_median,failed_segments,wall_s\n",
+        "pass,experiment,fasteners,detections,support_std_median,failed_segments,segments_s,wall_s\n",
     );
     for (k, (set, m)) in sets.iter().zip(maps).enumerate() {
         let mut stds: Vec<f64> = m.fasteners.iter().map(|f| f.support_std).collect();
         stds.sort_by(f64::total_cmp);
         let median = stds.get(stds.len() / 2).copied().unwrap_or(f64::NAN);
         out += &format!(
-            "{},\"{}\",{},{},{},{},{}\n",
+            "{},\"{}\",{},{},{},{},{},{}\n",
             k + 1,
             set.path.display().to_string().replace('"', "\"\""),
             m.fasteners.len(),
             m.detections.len(),
             median,
             m.segments.iter().filter(|s| s.error.is_some()).count(),
+            m.segments.iter().map(|s| s.wall_s).sum::<f64>(),
             m.wall_s
         );
     }
