@@ -9,6 +9,7 @@ option, the value and what is allowed).
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import os
 import re
@@ -228,9 +229,12 @@ def build_parser() -> argparse.ArgumentParser:
                "  railtwin-batch identify-line line200/experiment.toml --out line200/dask\n"
                "  railtwin-batch identify-line line200/experiment.toml --scheduler tcp://10.0.0.5:8786",
     )
-    li.add_argument("experiment", metavar="EXPERIMENT",
+    li.add_argument("experiment", metavar="EXPERIMENT", nargs="+",
                     help="experiment file (TOML) of one on-board pass, as for `railtwin "
-                         "identify-line`; read by every worker (same path on each)")
+                         "identify-line`; read by every worker (same path on each). Several: "
+                         "passes over the same line, each mapped into DIR/pass_K with its own "
+                         "nuisances and fused into DIR (as `railtwin identify-line` with "
+                         "--experiment repeated)")
     li.add_argument("--out", default="line", metavar="DIR",
                     help="output directory (created if missing; checked to be writable before "
                          "the first segment)")
@@ -618,7 +622,8 @@ def cmd_identify_line(args) -> int:
         raise BadInput("identify-line needs the Python bindings (pip install ./crates/railtwin-py)")
     import railtwin
 
-    check_experiment(args.experiment)
+    for e in args.experiment:
+        check_experiment(e)
     if args.workers < 1:
         raise BadInput(f"--workers {args.workers}: allowed an integer >= 1")
     if args.model_threads is not None and args.model_threads < 1:
@@ -635,27 +640,47 @@ def cmd_identify_line(args) -> int:
                 "lead_in_m": args.lead_in_m, "pilot_segments": args.pilot_segments}
     if r is not None:
         settings["false_alarm_rate_per_km"] = r
-    plan = railtwin.line_plan(args.experiment, **settings)  # bad input: exit 2 before Dask
+    # bad input: exit 2 before Dask
+    plans = [railtwin.line_plan(e, **settings) for e in args.experiment]
     out = writable_dir("--out", args.out)  # before the cluster starts and any segment runs
-    n = len(plan["segments"])
-    first = plan["segments"][0]
-    print(f"{args.experiment}: {plan['fasteners']} fasteners in {n} segments of "
-          f"{first['core_to_m'] - first['core_from_m']:.1f} m"
-          + (f"; the pass's nuisances from {len(plan['pilots'])} pilot segment(s)"
-             if plan["pilots"] else "")
-          + (f", on {args.scheduler}" if args.scheduler else f", on {args.workers} Dask workers"),
-          file=sys.stderr)
+    several = len(plans) > 1
+    runs = []
     try:
-        run = run_line(args.experiment, out, settings, scheduler=args.scheduler,
-                       n_workers=args.workers, model_threads=args.model_threads, plan=plan,
-                       resume=not args.fresh,
-                       progress=not args.no_progress and sys.stderr.isatty(),
-                       log=lambda s: print(s, file=sys.stderr))
+        with contextlib.ExitStack() as stack:
+            client = None
+            if several:  # one cluster for every pass
+                from .sweep import dask_client
+
+                env = {"RAYON_NUM_THREADS": str(args.model_threads or 1)}
+                client = dask_client(stack, args.scheduler, args.workers, 1, env)
+            for k, (exp, plan) in enumerate(zip(args.experiment, plans)):
+                n = len(plan["segments"])
+                first = plan["segments"][0]
+                pass_out = out / f"pass_{k + 1}" if several else out
+                print((f"pass {k + 1} of {len(plans)}: " if several else "")
+                      + f"{exp}: {plan['fasteners']} fasteners in {n} segments of "
+                      f"{first['core_to_m'] - first['core_from_m']:.1f} m"
+                      + (f"; the pass's nuisances from {len(plan['pilots'])} pilot segment(s)"
+                         if plan["pilots"] else "")
+                      + (f", on {args.scheduler}" if args.scheduler
+                         else f", on {args.workers} Dask workers"),
+                      file=sys.stderr)
+                runs.append(run_line(exp, pass_out, settings, scheduler=args.scheduler,
+                                     n_workers=args.workers, model_threads=args.model_threads,
+                                     plan=plan, resume=not args.fresh, client=client,
+                                     progress=not args.no_progress and sys.stderr.isatty(),
+                                     log=lambda s: print(s, file=sys.stderr)))
     except (OSError, TimeoutError) as e:
         if not args.scheduler:
             raise
         raise BadInput(f"--scheduler {args.scheduler}: cannot reach the Dask scheduler: {e}") from None
+    run = runs[0]
     r = run.result
+    if several:
+        r = railtwin.line_fuse([str(e) for e in args.experiment], [x.result for x in runs],
+                               sum(x.wall_s for x in runs), out_dir=str(out), **settings)
+        print(f"fused {len(runs)} passes (each pass's map in {out}/pass_K, passes.csv lists "
+              "them):")
     for w in r["warnings"]:
         print(f"warning: {w}", file=sys.stderr)
     print_line_summary(r)
@@ -664,8 +689,9 @@ def cmd_identify_line(args) -> int:
 
         print(f"wrote {plots.line_map(r, out / 'map.png')}")
     print(f"results: {out}/fasteners.csv, segments.csv, summary.json "
-          f"(Dask: start {run.startup_s:.1f} s, pilots {run.pilots_s:.1f} s, "
-          f"segments {run.segments_s:.1f} s)")
+          f"(Dask: start {sum(x.startup_s for x in runs):.1f} s, "
+          f"pilots {sum(x.pilots_s for x in runs):.1f} s, "
+          f"segments {sum(x.segments_s for x in runs):.1f} s)")
     failed = sum(1 for s in r["segments"] if s.get("error"))
     if failed:
         print(f"railtwin-batch identify-line: error: {failed} segment(s) failed (see "

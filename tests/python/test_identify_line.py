@@ -233,31 +233,46 @@ def test_a_dask_run_survives_a_killed_worker_and_resumes(line20, cli_map, tmp_pa
     assert (out / "fasteners.csv").read_bytes() == (cli_map / "fasteners.csv").read_bytes()
 
 
-def test_two_passes_are_fused(line20, railtwin_cli, cli_map, tmp_path):
-    """A second pass over the same 20 m line (the same track: scatter and profile from the
-    same --seed; its own recorder: --pass-seed 2) fused with the first. The first pass's
-    segments are those of the CLI's map, copied into DIR/pass_1/segments: that pass is
-    resumed, not fitted, and its map is the CLI's. The fused map checked against the
-    fusion's formula computed here from the passes' segment files (each fastener's
-    data-only estimates combined by their precisions, z = g / sqrt(tau^2 + v) with tau
-    the passes' mean healthy spread): every z to 1e-9, the failure found, nothing else, and
-    each fastener's data-only std below both passes'."""
-    import math
-    import shutil
-
-    p2 = tmp_path / "p2"
+@pytest.fixture(scope="module")
+def pass2(line20, railtwin_cli, tmp_path_factory) -> pathlib.Path:
+    """A second pass over the 20 m line: the same track (scatter and profile from the same
+    --seed), its own recorder (--pass-seed 2)."""
+    p2 = tmp_path_factory.mktemp("pass2")
     subprocess.run([railtwin_cli, "synth", "--line-m", "20", "--failed", "50.2:1",
                     "--data-elements-per-spacing", "4", "--scatter-cov", "0.1",
                     "--spectrum", "german-low", "--pass-seed", "2", "--out", str(p2)],
                    check=True, capture_output=True)
-    (p2 / "experiment.toml").write_text((p2 / "experiment.toml").read_text() + NUISANCE)
-    assert (p2 / "truth.json").read_text() == (line20.parent / "truth.json").read_text()
-    out = tmp_path / "fused"
+    exp = p2 / "experiment.toml"
+    exp.write_text(exp.read_text() + NUISANCE)
+    return exp
+
+
+@pytest.fixture(scope="module")
+def fused_map(line20, pass2, railtwin_cli, cli_map, tmp_path_factory):
+    """`railtwin identify-line` of both passes, pass 1's segments copied from the CLI's map
+    (that pass is resumed, not fitted): (the output directory, the run)."""
+    import shutil
+
+    out = tmp_path_factory.mktemp("fused") / "map"
     shutil.copytree(cli_map / "segments", out / "pass_1" / "segments")
     r = subprocess.run([railtwin_cli, "identify-line", "--experiment", str(line20),
-                        "--experiment", str(p2 / "experiment.toml"), "--out", str(out), *SEG,
+                        "--experiment", str(pass2), "--out", str(out), *SEG,
                         "--pilot-segments", "1", "--no-plots"],
                        capture_output=True, text=True, timeout=900)
+    return out, r
+
+
+def test_two_passes_are_fused(line20, pass2, cli_map, fused_map):
+    """The second pass has the first's track (truth.json) and its own noise. The first
+    pass is resumed, not fitted, and its map is the CLI's. The fused map checked against
+    the fusion's formula computed here from the passes' segment files (each fastener's
+    data-only estimates combined by their precisions, z = g / sqrt(tau^2 + v) with tau the
+    passes' mean healthy spread): every z to 1e-9, the failure found, nothing else, and
+    each fastener's data-only std below both passes'."""
+    import math
+
+    out, r = fused_map
+    assert (pass2.parent / "truth.json").read_text() == (line20.parent / "truth.json").read_text()
     assert r.returncode == 0, r.stderr
     assert "fused 2 passes" in r.stdout, r.stdout
     assert "resuming: 2 segments done by an earlier run" in r.stderr, r.stderr
@@ -283,6 +298,25 @@ def test_two_passes_are_fused(line20, railtwin_cli, cli_map, tmp_path):
             assert (f["detected"] == "true") == (z > z_thr)
             assert prec ** -0.5 < min(a["gamma_data_std"], b["gamma_data_std"])
     assert [x for x, f in fused.items() if f["detected"] == "true"] == [50.2]
+
+
+def test_dask_fuses_passes_as_the_cli(line20, pass2, fused_map, tmp_path):
+    """railtwin-batch identify-line with two experiments, the passes' segments taken from
+    the CLI's fused run (resumed on Dask, not fitted): the same fused map, byte for byte,
+    and passes.csv with both passes."""
+    import shutil
+
+    cli_out, _ = fused_map
+    out = tmp_path / "dask"
+    for k in (1, 2):
+        shutil.copytree(cli_out / f"pass_{k}" / "segments", out / f"pass_{k}" / "segments")
+    d = _batch(line20, pass2, "--out", out, *SEG, "--pilot-segments", "1", "--no-plots")
+    assert d.returncode == 0, d.stderr
+    assert "fused 2 passes" in d.stdout, d.stdout
+    assert d.stderr.count("(reused)") == 4, d.stderr
+    for name in ("fasteners.csv", "pass_1/fasteners.csv", "pass_2/fasteners.csv"):
+        assert (out / name).read_bytes() == (cli_out / name).read_bytes(), name
+    assert [p["pass"] for p in _rows(out / "passes.csv")] == ["1", "2"]
 
 
 def test_the_map_does_not_depend_on_the_threads(line20, railtwin_cli, tmp_path):

@@ -276,10 +276,7 @@ pub fn run(args: IdentifyLineArgs) -> Result<(), CliError> {
         }
         let fused = line_fuse::fuse(&sets[0], &settings, &maps, t0.elapsed().as_secs_f64())
             .map_err(cli_error)?;
-        fused.write(&args.out).map_err(cli_error)?;
-        let csv = passes_csv(&sets, &maps);
-        railtwin_identify::synth::write_atomic(&args.out.join("passes.csv"), csv.as_bytes())
-            .map_err(cli_error)?;
+        line_fuse::write(&args.out, &fused, &refs, &maps).map_err(cli_error)?;
         println!(
             "fused {} passes (each pass's map in {}/pass_K, passes.csv lists them):",
             sets.len(),
@@ -302,30 +299,6 @@ pub fn run(args: IdentifyLineArgs) -> Result<(), CliError> {
 /// The directory of pass `k`'s own map (0-based `k`): DIR/pass_K, K from 1.
 pub(crate) fn pass_dir(out: &Path, k: usize) -> PathBuf {
     out.join(format!("pass_{}", k + 1))
-}
-
-/// passes.csv: one row per fused pass.
-fn passes_csv(sets: &[ExperimentSet], maps: &[LineResult]) -> String {
-    let mut out = String::from(
-        "pass,experiment,fasteners,detections,support_std_median,failed_segments,segments_s,wall_s\n",
-    );
-    for (k, (set, m)) in sets.iter().zip(maps).enumerate() {
-        let mut stds: Vec<f64> = m.fasteners.iter().map(|f| f.support_std).collect();
-        stds.sort_by(f64::total_cmp);
-        let median = stds.get(stds.len() / 2).copied().unwrap_or(f64::NAN);
-        out += &format!(
-            "{},\"{}\",{},{},{},{},{},{}\n",
-            k + 1,
-            set.path.display().to_string().replace('"', "\"\""),
-            m.fasteners.len(),
-            m.detections.len(),
-            median,
-            m.segments.iter().filter(|s| s.error.is_some()).count(),
-            m.segments.iter().map(|s| s.wall_s).sum::<f64>(),
-            m.wall_s
-        );
-    }
-    out
 }
 
 /// Maps one pass of `set` into `out` (its segments kept in out/segments: a stopped run

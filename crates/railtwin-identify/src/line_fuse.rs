@@ -182,6 +182,42 @@ pub fn fuse(
     Ok(r)
 }
 
+/// passes.csv: one row per fused pass (`sets[k]`'s map `maps[k]`).
+pub fn passes_csv(sets: &[&ExperimentSet], maps: &[LineResult]) -> String {
+    let mut out = String::from(
+        "pass,experiment,fasteners,detections,support_std_median,failed_segments,segments_s,wall_s\n",
+    );
+    for (k, (set, m)) in sets.iter().zip(maps).enumerate() {
+        let mut stds: Vec<f64> = m.fasteners.iter().map(|f| f.support_std).collect();
+        stds.sort_by(f64::total_cmp);
+        let median = stds.get(stds.len() / 2).copied().unwrap_or(f64::NAN);
+        out += &format!(
+            "{},\"{}\",{},{},{},{},{},{}\n",
+            k + 1,
+            set.path.display().to_string().replace('"', "\"\""),
+            m.fasteners.len(),
+            m.detections.len(),
+            median,
+            m.segments.iter().filter(|s| s.error.is_some()).count(),
+            m.segments.iter().map(|s| s.wall_s).sum::<f64>(),
+            m.wall_s
+        );
+    }
+    out
+}
+
+/// Writes the fused map to `dir` (fasteners.csv, segments.csv, summary.json, as a pass's)
+/// and passes.csv, each file whole or not at all.
+pub fn write(
+    dir: &std::path::Path,
+    fused: &LineResult,
+    sets: &[&ExperimentSet],
+    maps: &[LineResult],
+) -> Result<(), IdentifyError> {
+    fused.write(dir)?;
+    crate::synth::write_atomic(&dir.join("passes.csv"), passes_csv(sets, maps).as_bytes())
+}
+
 /// One fastener's estimates from several passes fused (see the module).
 fn fuse_fastener(
     normal: &statrs::distribution::Normal,

@@ -283,6 +283,64 @@ pub fn line_stitch<'py>(
     to_py(py, "the result", &result)
 }
 
+/// Several passes' maps of one line fused into one (`railtwin identify-line` with several
+/// `--experiment`): `experiments` the passes' experiment files, `results` their maps
+/// (`line_stitch`'s dicts, in the same order), the settings those of the passes' runs.
+/// Each fastener's data-only estimates are combined by their precisions and tested at the
+/// line's threshold. With `out_dir`, writes the fused fasteners.csv, segments.csv,
+/// summary.json and passes.csv there. Passes of other fasteners raise `BadInputError`
+/// naming the pass.
+#[pyfunction]
+#[pyo3(signature = (experiments, results, wall_s, *, out_dir = None, segment_m = None, overlap_m = None, lead_in_m = None, pilot_segments = None, false_alarm_rate_per_km = None))]
+#[allow(clippy::too_many_arguments)]
+pub fn line_fuse<'py>(
+    py: Python<'py>,
+    experiments: Vec<PathBuf>,
+    results: &Bound<'py, PyAny>,
+    wall_s: f64,
+    out_dir: Option<PathBuf>,
+    segment_m: Option<f64>,
+    overlap_m: Option<f64>,
+    lead_in_m: Option<f64>,
+    pilot_segments: Option<usize>,
+    false_alarm_rate_per_km: Option<f64>,
+) -> PyResult<Bound<'py, PyAny>> {
+    let maps: Vec<line::LineResult> = from_py(py, "results", results)?;
+    if maps.len() != experiments.len() {
+        return Err(bad_input(
+            py,
+            format!(
+                "results: {} maps for {} experiments: allowed one map per experiment",
+                maps.len(),
+                experiments.len()
+            ),
+        ));
+    }
+    let settings = settings(
+        segment_m,
+        overlap_m,
+        lead_in_m,
+        pilot_segments,
+        false_alarm_rate_per_km,
+    );
+    let fused = py
+        .detach(|| -> Result<_, IdentifyError> {
+            let sets = experiments
+                .iter()
+                .map(|e| load(e))
+                .collect::<Result<Vec<_>, _>>()?;
+            let refs: Vec<&ExperimentSet> = sets.iter().collect();
+            railtwin_identify::line_fuse::check_same_line(&refs)?;
+            let fused = railtwin_identify::line_fuse::fuse(&sets[0], &settings, &maps, wall_s)?;
+            if let Some(dir) = &out_dir {
+                railtwin_identify::line_fuse::write(dir, &fused, &refs, &maps)?;
+            }
+            Ok(fused)
+        })
+        .map_err(|e| id_err(py, e))?;
+    to_py(py, "the fused map", &fused)
+}
+
 /// The finished segments of a line's run kept in `out_dir/segments` (as `railtwin
 /// identify-line` keeps them), so that a stopped run resumes where it was: each segment's
 /// file carries a fingerprint of the line's inputs (the experiment as read, the settings,
@@ -385,6 +443,7 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(line_failed_segment, m)?)?;
     m.add_function(wrap_pyfunction!(line_combine, m)?)?;
     m.add_function(wrap_pyfunction!(line_stitch, m)?)?;
+    m.add_function(wrap_pyfunction!(line_fuse, m)?)?;
     m.add_class::<LineStore>()?;
     Ok(())
 }

@@ -190,6 +190,21 @@ def line_stitch(
     (the pilots' among them: a pilot's outcome is its segment's); with `out_dir`, also
     writes fasteners.csv, segments.csv and summary.json there."""
 
+def line_fuse(
+    experiments: Sequence[PathLike],
+    results: Sequence[Mapping[str, Any]],
+    wall_s: float,
+    *,
+    out_dir: Optional[PathLike] = None,
+    segment_m: Optional[float] = None,
+    overlap_m: Optional[float] = None,
+    lead_in_m: Optional[float] = None,
+    pilot_segments: Optional[int] = None,
+    false_alarm_rate_per_km: Optional[float] = None,
+) -> dict[str, Any]:
+    """Several passes' maps of one line (`line_stitch`'s dicts) fused into one; with
+    `out_dir`, also writes fasteners.csv, segments.csv, summary.json and passes.csv."""
+
 class LineStore:
     """The finished segments of a line's run in `out_dir/segments` (the files of `railtwin
     identify-line`), each with fingerprints of the line's inputs and of the nuisances it
