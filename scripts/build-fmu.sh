@@ -61,11 +61,21 @@ cargo zigbuild --release --locked --target x86_64-unknown-linux-gnu.2.17 -p rail
 echo "== building railtwin-fmu for Windows (x86_64-pc-windows-gnu, mingw-w64)"
 cargo build --release --locked --target x86_64-pc-windows-gnu -p railtwin-fmu
 unset CARGO_PROFILE_RELEASE_DEBUG CARGO_PROFILE_RELEASE_STRIP
-cargo build --release --locked -p railtwin-cli
+# The packager is `railtwin fmu`. RAILTWIN_BIN names a railtwin binary already built (the test
+# command builds it with the tests: building it here alone would compile its dependencies a
+# second time, with other features unified).
+if [ -z "${RAILTWIN_BIN:-}" ]; then
+    cargo build --release --locked -p railtwin-cli
+    RAILTWIN_BIN=./target/release/railtwin
+fi
+if [ ! -x "$RAILTWIN_BIN" ]; then
+    echo "error: build-fmu.sh: RAILTWIN_BIN=$RAILTWIN_BIN is not an executable railtwin binary" >&2
+    exit 1
+fi
 for v in 2 3; do
     out=$OUT
     [ "$v" = 3 ] && out=$OUT3
-    ./target/release/railtwin fmu --fmi-version "$v" --out "$out" \
+    "$RAILTWIN_BIN" fmu --fmi-version "$v" --out "$out" \
         --binary target/x86_64-unknown-linux-gnu/release/librailtwin_fmu.so \
         --windows-binary target/x86_64-pc-windows-gnu/release/railtwin_fmu.dll
 done

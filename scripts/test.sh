@@ -26,8 +26,11 @@ export PYO3_PYTHON="$PWD/.venv/bin/python3" PYO3_BUILD_EXTENSION_MODULE=1
 PYO3_ENVIRONMENT_SIGNATURE=$(.venv/bin/python3 -c 'import sys; i = sys.implementation.name; v = sys.version_info; print(f"{i}-{v[0]}.{v[1]}-{64 if sys.maxsize > 2**32 else 32}bit")')
 export PYO3_ENVIRONMENT_SIGNATURE
 
+echo "== Rust tests: build (and the railtwin binary, which packages the FMU below)"
+cargo test --workspace --locked --release --no-run
+
 echo "== FMU (Linux glibc 2.17 and Windows builds, packaged to dist/railtwin.fmu and dist/railtwin-fmi3.fmu)"
-bash scripts/build-fmu.sh dist/railtwin.fmu dist/railtwin-fmi3.fmu
+RAILTWIN_BIN=./target/release/railtwin bash scripts/build-fmu.sh dist/railtwin.fmu dist/railtwin-fmi3.fmu
 
 echo "== Windows under Wine (test host, shim, prefix; tests/python/test_fmu_windows.py)"
 bash scripts/wine-setup.sh
@@ -58,7 +61,7 @@ echo "built and installed the bindings in $(( $(date +%s) - t0 )) s"
 
 echo "== Python tests (tests/python)"
 set +e
-.venv/bin/python -m pytest -q tests/python
+.venv/bin/python -m pytest -q --durations=15 tests/python
 rc=$?
 set -e
 if [ "$rc" -eq 5 ]; then

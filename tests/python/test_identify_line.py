@@ -181,12 +181,13 @@ def test_the_store_keeps_only_segments_of_the_same_inputs(line20, cli_map, tmp_p
     assert fresh.take(1, plan["start"], pilot=True) is None
 
 
-def test_a_dask_run_survives_a_killed_worker_and_resumes(line20, cli_map, tmp_path):
-    """On a LocalCluster of two worker processes, the worker fitting the line's second
-    segment is killed (SIGKILL) in the middle of its fit: Dask runs the task again on a
-    live worker and the map is the uninterrupted CLI's, byte for byte. Then the run is
-    resumed with that segment's file removed (a run stopped before it ended): the pilot is
-    reused from DIR/segments, the segment fitted again, the map the same."""
+def test_a_dask_run_resumes_and_survives_a_killed_worker(line20, cli_map, tmp_path):
+    """A run stopped after its pilot (the pilot's file in DIR/segments, the segment's not:
+    copied from the CLI's run of the same inputs) is resumed on a LocalCluster of two worker
+    processes: the pilot is reused, not fitted; the worker fitting the remaining segment is
+    killed (SIGKILL) in the middle of its fit, Dask runs the task again on a live worker, and
+    the map is the uninterrupted CLI's, byte for byte."""
+    import shutil
     import signal
     import threading
     import time
@@ -194,11 +195,16 @@ def test_a_dask_run_survives_a_killed_worker_and_resumes(line20, cli_map, tmp_pa
     from distributed import Client, LocalCluster
 
     out = tmp_path / "dask"
+    (out / "segments").mkdir(parents=True)
+    stored = sorted((cli_map / "segments").glob("segment_*.json"))
+    assert [p.name for p in stored] == ["segment_0000.json", "segment_0001.json"], stored
+    pilot = [p for p in stored if json.loads(p.read_text())["pilot"]]
+    assert [p.name for p in pilot] == ["segment_0001.json"], stored
+    shutil.copy(pilot[0], out / "segments")
     kw = {"segment_m": 10.0, "pilot_segments": 1}
     killed = {}
 
     def kill_the_segment_worker(client):
-        # the pilot's file is written when its outcome is back; then segment 0 is submitted
         t0 = time.monotonic()
         while time.monotonic() - t0 < 600:
             busy = [w for w, keys in client.processing().items()
@@ -218,15 +224,10 @@ def test_a_dask_run_survives_a_killed_worker_and_resumes(line20, cli_map, tmp_pa
         killer.start()
         run = batch_line.run_line(str(line20), out, kw, client=client, log=logs.append)
         killer.join()
-        assert "pid" in killed, logs
-        # segment 0 came back from another worker process than the killed one
-        assert not run.workers[0].endswith(f":{killed['pid']}"), (run.workers, killed)
-        assert not any("FAILED" in x for x in logs), logs
-        assert (out / "fasteners.csv").read_bytes() == (cli_map / "fasteners.csv").read_bytes()
-        (out / "segments" / "segment_0000.json").unlink()
-        (out / "fasteners.csv").unlink()
-        logs.clear()
-        batch_line.run_line(str(line20), out, kw, client=client, log=logs.append)
+    assert "pid" in killed, logs
+    # segment 0 came back from another worker process than the killed one
+    assert not run.workers[0].endswith(f":{killed['pid']}"), (run.workers, killed)
+    assert not any("FAILED" in x for x in logs), logs
     assert any(x.startswith("resuming: 1 segment(s) done by an earlier run") for x in logs), logs
     assert [x.startswith("pilot 1 (") and x.endswith("(reused)") for x in logs[1:]] == \
         [True, False], logs
@@ -272,7 +273,10 @@ def test_two_passes_are_fused(line20, pass2, cli_map, fused_map):
     import math
 
     out, r = fused_map
-    assert (pass2.parent / "truth.json").read_text() == (line20.parent / "truth.json").read_text()
+    truth1 = json.loads((line20.parent / "truth.json").read_text())
+    truth2 = json.loads((pass2.parent / "truth.json").read_text())
+    assert "pass_seed" not in truth1 and truth2.pop("pass_seed") == 2
+    assert truth2 == truth1
     assert r.returncode == 0, r.stderr
     assert "fused 2 passes" in r.stdout, r.stdout
     assert "resuming: 2 segments done by an earlier run" in r.stderr, r.stderr

@@ -692,6 +692,9 @@ struct Truth<'a> {
     failed_fasteners: &'a [railtwin_model::FailedFastener],
     noise_fraction: f64,
     seed: u64,
+    /// The seed of this pass's recorder draws (`--pass-seed`), when given.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pass_seed: Option<u64>,
     rate_hz: f64,
     sensors: Vec<TruthSensor<'a>>,
     /// The field effects' true values (absent for clean data).
@@ -814,6 +817,7 @@ pub fn write(dir: &Path, spec: &SynthSpec, data: &SynthData) -> Result<(), Ident
         failed_fasteners: &spec.scenario.track.failed_fasteners,
         noise_fraction: spec.noise_fraction,
         seed: spec.seed,
+        pass_seed: spec.field.pass_seed,
         rate_hz: spec.rate_hz,
         sensors: spec
             .sensors

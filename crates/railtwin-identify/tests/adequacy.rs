@@ -2,8 +2,8 @@
 //! data (which the model with its nuisances and the mesh correction explains) every
 //! adequacy check passes and `model_explains_data` is true; on data from a rail twice as
 //! stiff in bending as the experiment file's (a model error no nuisance represents) it is
-//! false, with the reasons. Fasteners of the first half of the stretch only, to keep the
-//! tests short.
+//! false, with the reasons. Fasteners of the first half (and quarter) of the stretch only,
+//! to keep the tests short.
 
 mod common;
 
@@ -13,7 +13,14 @@ use railtwin_identify::{identify, IdentifyResult, InProcessModel, Options};
 /// Identifies a case with the failure at fastener 10 (gamma 1) over the first half of the
 /// stretch; `rail_bending_factor` is the data's rail bending stiffness over the experiment
 /// file's.
-fn run(name: &str, seed: u64, field: FieldEffects, rail_bending_factor: f64) -> IdentifyResult {
+fn run(
+    name: &str,
+    seed: u64,
+    field: FieldEffects,
+    rail_bending_factor: f64,
+    last_fastener: usize,
+    max_rounds: Option<u32>,
+) -> IdentifyResult {
     let dir = tempfile::tempdir().unwrap();
     let failed = [(common::fastener_x(10), 1.0)];
     let mut sc = common::scenario(&failed);
@@ -27,10 +34,13 @@ fn run(name: &str, seed: u64, field: FieldEffects, rail_bending_factor: f64) -> 
         0.02,
         seed,
         field,
-        (common::X_FROM_M, common::fastener_x(40)),
+        (common::X_FROM_M, common::fastener_x(last_fastener)),
     );
     for e in &mut set.experiments {
         e.scenario.track.rail_second_moment_m4 = file_second_moment_m4;
+    }
+    if let Some(n) = max_rounds {
+        set.search.field.max_rounds = n;
     }
     let model = InProcessModel::new(&set);
     let mut opts = Options::from_set(&set);
@@ -76,7 +86,7 @@ fn run(name: &str, seed: u64, field: FieldEffects, rail_bending_factor: f64) -> 
 /// spread 0.129 (limit 0.2), mesh correction changes 100, 19, 9.5, 5.9, 2.9 %.
 #[test]
 fn field_like_data_are_explained() {
-    let r = run("field-like", 1, FieldEffects::field_like(), 1.0);
+    let r = run("field-like", 1, FieldEffects::field_like(), 1.0, 40, None);
     let f = r.field.as_ref().unwrap();
     let a = f.adequacy.as_ref().unwrap();
     assert!(a.model_explains_data, "{:?}", a.reasons);
@@ -97,14 +107,17 @@ fn field_like_data_are_explained() {
 
 /// Data from a rail twice as stiff in bending as the file's: no nuisance represents it, so
 /// the fit leaves a structured residual or drives nuisances and the spread to absorb it,
-/// and the result says the model does not explain the data, with the reasons. Measured:
-/// the fit absorbs the error so well that every sensor's residual looks like noise (misfit
-/// ratios 1.00 to 1.09, lag-1 autocorrelations 0.05 to 0.16), but at the price of a car
-/// body mass at its bound (0.80), gains 5 to 8 prior standard deviations from 1, the
-/// nominal fastener stiffness x 0.64 and a healthy spread of 0.89; the failure is lost.
+/// and the result says the model does not explain the data, with the reasons. Fasteners
+/// 0 to 20 and four rounds, to keep it short (with the default eight rounds: the same
+/// reasons, and the fastener damping at its bound too). Measured: the fit absorbs the
+/// error so well that every sensor's residual looks like noise (misfit ratios 0.98 to 1.05,
+/// lag-1 autocorrelations below 0.08), but at the price of a car body mass at its bound
+/// (0.80), gains 4 to 5 prior standard deviations from 1, the nominal fastener stiffness
+/// x 0.78, a healthy spread of 0.36 and a mesh correction that does not settle (100, 11,
+/// 8.6, 6.0 %); the failure is lost.
 #[test]
 fn wrong_rail_bending_stiffness_is_reported() {
-    let r = run("rail EI x 2", 1, FieldEffects::default(), 2.0);
+    let r = run("rail EI x 2", 1, FieldEffects::default(), 2.0, 20, Some(4));
     let f = r.field.as_ref().unwrap();
     let a = f.adequacy.as_ref().unwrap();
     assert!(!a.model_explains_data);

@@ -143,9 +143,9 @@ struct TwoSegments {
     set: ExperimentSet,
     data: SynthData,
     settings: LineSettings,
-    batch: LineResult,
 }
 
+/// The 100 m line's data (quick to make), shared by the tests.
 fn two_segments() -> &'static TwoSegments {
     use railtwin_identify::line::PilotPlacement;
     static CASE: std::sync::OnceLock<TwoSegments> = std::sync::OnceLock::new();
@@ -158,15 +158,23 @@ fn two_segments() -> &'static TwoSegments {
             pilot_placement: PilotPlacement::First,
             ..LineSettings::default()
         };
-        let batch = line::identify_line(&set, &opts(&set), &settings, &line::Quiet).unwrap();
         TwoSegments {
             dir,
             failed,
             set,
             data,
             settings,
-            batch,
         }
+    })
+}
+
+/// The batch map of the 100 m line, made once. The streaming test maps the growing record
+/// while this runs (each of the two tests keeps about one core busy) and compares at its end.
+fn two_segments_batch() -> &'static LineResult {
+    static BATCH: std::sync::OnceLock<LineResult> = std::sync::OnceLock::new();
+    BATCH.get_or_init(|| {
+        let case = two_segments();
+        line::identify_line(&case.set, &opts(&case.set), &case.settings, &line::Quiet).unwrap()
     })
 }
 
@@ -178,8 +186,9 @@ fn two_segments_of_an_on_board_line() {
     let case = two_segments();
     let plans = line::plan(&case.set, &case.settings).unwrap();
     assert_eq!(plans.len(), 2);
-    report(&case.batch);
-    check(&case.batch, &case.failed, &case.data);
+    let batch = two_segments_batch();
+    report(batch);
+    check(batch, &case.failed, &case.data);
 }
 
 /// A 100 m line with every nuisance of a pass ([`synth::line_spec_with_nuisances`]: the
@@ -523,7 +532,7 @@ fn a_growing_record_is_mapped_as_it_arrives() {
     report(&f.line);
     check(&f.line, &case.failed, &case.data);
     // the batch map of the finished record
-    let batch = &case.batch;
+    let batch = two_segments_batch();
     assert_eq!(batch.pilot_segments, vec![0]);
     assert_eq!(f.line.pilot_segments, vec![0]);
     let followed = std::fs::read_to_string(out.join("fasteners.csv")).unwrap();
