@@ -357,6 +357,42 @@ def test_the_type_stub_lists_what_the_extension_defines():
     assert (pathlib.Path(ext.__file__).parent / "py.typed").is_file()
 
 
+def test_the_type_stub_has_the_extensions_parameters():
+    """Each function of the stub (and each class's `__init__`) takes the parameters of the
+    extension's own signature, by name, kind (positional or keyword-only) and order: a
+    keyword added in Rust and not in the stub fails here."""
+    import ast
+    import inspect
+
+    import railtwin._railtwin as ext
+
+    def stub_params(fn: ast.FunctionDef, method: bool):
+        a = fn.args
+        pos = [(x.arg, "positional") for x in a.posonlyargs + a.args]
+        kw = [(x.arg, "keyword") for x in a.kwonlyargs]
+        return (pos[1:] if method else pos) + kw
+
+    def runtime_params(obj):
+        sig = inspect.signature(obj)
+        kind = {inspect.Parameter.KEYWORD_ONLY: "keyword"}
+        return [(p.name, kind.get(p.kind, "positional")) for p in sig.parameters.values()]
+
+    stub = ast.parse((pathlib.Path(ext.__file__).parent / "_railtwin.pyi").read_text())
+    checked = 0
+    for node in stub.body:
+        if isinstance(node, ast.FunctionDef):
+            assert stub_params(node, False) == runtime_params(getattr(ext, node.name)), node.name
+            checked += 1
+        elif isinstance(node, ast.ClassDef):
+            init = next((n for n in node.body if isinstance(n, ast.FunctionDef)
+                         and n.name == "__init__"), None)
+            cls = getattr(ext, node.name)
+            if init is not None and cls.__text_signature__ is not None:
+                assert stub_params(init, True) == runtime_params(cls), node.name
+                checked += 1
+    assert checked >= 10, checked
+
+
 def test_a_rail_profile_with_a_bad_row_raises_naming_the_file_and_line(railtwin_cli, tmp_path):
     """A profile CSV with a bad row: the bindings raise the CLI's message, which names the
     file and the line; a good profile gives the CLI's run to 1e-12."""

@@ -72,10 +72,29 @@ def synthesize(
     spikes: Optional[float] = None,
     dead: Sequence[str] = ...,
     reversed: Sequence[str] = ...,
+    line_m: Optional[float] = None,
+    spectrum: Optional[str] = None,
+    model_form_error: bool = False,
+    data_rail_beam: Optional[str] = None,
+    data_pad_length_m: Optional[float] = None,
+    primary_stiffness_factor: Optional[float] = None,
+    primary_damping_factor: Optional[float] = None,
+    bogie_mass_factor: Optional[float] = None,
+    wheelset_mass_factor: Optional[float] = None,
+    hertz_factor: Optional[float] = None,
+    profile_noise_m: Optional[float] = None,
+    profile_short_wave_error: Optional[float] = None,
+    profile_shift_m: Optional[float] = None,
+    pass_seed: Optional[int] = None,
 ) -> dict[str, Any]:
-    """Synthetic measurements (`railtwin synth`): keys `time_s` (array), `columns` (list),
-    `measured` and `clean` (dicts of arrays by column), `noise_sigma` (dict of floats),
-    `truth` (dict). With `out`, also writes measurements.csv, experiment.toml, truth.json."""
+    """Synthetic measurements (`railtwin synth`, the options of the same names): keys
+    `time_s` (array), `columns` (list), `measured` and `clean` (dicts of arrays by column),
+    `noise_sigma` (dict of floats), `truth` (dict). A line: `line_m`, `spectrum`
+    (`"german-low"` etc.); the data's model-form error: `model_form_error`, `data_rail_beam`
+    (`"euler-bernoulli"` or `"timoshenko"`), `data_pad_length_m` and the vehicle's factors;
+    the error of the profile given to the fit: `profile_noise_m`,
+    `profile_short_wave_error`, `profile_shift_m`; `pass_seed`: this pass's recorder draws.
+    With `out`, also writes measurements.csv, experiment.toml, truth.json."""
 
 class Detection:
     """A detected fastener."""
@@ -133,7 +152,9 @@ def identify(
 # `line_defaults()` (Rust's LineSettings::default(), the CLI's defaults).
 
 def line_defaults() -> dict[str, Any]:
-    """The default settings: `segment_m`, `overlap_m`, `lead_in_m` (m), `pilot_segments`."""
+    """The default settings: `segment_m`, `overlap_m`, `lead_in_m` (m), `pilot_segments`,
+    `pilot_placement`. `false_alarm_rate_per_km` is absent: by default the experiment
+    file's `[search] false_alarm_rate` holds for the whole line."""
 
 def line_plan(
     experiment: PathLike,
@@ -142,6 +163,7 @@ def line_plan(
     overlap_m: Optional[float] = None,
     lead_in_m: Optional[float] = None,
     pilot_segments: Optional[int] = None,
+    false_alarm_rate_per_km: Optional[float] = None,
 ) -> dict[str, Any]:
     """The plan of the line of an experiment file: `settings` (those used), `segments`
     (each: `index`, `core_from_m`, `core_to_m`, `search_from_m`, `search_to_m`,
@@ -159,6 +181,7 @@ def line_segment(
     overlap_m: Optional[float] = None,
     lead_in_m: Optional[float] = None,
     pilot_segments: Optional[int] = None,
+    false_alarm_rate_per_km: Optional[float] = None,
     progress: Optional[Callable[[str], None]] = None,
 ) -> dict[str, Any]:
     """Fits segment `index` with the pass's nuisances `shared` (a pilot estimates them from
@@ -185,6 +208,7 @@ def line_stitch(
     outcomes: Sequence[Mapping[str, Any]],
     wall_s: float,
     out_dir: Optional[PathLike] = None,
+    false_alarm_rate_per_km: Optional[float] = None,
 ) -> dict[str, Any]:
     """The line's map (`railtwin identify-line`'s result) from every segment's outcome
     (the pilots' among them: a pilot's outcome is its segment's); with `out_dir`, also
