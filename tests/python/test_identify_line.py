@@ -323,6 +323,38 @@ def test_dask_fuses_passes_as_the_cli(line20, pass2, fused_map, tmp_path):
     assert [p["pass"] for p in _rows(out / "passes.csv")] == ["1", "2"]
 
 
+def test_passes_of_other_segments_are_not_fused(line20, pass2, fused_map, tmp_path):
+    """Two passes whose maps were cut into other segments (here pass 2's first segment
+    moved by hand) are refused with a BadInputError naming the pass and the segment; the
+    passes as mapped fuse (their stored segments reused, nothing fitted)."""
+    import copy
+    import shutil
+
+    from distributed import Client, LocalCluster
+
+    cli_out, _ = fused_map
+    kw = {"segment_m": 10.0, "pilot_segments": 1}
+    results = []
+    with LocalCluster(n_workers=1, processes=False, dashboard_address=None) as cluster, \
+            Client(cluster) as client:
+        for k, exp in ((1, line20), (2, pass2)):
+            out = tmp_path / f"pass_{k}"
+            shutil.copytree(cli_out / f"pass_{k}" / "segments", out / "segments")
+            logs = []
+            run = batch_line.run_line(str(exp), out, kw, client=client, log=logs.append)
+            assert sum(x.endswith("(reused)") for x in logs) == 2, logs
+            results.append(run.result)
+    exps = [str(line20), str(pass2)]
+    fused = railtwin.line_fuse(exps, results, 0.0, **kw)
+    assert [f["x_m"] for f in fused["fasteners"] if f.get("z") is not None
+            and f["z"] > fused["test"]["z_threshold"]] == [50.2]
+    moved = copy.deepcopy(results)
+    moved[1]["segments"][0]["plan"]["core_from_m"] += 0.625
+    with pytest.raises(railtwin.BadInputError) as e:
+        railtwin.line_fuse(exps, moved, 0.0, **kw)
+    assert "pass 2 segment 0" in str(e.value) and "same line settings" in str(e.value), e.value
+
+
 def test_the_map_does_not_depend_on_the_threads(line20, railtwin_cli, tmp_path):
     """Each segment's Jacobian is computed in one chunk, so the number of model threads
     does not move the results: one model thread per worker (--model-threads 1) gives the

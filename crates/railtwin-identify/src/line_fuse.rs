@@ -115,13 +115,46 @@ pub fn fuse(
                 fitted.len()
             ));
         }
+        let tol = 1e-6 * set.experiments[0].scenario.track.fastener_spacing_m;
+        for (p, s) in &fitted {
+            let same = (s.plan.core_from_m - plan.core_from_m).abs() <= tol
+                && (s.plan.core_to_m - plan.core_to_m).abs() <= tol
+                && s.fasteners.len() == fitted[0].1.fasteners.len();
+            if !same {
+                return Err(IdentifyError::bad(
+                    "passes",
+                    format!("pass {} segment {}", p + 1, plan.index),
+                    format!(
+                        "its core {:.3} .. {:.3} m with {} fasteners is not the line's {:.3} .. {:.3} m with {}: allowed passes mapped with the same line settings",
+                        s.plan.core_from_m,
+                        s.plan.core_to_m,
+                        s.fasteners.len(),
+                        plan.core_from_m,
+                        plan.core_to_m,
+                        fitted[0].1.fasteners.len()
+                    ),
+                ));
+            }
+        }
         let tau = fitted.iter().map(|(_, s)| s.healthy_scatter).sum::<f64>() / fitted.len() as f64;
         let first = fitted[0].1;
         for (k, f0) in first.fasteners.iter().enumerate() {
+            // the same fastener in every pass (its position, not only its place in the list)
             let each: Vec<&FastenerEstimate> = fitted
                 .iter()
                 .filter_map(|(_, s)| s.fasteners.get(k))
+                .filter(|f| (f.x_m - f0.x_m).abs() <= tol)
                 .collect();
+            if each.len() != fitted.len() {
+                return Err(IdentifyError::bad(
+                    "passes",
+                    format!("segment {} fastener {}", plan.index, f0.index),
+                    format!(
+                        "the passes' segments list their fasteners at different positions (pass 1 at {:.3} m): allowed passes over the same fasteners",
+                        f0.x_m
+                    ),
+                ));
+            }
             let f = fuse_fastener(&normal, &each, tau, test.z_threshold)?;
             if f.z.is_some_and(|z| z > test.z_threshold) {
                 out.detections.push(Detection {
@@ -190,7 +223,12 @@ pub fn passes_csv(sets: &[&ExperimentSet], maps: &[LineResult]) -> String {
     for (k, (set, m)) in sets.iter().zip(maps).enumerate() {
         let mut stds: Vec<f64> = m.fasteners.iter().map(|f| f.support_std).collect();
         stds.sort_by(f64::total_cmp);
-        let median = stds.get(stds.len() / 2).copied().unwrap_or(f64::NAN);
+        let n = stds.len();
+        let median = match n {
+            0 => f64::NAN,
+            _ if n % 2 == 1 => stds[n / 2],
+            _ => 0.5 * (stds[n / 2 - 1] + stds[n / 2]),
+        };
         out += &format!(
             "{},\"{}\",{},{},{},{},{},{}\n",
             k + 1,
