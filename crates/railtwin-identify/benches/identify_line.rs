@@ -176,6 +176,7 @@ fn run_line(
             );
         }
     }
+    time_breakdown(&r);
     let seg: Vec<f64> = r.segments.iter().map(|s| s.wall_s).collect();
     eprintln!(
         "line of {length_m} m: {} segments, {:.1} s per segment on average (max {:.1} s), {} forward runs, {} columns, {:.1} s in all; peak memory {:.0} MB; {}",
@@ -189,6 +190,61 @@ fn run_line(
         if ok { "every failure found within 0.1, no false detection" } else { "NOT ALL POINTS MET" }
     );
     (wall, ok)
+}
+
+/// Where the time goes: the pilots' and the other segments' fits (wall time each, forward
+/// runs, sensitivity columns), and the cost of one run and of one column from a least-squares
+/// fit of the segments' wall times on their runs and columns (each segment's fit runs on
+/// one core, its Jacobian in one chunk, so these are seconds of one core).
+fn time_breakdown(r: &LineResult) {
+    let stats = |pilot: bool| {
+        let s: Vec<&SegmentOutcome> = r
+            .segments
+            .iter()
+            .filter(|s| r.pilot_segments.contains(&s.plan.index) == pilot && s.error.is_none())
+            .collect();
+        let n = s.len().max(1) as f64;
+        let sum = |f: &dyn Fn(&SegmentOutcome) -> f64| s.iter().map(|o| f(o)).sum::<f64>();
+        (
+            s.len(),
+            sum(&|o| o.wall_s),
+            sum(&|o| o.forward_runs as f64) / n,
+            sum(&|o| o.sensitivity_columns as f64) / n,
+        )
+    };
+    for (what, pilot) in [("pilots", true), ("segments", false)] {
+        let (n, wall, runs, cols) = stats(pilot);
+        eprintln!(
+            "  where the time goes: {n} {what}, {wall:.1} s of fits in all ({:.1} s each), {runs:.0} runs and {cols:.0} columns each",
+            wall / n.max(1) as f64
+        );
+    }
+    // wall_s ~ a runs + b columns over the segments
+    let (mut s11, mut s12, mut s22, mut y1, mut y2) = (0.0, 0.0, 0.0, 0.0, 0.0);
+    for o in r.segments.iter().filter(|s| s.error.is_none()) {
+        let (x1, x2) = (o.forward_runs as f64, o.sensitivity_columns as f64);
+        s11 += x1 * x1;
+        s12 += x1 * x2;
+        s22 += x2 * x2;
+        y1 += x1 * o.wall_s;
+        y2 += x2 * o.wall_s;
+    }
+    let det = s11 * s22 - s12 * s12;
+    if det > 0.0 {
+        let a = (y1 * s22 - y2 * s12) / det;
+        let b = (s11 * y2 - s12 * y1) / det;
+        let runs: f64 = r.segments.iter().map(|s| s.forward_runs as f64).sum();
+        let cols: f64 = r
+            .segments
+            .iter()
+            .map(|s| s.sensitivity_columns as f64)
+            .sum();
+        eprintln!(
+            "  where the time goes: {a:.3} s per forward run, {b:.3} s per sensitivity column (least squares over the segments): runs {:.0} %, columns {:.0} % of the fits' time",
+            100.0 * a * runs / (a * runs + b * cols),
+            100.0 * b * cols / (a * runs + b * cols)
+        );
+    }
 }
 
 /// Seed of the line's noise, scatter and rail profile.
