@@ -99,6 +99,16 @@ fn run_line(
     // the truth: the model's gamma of a failed fastener is 1 - its true support
     let truth = &data.truth.support;
     let mut ok = r.warnings.is_empty() && r.fasteners.len() == truth.len();
+    for w in &r.warnings {
+        eprintln!("  WARNING: {w}");
+    }
+    if r.fasteners.len() != truth.len() {
+        eprintln!(
+            "  {} fasteners mapped of the line's {}",
+            r.fasteners.len(),
+            truth.len()
+        );
+    }
     for &(x, g) in &failed {
         let s = truth.iter().find(|t| (t.0 - x).abs() < 1e-6).unwrap().1;
         match r.detections.iter().find(|d| (d.x_m - x).abs() < 1e-6) {
