@@ -98,9 +98,19 @@ fn run_line(
     let wall = t0.elapsed().as_secs_f64();
     // the truth: the model's gamma of a failed fastener is 1 - its true support
     let truth = &data.truth.support;
-    let mut ok = r.warnings.is_empty() && r.fasteners.len() == truth.len();
+    // a point is met when every segment was fitted and its detections hold (a segment whose
+    // error the discrepancy terms carry is warned of, but its detections hold)
+    let unreliable = r
+        .segments
+        .iter()
+        .filter(|s| s.error.is_some() || s.detections_reliable == Some(false))
+        .count();
+    let mut ok = unreliable == 0 && r.fasteners.len() == truth.len();
     for w in &r.warnings {
         eprintln!("  WARNING: {w}");
+    }
+    if unreliable > 0 {
+        eprintln!("  {unreliable} segment(s) failed or with detections that do not hold");
     }
     if r.fasteners.len() != truth.len() {
         eprintln!(
