@@ -74,7 +74,7 @@ Experiment file (units: m, s, N, positive downward):
   speed = true                     #   per pass: train speed (stated +-5 %)
   clock = true                     #   per pass: recorder clock offset (+-0.3 s)
   carbody_mass = true              #   per pass: car body mass (passenger load)
-  gains = true                     #   per sensor: gain (relative gains average 1)
+  gains = true                     #   per sensor: gain (each quantity's average 1)
   offsets = true                   #   per sensor: offset
   fastener_stiffness = true        #   global: nominal fastener stiffness
   fastener_damping = true          #   global: nominal fastener damping

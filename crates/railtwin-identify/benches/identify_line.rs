@@ -6,7 +6,8 @@
 //! every segment and of the line, the detections against the truth, and the peak memory.
 //!
 //! `cargo bench -p railtwin-identify --bench identify_line` runs 1 km then 2 km (the
-//! ratio of their times is the linearity); `-- 1000` or `-- 2000` one of them;
+//! ratio of their times is the linearity); `-- 1000`, `-- 2000` or `-- 4000` the lengths
+//! named (each line's peak memory is the process's: run one length per process to compare);
 //! `-- no-profile` fits without the rail profile (the data keep it); `-- pilots N`,
 //! `-- segment M` change the line settings; `-- nuisances speed,clock` estimates only
 //! these (default: every nuisance, as an experiment file without `[nuisance]`); `-- write
@@ -14,7 +15,10 @@
 //! `railtwin-batch identify-line` on them); `-- nuisance-case` takes the data with every
 //! nuisance of a pass ([`synth::line_spec_with_nuisances`]: speed stated 1 % off, clock
 //! offset 0.05 s, car body 20 % heavier, gains +-5 %, offsets) and prints the estimates
-//! against the truth; `-- per-km R` tests at R false alarms per km of line.
+//! against the truth; `-- per-km R` tests at R false alarms per km of line; `-- healthy K`
+//! maps K lines without a failure (seeds from 101, or `-- first-seed S`) and counts the
+//! false detections; `-- dt S`
+//! fits with a time step of S seconds (the data keep theirs, 1e-4 s).
 
 use std::time::Instant;
 
@@ -52,19 +56,41 @@ fn peak_rss_mb() -> f64 {
         .map_or(f64::NAN, |kb| kb / 1024.0)
 }
 
+/// What one line of the benchmark is: its data's seed, whether it has failures (the five of
+/// [`synth::line_failures`]) and every nuisance of a pass.
+#[derive(Debug, Clone, Copy)]
+struct Case {
+    seed: u64,
+    healthy: bool,
+    nuisance_case: bool,
+    /// The fitting model's time step, s (None: the data's).
+    fit_dt_s: Option<f64>,
+}
+
+/// Maps one line; its wall time, whether every point is met, and its false detections.
 fn run_line(
     length_m: f64,
     settings: &LineSettings,
     profile: bool,
     switches: Option<NuisanceSwitches>,
-    nuisance_case: bool,
-) -> (f64, bool) {
-    let failed = synth::line_failures(length_m);
+    case: Case,
+) -> (f64, bool, usize, f64) {
+    let Case {
+        seed,
+        healthy,
+        nuisance_case,
+        ..
+    } = case;
+    let failed = if healthy {
+        Vec::new()
+    } else {
+        synth::line_failures(length_m)
+    };
     let dir = tempfile::tempdir().unwrap();
     let spec = if nuisance_case {
-        synth::line_spec_with_nuisances(length_m, &failed, SEED)
+        synth::line_spec_with_nuisances(length_m, &failed, seed)
     } else {
-        synth::line_spec(length_m, &failed, SEED)
+        synth::line_spec(length_m, &failed, seed)
     };
     let t = Instant::now();
     let data = synth::synthesize(&spec).unwrap();
@@ -76,6 +102,14 @@ fn run_line(
     }
     if let Some(sw) = switches {
         set.search.field.switches = sw;
+    }
+    if let Some(dt) = case.fit_dt_s {
+        // the data keep the synthesis's 1e-4 s step; only the fitting model's changes
+        set.experiments[0].scenario.run.dt_s = dt;
+        eprintln!(
+            "  the fitting model's time step: {dt} s (the data's: {} s)",
+            spec.scenario.run.dt_s
+        );
     }
     let plans = line::plan(&set, settings).unwrap();
     eprintln!(
@@ -209,11 +243,15 @@ fn run_line(
         peak_rss_mb(),
         if ok { "every failure found within 0.1, no false detection" } else { "NOT ALL POINTS MET" }
     );
-    (wall, ok)
+    let expected = r
+        .test
+        .as_ref()
+        .map_or(f64::NAN, |t| t.expected_false_alarms);
+    (wall, ok, false_det.len(), expected)
 }
 
 /// Where the time goes: the pilots' and the other segments' fits (wall time each, forward
-/// runs, sensitivity columns), and the cost of one run and of one column from a least-squares
+/// runs, sensitivity columns, Levenberg-Marquardt iterations and rounds), and the cost of one run and of one column from a least-squares
 /// fit of the segments' wall times on their runs and columns (each segment's fit runs on
 /// one core, its Jacobian in one chunk, so these are seconds of one core).
 fn time_breakdown(r: &LineResult) {
@@ -230,12 +268,14 @@ fn time_breakdown(r: &LineResult) {
             sum(&|o| o.wall_s),
             sum(&|o| o.forward_runs as f64) / n,
             sum(&|o| o.sensitivity_columns as f64) / n,
+            sum(&|o| o.lm_iterations as f64) / n,
+            sum(&|o| o.rounds as f64) / n,
         )
     };
     for (what, pilot) in [("pilots", true), ("segments", false)] {
-        let (n, wall, runs, cols) = stats(pilot);
+        let (n, wall, runs, cols, iters, rounds) = stats(pilot);
         eprintln!(
-            "  where the time goes: {n} {what}, {wall:.1} s of fits in all ({:.1} s each), {runs:.0} runs and {cols:.0} columns each",
+            "  where the time goes: {n} {what}, {wall:.1} s of fits in all ({:.1} s each), {runs:.0} runs, {cols:.0} columns, {iters:.1} LM iterations in {rounds:.1} rounds each",
             wall / n.max(1) as f64
         );
     }
@@ -269,6 +309,86 @@ fn time_breakdown(r: &LineResult) {
 
 /// Seed of the line's noise, scatter and rail profile.
 const SEED: u64 = 7;
+
+/// `-- dt-error S`: what a time step of S seconds costs the fitting model in accuracy. The
+/// model the fit uses (1 element per fastener spacing, nominal fasteners, the line's rail
+/// profile, a moving window) over 100 m of the line is run at the data's 1e-4 s and at S;
+/// per sensor, the RMS and largest difference of the samples (1 kHz) after the first
+/// second (the lead-in a line's segment does not fit) in units of the data's noise (2 % of
+/// the signal's peak). For scale, the same for the data's finer rail (4 elements per
+/// spacing, at 1e-4 s) against the fit's: the mesh error every line fit lives with.
+fn time_step_error(dt_s: f64) {
+    let mut spec = synth::line_spec(100.0, &[], SEED);
+    spec.field = synth::FieldEffects::default();
+    let reference = synth::synthesize(&spec).unwrap();
+    let mut coarse = spec.clone();
+    coarse.scenario.run.dt_s = dt_s;
+    let coarse = synth::synthesize(&coarse).unwrap();
+    let mut fine = spec.clone();
+    fine.field.elements_per_spacing = Some(4);
+    let fine = synth::synthesize(&fine).unwrap();
+    eprintln!(
+        "time step {dt_s} s against {} s, 100 m of the line (1 element per spacing, nominal fasteners), samples after 1 s:",
+        spec.scenario.run.dt_s
+    );
+    let first = reference
+        .times_s
+        .iter()
+        .position(|&t| t >= 1.0)
+        .unwrap_or(0);
+    let stats = |a: &[f64], b: &[f64], sigma: f64| {
+        let d: Vec<f64> = (first..a.len().min(b.len()))
+            .map(|k| (b[k] - a[k]) / sigma)
+            .collect();
+        let rms = (d.iter().map(|x| x * x).sum::<f64>() / d.len().max(1) as f64).sqrt();
+        (rms, d.iter().fold(0.0f64, |m, x| m.max(x.abs())))
+    };
+    for (s, sensor) in spec.sensors.iter().enumerate() {
+        let sigma = reference.sigma[s];
+        let (rms, max) = stats(&reference.clean[s], &coarse.clean[s], sigma);
+        let (mrms, mmax) = stats(&reference.clean[s], &fine.clean[s], sigma);
+        eprintln!(
+            "  {:32} step: RMS {rms:.3}, largest {max:.3}; mesh: RMS {mrms:.3}, largest {mmax:.3} x the noise ({sigma:.3e} {})",
+            sensor.column,
+            sensor.quantity.unit()
+        );
+    }
+}
+
+/// `-- healthy K`: K lines without a failure (seeds 101 ..= 100 + K, or from `-- first-seed
+/// S` on: each its own rail profile, healthy scatter and noise), their false detections
+/// counted against the stated rate.
+fn healthy_lines(
+    seeds: std::ops::Range<u64>,
+    length_m: f64,
+    settings: &LineSettings,
+    profile: bool,
+    switches: Option<NuisanceSwitches>,
+    fit_dt_s: Option<f64>,
+) {
+    let (mut counts, mut expected) = (Vec::new(), 0.0);
+    let k = seeds.end - seeds.start;
+    for seed in seeds {
+        eprintln!("healthy line, seed {seed}:");
+        let case = Case {
+            seed,
+            healthy: true,
+            nuisance_case: false,
+            fit_dt_s,
+        };
+        let (wall, _, n, e) = run_line(length_m, settings, profile, switches, case);
+        expected += e;
+        eprintln!("healthy line, seed {seed}: {n} false detection(s), {wall:.1} s");
+        counts.push(n);
+    }
+    let total: usize = counts.iter().sum();
+    let km = k as f64 * length_m / 1000.0;
+    eprintln!(
+        "{k} healthy lines of {length_m} m ({km} km): {total} false detection(s) ({:?} per line), {:.3} per km; {expected:.2} expected at the stated rate",
+        counts,
+        total as f64 / km
+    );
+}
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();
@@ -322,13 +442,16 @@ fn main() {
             }
             sw
         });
-    let lengths: Vec<f64> = [1000.0, 2000.0]
+    // 1 km then 2 km, or the lengths named (4 km only when named)
+    let named: Vec<f64> = [1000.0, 2000.0, 4000.0]
         .into_iter()
-        .filter(|l| {
-            let named = args.iter().any(|a| a == "1000" || a == "2000");
-            !named || args.iter().any(|a| a.parse::<f64>().ok() == Some(*l))
-        })
+        .filter(|l| args.iter().any(|a| a.parse::<f64>().ok() == Some(*l)))
         .collect();
+    let lengths = if named.is_empty() {
+        vec![1000.0, 2000.0]
+    } else {
+        named
+    };
     eprintln!(
         "{} threads; segments of {} m, overlap {} m, lead-in {} m, {} pilot(s); nuisances {:?}",
         rayon::current_num_threads(),
@@ -338,11 +461,33 @@ fn main() {
         settings.pilot_segments,
         switches.map_or("all (the default)".to_string(), |s| format!("{s:?}"))
     );
+    if let Some(dt) = value("dt-error") {
+        time_step_error(dt);
+        return;
+    }
+    if let Some(k) = value("healthy") {
+        let first = value("first-seed").map_or(101, |s| s as u64);
+        healthy_lines(
+            first..first + k as u64,
+            lengths[0],
+            &settings,
+            profile,
+            switches,
+            value("dt"),
+        );
+        return;
+    }
     let mut times = Vec::new();
     for l in lengths {
-        times.push((l, run_line(l, &settings, profile, switches, nuisance_case)));
+        let case = Case {
+            seed: SEED,
+            healthy: false,
+            nuisance_case,
+            fit_dt_s: value("dt"),
+        };
+        times.push((l, run_line(l, &settings, profile, switches, case)));
     }
-    if let [(l1, (t1, _)), (l2, (t2, _))] = times[..] {
+    if let [(l1, (t1, ..)), (l2, (t2, ..))] = times[..] {
         eprintln!(
             "linearity: {l2} m took {:.2} times {l1} m ({t2:.1} s / {t1:.1} s)",
             t2 / t1

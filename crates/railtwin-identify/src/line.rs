@@ -301,6 +301,12 @@ pub struct SegmentOutcome {
     pub adequacy_reasons: Vec<String>,
     pub forward_runs: u64,
     pub sensitivity_columns: u64,
+    /// Levenberg-Marquardt iterations over all rounds of the segment's fit.
+    #[serde(default)]
+    pub lm_iterations: u64,
+    /// Rounds of fit, population, test and mesh correction.
+    #[serde(default)]
+    pub rounds: u32,
     pub wall_s: f64,
     /// The error of a failed segment (its fasteners are missing from the map).
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -342,6 +348,8 @@ impl SegmentOutcome {
             adequacy_reasons: Vec::new(),
             forward_runs: 0,
             sensitivity_columns: 0,
+            lm_iterations: 0,
+            rounds: 0,
             wall_s: 0.0,
             error: None,
         }
@@ -860,6 +868,8 @@ pub fn fit_segment(
             }
             out.forward_runs = r.forward_runs;
             out.sensitivity_columns = r.sensitivity_columns;
+            out.lm_iterations = r.iterations;
+            out.rounds = r.rounds;
         }
         Err(e) => out.error = Some(e.to_string()),
     }
@@ -1316,13 +1326,13 @@ impl LineResult {
     /// segments.csv: one row per segment (the error of a failed one in its last column).
     pub fn segments_csv(&self) -> String {
         let mut out = String::from(
-            "segment,core_from_m,core_to_m,fasteners,detections,healthy_scatter,z_threshold,forward_runs,sensitivity_columns,wall_s,pilot,model_explains_data,detections_reliable,error\n",
+            "segment,core_from_m,core_to_m,fasteners,detections,healthy_scatter,z_threshold,forward_runs,sensitivity_columns,lm_iterations,rounds,wall_s,pilot,model_explains_data,detections_reliable,error\n",
         );
         let flag = |b: Option<bool>| b.map_or(String::new(), |b| b.to_string());
         for s in &self.segments {
             let err = s.error.as_deref().unwrap_or("").replace('"', "'");
             out += &format!(
-                "{},{},{},{},{},{},{},{},{},{},{},{},{},\"{}\"\n",
+                "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},\"{}\"\n",
                 s.plan.index,
                 s.plan.core_from_m,
                 s.plan.core_to_m,
@@ -1332,6 +1342,8 @@ impl LineResult {
                 s.z_threshold,
                 s.forward_runs,
                 s.sensitivity_columns,
+                s.lm_iterations,
+                s.rounds,
                 s.wall_s,
                 self.pilot_segments.contains(&s.plan.index),
                 flag(s.model_explains_data),

@@ -6,7 +6,7 @@
 //! | train speed | per pass | stated +-5 % | factor on `run.speed_kmh` |
 //! | clock offset | per pass | +-0.3 s | model time = recorder time + offset |
 //! | car body mass | per pass | 0.8 .. 1.6 x | factor on the car body mass and pitch inertia |
-//! | sensor gain | per sensor | +-30 % | measured = gain x model + offset; relative gains average 1 |
+//! | sensor gain | per sensor | +-30 % | measured = gain x model + offset; the gains of each quantity average 1 |
 //! | sensor offset | per sensor | free | in the quantity's unit |
 //! | fastener stiffness | global | 0.6 .. 1.4 x | factor on `track.fastener_stiffness_n_per_m` |
 //! | fastener damping | global | 0.4 .. 2.5 x | factor on `track.fastener_damping_n_s_per_m` |
@@ -35,9 +35,13 @@
 //! sign is that of `railtwin synth --profile-shift-m`: the given profile is the true one
 //! shifted by `shift` (given(x) = true(x - shift)), so the model rolls over given(x + shift).
 //!
-//! A common gain of all sensors moves every signal like the axle load (and, weakly, like the
-//! fastener stiffness): the relative gains are constrained to average 1, so that the load is
-//! determined by the data and the gains only by their differences.
+//! A common gain of the sensors of one quantity moves that quantity like a physical
+//! parameter: the contact forces like the axle load, the rail's deflections like the load
+//! over the fastener stiffness, the accelerations like the unsprung mass's response. The
+//! relative gains of each quantity are constrained to average 1 (each kind of transducer is
+//! calibrated on average), so that the load and the track are determined by the data and the
+//! gains only by their differences within a quantity; a quantity read by one sensor keeps
+//! its gain 1 ([`crate::field`]'s gain basis).
 
 use railtwin_model::Scenario;
 use serde::{Deserialize, Serialize};
@@ -54,7 +58,7 @@ pub struct NuisanceSwitches {
     pub clock: bool,
     /// Per pass: the car body mass (passenger load).
     pub carbody_mass: bool,
-    /// Per sensor: a gain (relative gains average 1).
+    /// Per sensor: a gain (the relative gains of each quantity average 1).
     pub gains: bool,
     /// Per sensor: an offset.
     pub offsets: bool,

@@ -195,7 +195,7 @@ where
         let r = state.take_residuals().expect("set by init");
         let cost = state.get_cost();
         let g = jac.tr_mul(&r);
-        let h = jac.tr_mul(&jac);
+        let h = gram(&jac);
         let n = x.len();
         // held: on a bound with the gradient pushing outward
         let free: Vec<usize> = (0..n)
@@ -278,9 +278,46 @@ where
 }
 
 /// Whether a state's best parameters exist (helper for callers).
+/// `a^T a`, exactly symmetric. The product is taken as a blocked matrix product of the
+/// transposed copy (`matrixmultiply`'s kernel) rather than nalgebra's `tr_mul`, which forms
+/// each entry as a dot product of two whole columns and, for the tall Jacobians of a field
+/// fit (tens of thousands of rows, hundreds of columns), streams the matrix from memory once
+/// per column: on the line benchmark it was a quarter of the fit's time.
+pub(crate) fn gram(a: &DMatrix<f64>) -> DMatrix<f64> {
+    let mut h = a.transpose() * a;
+    let n = h.nrows();
+    for j in 0..n {
+        for i in j + 1..n {
+            h[(j, i)] = h[(i, j)];
+        }
+    }
+    h
+}
+
 pub fn best_param(state: &FitState) -> Option<DVector<f64>> {
     state
         .get_best_param()
         .cloned()
         .or_else(|| state.get_param().cloned())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The blocked product gives nalgebra's column-by-column `tr_mul` to rounding, and is
+    /// exactly symmetric.
+    #[test]
+    fn gram_is_the_symmetric_tr_mul() {
+        let a = DMatrix::from_fn(3001, 37, |i, j| {
+            ((i * 31 + j * 17) % 97) as f64 / 97.0 - 0.4
+        });
+        let (g, want) = (gram(&a), a.tr_mul(&a));
+        assert!(
+            (&g - &want).amax() <= 1e-12 * want.amax(),
+            "{}",
+            (&g - &want).amax()
+        );
+        assert_eq!(g, g.transpose());
+    }
 }

@@ -153,7 +153,7 @@ fn normal_equations(
     for mut c in jw.column_iter_mut() {
         c.component_mul_assign(w);
     }
-    (jw.tr_mul(&jw), jw.tr_mul(r))
+    (crate::solver::gram(&jw), jw.tr_mul(r))
 }
 
 /// For each fastener not in `active`: (score, step, conditional variance); see the module doc.

@@ -196,16 +196,20 @@ fn two_segments_of_an_on_board_line() {
 /// +-5 % and offsets): the pilots (both segments) estimate them; every failure found,
 /// nothing else, the speed within 0.01 % and the car body mass within 5 % of the truth.
 ///
-/// Not met (measured, seed 3, 2 pilots of 50 m, 1479 s on a loaded 2-core machine): speed
-/// 80.7883 km/h against 80.8 (-0.014 %), car body 23723 kg against 26160 (-9.3 %), the gains
-/// of the acceleration 0.58 / 0.53 and of the rail deflection 1.32 / 1.44 (true 1 +- 5 %),
-/// nominal fastener stiffness x 1.028 (16.71e6 N/m, stated 16.26e6): the pilots land on a near-degenerate combination
-/// of the per-sensor gains (constrained to average 1 over sensors of different quantities),
-/// the nominal fastener stiffness and the car body mass; the healthy spread doubles (0.20
-/// for CoV 0.10) and the gamma-0.8 failure at 58.95 m is missed. Ignored until the pilots
-/// separate these (e.g. gains averaging 1 per quantity, or more pilot length).
+/// Not met (measured, seed 3, 2 pilots of 50 m). With the gains averaging 1 over all the
+/// sensors of the pass (1479 s on a loaded machine): speed -0.014 %, car body -9.3 %, the
+/// gains of the acceleration 0.58 / 0.53 and of the rail deflection 1.32 / 1.44 (true 1 +-
+/// 5 %), nominal fastener stiffness x 1.028, healthy spread 0.20, the gamma-0.8 failure at
+/// 58.95 m missed. With the gains averaging 1 per quantity (488 s): every gain within
+/// 0.947-1.053, but the speed -0.030 % (80.7758 km/h against 80.8), the car body +15.2 %
+/// (30145 +- 2063 kg against 26160), the nominal fastener stiffness x 0.927, the healthy
+/// spread 0.25 in both segments and the same failure missed; the contact forces' offsets
+/// come out -11.1 and -10.8 kN (+- 5.5 kN): a free offset of the force takes the static
+/// load, so the car body mass is left to the dynamics, which tell it from the fastener
+/// stiffness poorly over 50 m. Ignored until the pilots separate these (a prior on the
+/// offsets of calibrated sensors, or more pilot length).
 #[test]
-#[ignore = "not met: the pilots' gains / stiffness / car body mass are near-degenerate (see the doc comment)"]
+#[ignore = "not met: the pilots' car body mass, fastener stiffness and force offsets are near-degenerate (see the doc comment)"]
 fn a_line_with_every_nuisance() {
     let dir = tempfile::tempdir().unwrap();
     let failed = [(fastener_x(30), 0.8), (fastener_x(81), 0.6)];

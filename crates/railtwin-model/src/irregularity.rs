@@ -431,7 +431,46 @@ pub fn harmonics(sp: Spectrum, p: &IrregularityParams) -> Vec<(f64, f64, f64)> {
         .collect()
 }
 
+/// [`generate_uncached`], remembered: a fit runs the same scenario hundreds of times, and
+/// each run would otherwise sum every harmonic at every point of its rail again. The last
+/// [`PROFILE_CACHE_ENTRIES`] profiles are kept, keyed by every input bit for bit, so a
+/// remembered profile is the one the sum gives.
 fn generate(sp: Spectrum, p: &IrregularityParams, x0: f64, x1: f64) -> RailProfile {
+    use std::sync::{Arc, Mutex};
+    type Key = (Spectrum, u64, [u64; 5], u32);
+    static CACHE: Mutex<Vec<(Key, Arc<RailProfile>)>> = Mutex::new(Vec::new());
+    let key: Key = (
+        sp,
+        p.seed,
+        [
+            p.wavelength_min_m.to_bits(),
+            p.wavelength_max_m.to_bits(),
+            p.amplitude_scale.to_bits(),
+            x0.to_bits(),
+            x1.to_bits(),
+        ],
+        p.harmonics,
+    );
+    // a poisoned lock (a panic elsewhere while it was held) only costs the memo
+    if let Ok(cache) = CACHE.lock() {
+        if let Some((_, prof)) = cache.iter().find(|(k, _)| *k == key) {
+            return RailProfile::clone(prof);
+        }
+    }
+    let prof = Arc::new(generate_uncached(sp, p, x0, x1));
+    if let Ok(mut cache) = CACHE.lock() {
+        if cache.len() >= PROFILE_CACHE_ENTRIES {
+            cache.remove(0);
+        }
+        cache.push((key, Arc::clone(&prof)));
+    }
+    Arc::unwrap_or_clone(prof)
+}
+
+/// How many generated profiles [`generate`] remembers (a line fit's segments on every core).
+const PROFILE_CACHE_ENTRIES: usize = 16;
+
+fn generate_uncached(sp: Spectrum, p: &IrregularityParams, x0: f64, x1: f64) -> RailProfile {
     let h = harmonics(sp, p);
     let dx = p.wavelength_min_m / 64.0;
     let n = ((x1 - x0) / dx).ceil().max(1.0) as usize;
@@ -534,6 +573,8 @@ mod tests {
         };
         let a = p.profile(0.0, 10.0);
         assert_eq!(a, p.profile(0.0, 10.0));
+        // the remembered profile is the sum's, bit for bit
+        assert_eq!(a, generate_uncached(p.spectrum.unwrap(), &p, 0.0, 10.0));
         let q = IrregularityParams { seed: 2, ..p };
         assert_ne!(a, q.profile(0.0, 10.0));
     }

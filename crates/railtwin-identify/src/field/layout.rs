@@ -36,8 +36,8 @@ pub(super) struct Layout {
     pub(super) hertz: Vec<Option<usize>>,
     /// Per pass with a rail profile: the shift of the given profile, m (central differences).
     pub(super) profile_shift: Vec<Option<usize>>,
-    /// Per pass: first index of the gain basis coefficients and the active sensors.
-    pub(super) gains: Vec<Option<(usize, Vec<usize>)>>,
+    /// Per pass: the gains' basis coefficients ([`GainBasis`]).
+    pub(super) gains: Vec<Option<GainBasis>>,
     pub(super) offsets: Vec<Vec<Option<usize>>>,
     pub(super) n: usize,
     pub(super) bounds: Vec<(f64, f64)>,
@@ -64,6 +64,72 @@ impl ProfileCorrection {
     /// The coefficients' indices in the parameter vector.
     pub(super) fn indices(&self) -> std::ops::Range<usize> {
         self.first..self.first + self.hats.len()
+    }
+}
+
+/// The relative gains of a pass's active sensors: `gain = 1 + B z`, with one Helmert block of
+/// `B` per measured quantity (the sensors of one quantity in their order), so that the gains
+/// of each quantity average 1. A quantity read by one sensor only keeps the gain 1.
+///
+/// A common gain of the sensors of one quantity moves that quantity like a physical
+/// parameter does: the deflections like the load over the fastener stiffness, the contact
+/// forces like the load, the accelerations like the unsprung mass's response. Gains summing
+/// to zero over all the quantities together leave each of these directions free but their
+/// sum: a fit could raise the deflections' gains while lowering the accelerations' and take
+/// the difference out of the car body mass and the fastener stiffness. Each quantity's own
+/// zero sum closes them. What is assumed is that each kind of transducer is calibrated on
+/// average, which is what a calibration certificate states.
+#[derive(Debug, Clone, PartialEq)]
+pub(super) struct GainBasis {
+    /// Index of the first coefficient `z_0` in the parameter vector.
+    pub(super) first: usize,
+    /// The active sensors (indices in the pass's sensor list), the rows of `basis`.
+    pub(super) act: Vec<usize>,
+    /// `act.len() x n_coef`: block Helmert, one block per quantity.
+    pub(super) basis: DMatrix<f64>,
+}
+
+impl GainBasis {
+    /// The pass's gain basis for the active sensors `act` of `quantities` (one per sensor),
+    /// its coefficients from `first`; `None` when no quantity has two active sensors.
+    pub(super) fn new<Q: PartialEq + Copy>(
+        first: usize,
+        act: Vec<usize>,
+        quantities: &[Q],
+    ) -> Option<Self> {
+        let mut groups: Vec<(Q, Vec<usize>)> = Vec::new();
+        for (a, &s) in act.iter().enumerate() {
+            match groups.iter_mut().find(|(q, _)| *q == quantities[s]) {
+                Some((_, rows)) => rows.push(a),
+                None => groups.push((quantities[s], vec![a])),
+            }
+        }
+        let n_coef: usize = groups.iter().map(|(_, r)| r.len() - 1).sum();
+        if n_coef == 0 {
+            return None;
+        }
+        let mut basis = DMatrix::zeros(act.len(), n_coef);
+        let mut col = 0;
+        for (_, rows) in &groups {
+            let h = helmert(rows.len());
+            for (i, &r) in rows.iter().enumerate() {
+                for j in 0..h.ncols() {
+                    basis[(r, col + j)] = h[(i, j)];
+                }
+            }
+            col += h.ncols();
+        }
+        Some(Self { first, act, basis })
+    }
+
+    /// Number of coefficients.
+    pub(super) fn n_coef(&self) -> usize {
+        self.basis.ncols()
+    }
+
+    /// The coefficients' indices in the parameter vector.
+    pub(super) fn indices(&self) -> std::ops::Range<usize> {
+        self.first..self.first + self.n_coef()
     }
 }
 
@@ -174,14 +240,15 @@ impl Layout {
                 }),
             );
             let act: Vec<usize> = (0..pd.sensors.len()).filter(|&s| pd.active[s]).collect();
-            gains.push(if sw.gains && act.len() >= 2 {
-                let idx: Vec<usize> = (0..act.len() - 1)
+            let quantities: Vec<_> = pd.sensors.iter().map(|s| s.quantity).collect();
+            let mut basis = GainBasis::new(0, act, &quantities).filter(|_| sw.gains);
+            if let Some(b) = &mut basis {
+                let idx: Vec<usize> = (0..b.n_coef())
                     .map(|j| push((-0.5, 0.5), format!("gain basis {j} [{p}]")))
                     .collect();
-                Some((idx[0], act))
-            } else {
-                None
-            });
+                b.first = idx[0];
+            }
+            gains.push(basis);
             offsets.push(
                 (0..pd.sensors.len())
                     .map(|s| {
@@ -281,11 +348,10 @@ impl Layout {
     /// Gain of each sensor of pass `p`.
     pub(super) fn gains_of(&self, theta: &DVector<f64>, p: usize, n_sensors: usize) -> Vec<f64> {
         let mut g = vec![1.0; n_sensors];
-        if let Some((first, act)) = &self.gains[p] {
-            let b = helmert(act.len());
-            let z = theta.rows(*first, act.len() - 1);
-            let e = &b * z;
-            for (k, &s) in act.iter().enumerate() {
+        if let Some(gb) = &self.gains[p] {
+            let z = theta.rows(gb.first, gb.n_coef());
+            let e = &gb.basis * z;
+            for (k, &s) in gb.act.iter().enumerate() {
                 g[s] = 1.0 + e[k];
             }
         }
@@ -355,9 +421,9 @@ impl Layout {
                 priors.push((i, 0.0, c.sd_m));
             }
         }
-        for (first, act) in self.gains.iter().flatten() {
-            for q in 0..act.len() - 1 {
-                priors.push((first + q, 0.0, nuisance::GAIN_PRIOR_SD));
+        for gb in self.gains.iter().flatten() {
+            for i in gb.indices() {
+                priors.push((i, 0.0, nuisance::GAIN_PRIOR_SD));
             }
         }
         for (j, g) in self.discrepancy.iter().enumerate() {
@@ -427,7 +493,7 @@ pub(super) fn cov_prior_sd(lay: &Layout, i: usize, tau_h: f64, failed: &[bool]) 
         .gains
         .iter()
         .flatten()
-        .any(|(first, act)| i >= *first && i < first + act.len() - 1)
+        .any(|gb| gb.indices().contains(&i))
     {
         return nuisance::GAIN_PRIOR_SD;
     }
@@ -520,6 +586,34 @@ mod tests {
         }
     }
 
+    /// One Helmert block per quantity: five active sensors of three quantities (two, two and
+    /// one) give two coefficients; each quantity's gains sum to zero change for any
+    /// coefficients, the lone sensor's stays 1; the columns are orthonormal. One sensor per
+    /// quantity leaves no coefficient.
+    #[test]
+    fn gains_average_one_per_quantity() {
+        use crate::experiment::Quantity::*;
+        let q = [
+            ContactForce,
+            WheelsetAcceleration,
+            RailDeflectionUnderWheel,
+            ContactForce,
+            WheelsetAcceleration,
+            ContactForce,
+        ];
+        // sensor 5 is not active: the force has two active sensors (0, 3)
+        let gb = GainBasis::new(7, vec![0, 1, 2, 3, 4], &q).expect("two coefficients");
+        assert_eq!((gb.n_coef(), gb.indices()), (2, 7..9));
+        let btb = gb.basis.transpose() * &gb.basis;
+        assert!((btb - DMatrix::identity(2, 2)).amax() < 1e-15);
+        let e = &gb.basis * DVector::from_vec(vec![0.3, -0.7]);
+        assert!((e[0] + e[3]).abs() < 1e-15, "force gains {} {}", e[0], e[3]);
+        assert!((e[1] + e[4]).abs() < 1e-15, "acceleration gains");
+        assert_eq!(e[2], 0.0, "the lone deflection sensor keeps gain 1");
+        assert!(e[0].abs() > 0.1 && e[1].abs() > 0.1);
+        assert_eq!(GainBasis::new(0, vec![0, 1, 2], &q), None);
+    }
+
     /// With every nuisance on: the supports first (the guard named so), then the global
     /// factors (stiffness, damping, rail bending), the pass's speed, clock (two wayside sensors), mass, one gain coefficient for
     /// the two used sensors and their offsets; the start and the priors follow the layout;
@@ -541,7 +635,8 @@ mod tests {
             (lay.speed[0], lay.clock[0], lay.mass[0]),
             (Some(6), Some(7), Some(8))
         );
-        assert_eq!(lay.gains[0], Some((9, vec![0, 2])));
+        let gb = lay.gains[0].as_ref().expect("a gain basis");
+        assert_eq!((gb.first, &gb.act, gb.n_coef()), (9, &vec![0, 2], 1));
         assert_eq!(lay.offsets[0], [Some(10), None, Some(11)]);
         assert_eq!(lay.n, 12);
         assert_eq!(lay.names[2], "g[41.250 m guard]");

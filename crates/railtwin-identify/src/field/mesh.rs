@@ -104,7 +104,7 @@ pub(super) fn correct(
     for mut c in jw.column_iter_mut() {
         c.component_mul_assign(w);
     }
-    let mut h = jw.tr_mul(&jw);
+    let mut h = crate::solver::gram(&jw);
     for i in 0..lay.n {
         h[(i, i)] += 1.0 / (cov_prior_sd(lay, i, tau_h, failed)).powi(2);
     }

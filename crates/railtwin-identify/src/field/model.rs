@@ -22,7 +22,7 @@ use crate::nuisance::{self, PassPhysics};
 use crate::settings::FieldSettings;
 
 use super::discrepancy::{Group, SensorTerm};
-use super::layout::{helmert, Layout};
+use super::layout::Layout;
 use super::passes::{PassData, Prepared};
 
 /// Least number of Jacobian columns per parallel chunk.
@@ -719,13 +719,12 @@ impl<'a> FieldModel<'a> {
             }
         }
         // gains (basis) and offsets
-        if let Some((first, act)) = &lay.gains[p] {
-            let b = helmert(act.len());
-            for (a, &s) in act.iter().enumerate() {
+        if let Some(gb) = &lay.gains[p] {
+            for (a, &s) in gb.act.iter().enumerate() {
                 for j in 0..nu {
                     let row = pd.offset + s * nu + j;
-                    for q in 0..act.len() - 1 {
-                        jac[(row, first + q)] = b[(a, q)] * y[s * ns3 + j];
+                    for q in 0..gb.n_coef() {
+                        jac[(row, gb.first + q)] = gb.basis[(a, q)] * y[s * ns3 + j];
                     }
                 }
             }
@@ -968,6 +967,14 @@ mod tests {
             place: Place::Rail { x_m: cands[1].x_m },
             noise_sigma: None,
         });
+        // a second sensor of one quantity: the gains of a quantity average 1, so a gain
+        // coefficient needs two
+        sensors.push(Sensor {
+            column: "rail_displacement_2".into(),
+            quantity: Quantity::RailDisplacement,
+            place: Place::Rail { x_m: cands[2].x_m },
+            noise_sigma: None,
+        });
         let dt = sc.run.dt_s;
         let dur = sc.run.n_steps() as f64 * dt;
         // 1 kHz from 5 ms to 20 ms before the run's end
@@ -1013,7 +1020,7 @@ mod tests {
         let (speed, clock, mass) = (at(lay.speed[0]), at(lay.clock[0]), at(lay.mass[0]));
         let (wheelset, hertz) = (at(lay.wheelset_mass[0]), at(lay.hertz[0]));
         let shift = at(lay.profile_shift[0]);
-        let gain = lay.gains[0].as_ref().expect("gains").0;
+        let gain = lay.gains[0].as_ref().expect("gains").first;
         let offset = at(lay.offsets[0][0]);
         // three hats of the profile's correction: under the front wheelset's start, on its
         // path, under the rear bogie's path

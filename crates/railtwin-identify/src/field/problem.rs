@@ -16,8 +16,13 @@ use super::layout::{Layout, Priors};
 use super::model::FieldModel;
 
 /// Largest change of a support parameter (and of the global factors) over which a
-/// Jacobian's support columns are reused.
-const REUSE_SUPPORT: f64 = 0.05;
+/// Jacobian's support columns are reused. Above the healthy scatter (a CoV of 0.1 moves a
+/// healthy support by 0.1 from the nominal start), so that the columns of the first
+/// iteration serve until a failure moves its neighbourhood: the columns steer the solver,
+/// which checks every step's cost, and give the covariance to first order (on the 1 km
+/// line benchmark the estimates moved by at most 0.001 and their standard deviations by at
+/// most 0.001 against 0.05, with a quarter fewer columns).
+const REUSE_SUPPORT: f64 = 0.15;
 
 /// Largest change of the global damping factor over which the support columns are reused:
 /// the fasteners' damping forces are small beside their spring forces at the frequencies
@@ -291,7 +296,7 @@ pub(super) fn covariance(
     for mut c in jw.column_iter_mut() {
         c.component_mul_assign(w);
     }
-    let mut info = jw.tr_mul(&jw);
+    let mut info = crate::solver::gram(&jw);
     for &(i, _, sd) in priors {
         info[(i, i)] += 1.0 / (sd * sd);
     }
@@ -331,8 +336,11 @@ mod tests {
             fresh_support(&sup, nc, 2, Some(9), &cs, 0.625, Some(&t0), theta)
         };
         assert!(fresh(&t0).is_empty());
+        // a healthy fastener's scatter (0.1) is within the reuse tolerance
         let mut t = t0.clone();
         t[3] = 0.1;
+        assert!(fresh(&t).is_empty());
+        t[3] = 0.2;
         assert_eq!(fresh(&t), [1, 2, 3, 4, 5, 8, 9]);
         let mut t = t0.clone();
         t[9] = 1.2;
@@ -340,9 +348,9 @@ mod tests {
         t[9] = 1.4;
         assert_eq!(fresh(&t), sup);
         let mut t = t0.clone();
-        t[0] = 0.1;
-        t[4] = 0.1;
-        t[7] = 0.1;
+        t[0] = 0.2;
+        t[4] = 0.2;
+        t[7] = 0.2;
         assert_eq!(fresh(&t), sup);
         assert_eq!(
             fresh_support(&sup, nc, 2, Some(9), &cs, 0.625, None, &t0),

@@ -15,7 +15,7 @@ use crate::result::{
 use crate::settings::FieldSettings;
 
 use super::adequacy::{self, autocorr_limit, sensor_autocorrelation, structured};
-use super::layout::{helmert, Layout};
+use super::layout::Layout;
 use super::passes::{PassData, Rows};
 use super::weights::Weights;
 
@@ -301,16 +301,15 @@ pub(super) fn nuisances(
 }
 
 /// The standard deviation of each sensor's gain of pass `p` (0 without gains): the gains
-/// are `1 + B z` with the Helmert basis `B`, so their covariance is `B C_z B^T`.
+/// are `1 + B z` with the block Helmert basis `B` ([`super::layout::GainBasis`]), so their covariance is `B C_z B^T`.
 pub(super) fn gain_std(lay: &Layout, cov: &DMatrix<f64>, p: usize, n_sensors: usize) -> Vec<f64> {
     match &lay.gains[p] {
-        Some((first, act)) => {
-            let b = helmert(act.len());
-            let q = act.len() - 1;
-            let cz = DMatrix::from_fn(q, q, |a, c| cov[(first + a, first + c)]);
-            let cg = &b * cz * b.transpose();
+        Some(gb) => {
+            let q = gb.n_coef();
+            let cz = DMatrix::from_fn(q, q, |a, c| cov[(gb.first + a, gb.first + c)]);
+            let cg = &gb.basis * cz * gb.basis.transpose();
             let mut out = vec![0.0; n_sensors];
-            for (a, &s) in act.iter().enumerate() {
+            for (a, &s) in gb.act.iter().enumerate() {
                 out[s] = cg[(a, a)].max(0.0).sqrt();
             }
             out

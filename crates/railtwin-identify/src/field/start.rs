@@ -91,7 +91,12 @@ pub(super) fn start_values(
             ));
         }
         // on board: the speed from the sleeper-passing frequency v / l_s
-        if let Some(start) = on_board_speed_start(e, active, present).filter(|_| sw.speed) {
+        // (not scanned when the speed is not estimated: a line's segments take the pilots')
+        let start = sw
+            .speed
+            .then(|| on_board_speed_start(e, active, present))
+            .flatten();
+        if let Some(start) = start {
             let range = nuisance::SPEED_FACTOR_RANGE;
             vf = (start.sleeper_m_s / v0).clamp(range.0, range.1);
             say(&format!(
@@ -360,33 +365,89 @@ fn sleeper_frequency(t: &[f64], v: &[f64], present: &[bool], f0: f64) -> (f64, f
     let n = pts.len().max(1) as f64;
     let mean = pts.iter().map(|p| p.1).sum::<f64>() / n;
     let var = pts.iter().map(|p| (p.1 - mean).powi(2)).sum::<f64>() / n;
-    let power = |f: f64| {
-        let w = 2.0 * std::f64::consts::PI * f;
-        let (mut c, mut s) = (0.0, 0.0);
-        for (t, y) in &pts {
-            c += (y - mean) * (w * t).cos();
-            s += (y - mean) * (w * t).sin();
-        }
-        (c * c + s * s) / (n * n)
-    };
     let steps = 500;
-    let fs: Vec<f64> = (0..=steps)
-        .map(|k| f0 * (0.95 + 0.1 * k as f64 / steps as f64))
-        .collect();
-    // the ripple is rich in harmonics: their powers summed sharpen the peak
-    let ps: Vec<f64> = fs
-        .iter()
-        .map(|&f| power(f) + power(2.0 * f) + power(3.0 * f))
-        .collect();
+    let (fa, df) = (0.95 * f0, 0.1 * f0 / steps as f64);
+    let fs: Vec<f64> = (0..=steps).map(|k| fa + k as f64 * df).collect();
+    let ps = scan_powers(&pts, mean, fa, df, steps);
     let (i, pb) = parabolic_peak(&ps, |v| v);
     let f = fs[0] + i * (fs[1] - fs[0]);
     (f, pb / var.max(f64::MIN_POSITIVE))
+}
+
+/// Per frequency `f_k = fa + k df` (`k = 0 ..= steps`): the power of the de-meaned samples
+/// `pts` (time s, value) at `f_k`, `2 f_k` and `3 f_k` summed, each `|sum y e^(i w t)|^2 / n^2`.
+/// Per sample the phasor at the scan's first frequency is rotated by the step's phasor
+/// (`h f_k = h fa + k h df`): two sines and cosines per sample and harmonic, where
+/// evaluating each term needs one per frequency.
+fn scan_powers(pts: &[(f64, f64)], mean: f64, fa: f64, df: f64, steps: usize) -> Vec<f64> {
+    let n = pts.len().max(1) as f64;
+    let mut acc = vec![(0.0f64, 0.0f64); 3 * (steps + 1)];
+    for (t, y) in pts {
+        let y = y - mean;
+        for h in 1..=3 {
+            let w = 2.0 * std::f64::consts::PI * h as f64;
+            let (s0, c0) = (w * fa * t).sin_cos();
+            let (sq, cq) = (w * df * t).sin_cos();
+            let (mut zr, mut zi) = (c0, s0);
+            for a in &mut acc[(h - 1) * (steps + 1)..h * (steps + 1)] {
+                a.0 += y * zr;
+                a.1 += y * zi;
+                (zr, zi) = (zr * cq - zi * sq, zr * sq + zi * cq);
+            }
+        }
+    }
+    let power = |a: (f64, f64)| (a.0 * a.0 + a.1 * a.1) / (n * n);
+    // the ripple is rich in harmonics: their powers summed sharpen the peak
+    (0..=steps)
+        .map(|k| (0..3).map(|h| power(acc[h * (steps + 1) + k])).sum())
+        .collect()
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::experiment::Sensor;
+
+    /// The rotated phasors give the Fourier sums term by term: against the direct sum of
+    /// cosines and sines at every tenth frequency of a 500-step scan, on unevenly spaced
+    /// samples (a gap, jittered times), to 1e-9 of the largest power.
+    #[test]
+    fn scan_powers_match_the_direct_sums() {
+        let pts: Vec<(f64, f64)> = (0..3000)
+            .filter(|k| !(1200..1500).contains(k))
+            .map(|k| {
+                let t = k as f64 * 1e-3 + 1e-4 * ((k * 7919) % 13) as f64 / 13.0;
+                (
+                    t,
+                    (2.0 * std::f64::consts::PI * 34.0 * t).cos() + 0.2 * (t * 91.0).sin(),
+                )
+            })
+            .collect();
+        let mean = pts.iter().map(|p| p.1).sum::<f64>() / pts.len() as f64;
+        let (fa, df, steps) = (33.0, 0.0072, 500);
+        let fast = scan_powers(&pts, mean, fa, df, steps);
+        let n = pts.len() as f64;
+        let direct = |f: f64| {
+            let w = 2.0 * std::f64::consts::PI * f;
+            let (c, s) = pts.iter().fold((0.0, 0.0), |(c, s), (t, y)| {
+                (
+                    c + (y - mean) * (w * t).cos(),
+                    s + (y - mean) * (w * t).sin(),
+                )
+            });
+            (c * c + s * s) / (n * n)
+        };
+        let top = fast.iter().cloned().fold(0.0, f64::max);
+        for k in (0..=steps).step_by(10) {
+            let f = fa + k as f64 * df;
+            let want = direct(f) + direct(2.0 * f) + direct(3.0 * f);
+            assert!(
+                (fast[k] - want).abs() <= 1e-9 * top,
+                "at {f} Hz: {} against {want}",
+                fast[k]
+            );
+        }
+    }
     use rand::{rngs::StdRng, SeedableRng};
     use rand_distr::Distribution;
 
