@@ -509,14 +509,14 @@ fn core_time_s(set: &ExperimentSet, plan: &SegmentPlan, speed_kmh: f64) -> f64 {
     (x_front - sc.run.x_front_start_m) / (speed_kmh / 3.6)
 }
 
-/// The pass's speed from the whole record (the start of the pilots' fits), km/h.
-/// At most the middle [`SPEED_RECORD_S`] of the record are used (the speed is constant).
+/// The pass's speed from the whole record (the start of the pilots' fits), km/h: the
+/// sleeper-passing frequency over all of it (the speed is constant), whose line narrows as
+/// the record grows (on the benchmark's lines 79.9999, 80.0001 and 80.0000 km/h for the
+/// true 80 on 1, 2 and 4 km; from the middle [`SPEED_RECORD_S`], refined by the
+/// front-to-rear wheelset delay, +0.009 %, +0.12 % and +0.13 % off).
 pub fn record_speed_kmh(set: &ExperimentSet) -> f64 {
     let e = &set.experiments[0];
-    let (Some(&a), Some(&b)) = (e.times_s.first(), e.times_s.last()) else {
-        return e.scenario.run.speed_kmh;
-    };
-    record_speed_kmh_around(set, 0.5 * (a + b))
+    crate::field::on_board_speed_m_s(e).map_or(e.scenario.run.speed_kmh, |v| v * 3.6)
 }
 
 /// The recorder time around which the pass's speed is taken from the record with the
@@ -574,7 +574,8 @@ pub const SEGMENT_ROW_MARGIN_M: f64 = 20.0;
 pub const SPEED_RECORD_S: f64 = 6.0;
 
 /// Relative error of the speed from the record ([`record_speed_kmh`]) that a pilot's start
-/// allows for (measured on the benchmark's lines: +0.009 % on 1 km, +0.12 % on 2 km).
+/// allows for (measured on the benchmark's lines: within 0.0002 % on 1, 2 and 4 km; it was
+/// +0.12 % on 2 km from 6 s of record refined by the wheelset delay).
 pub const RECORD_SPEED_UNCERTAINTY: f64 = 2e-3;
 
 /// Snaps `x` onto the rail's node grid, downwards or upwards.

@@ -104,8 +104,9 @@ pub(super) fn start_values(
                 start.sleeper_hz,
                 sc.run.speed_kmh * vf, pass_no = p + 1
             ));
-            // refined by the time between the front and the rear wheelset
-            if let Some((v, c)) = start.delay {
+            // refined by the time between the front and the rear wheelset (where the
+            // sleeper line does not resolve the speed better)
+            if let Some((v, c)) = start.delay.filter(|_| !start.sleeper_finer) {
                 let refined = v / v0;
                 if refined >= range.0 && refined <= range.1 {
                     vf = refined;
@@ -222,7 +223,7 @@ fn wheelset_lag_speed(
     spacing_m: f64,
     v_guess: f64,
 ) -> Option<(f64, f64)> {
-    let h = 1e-3;
+    let h = DELAY_STEP_S;
     let (t0, t1) = (*e.times_s.first()?, *e.times_s.last()?);
     let n = ((t1 - t0) / h).floor() as usize + 1;
     let period = spacing_m / v_guess;
@@ -301,12 +302,22 @@ struct SpeedStart {
     /// The speed refined by the front-to-rear wheelset delay, m/s, and the correlation
     /// there (if the delay gives one within 1 % of the sleeper speed).
     delay: Option<(f64, f64)>,
+    /// Whether the sleeper line resolves the speed more finely than the delay: its width,
+    /// 1 / (record duration x frequency) of the speed, against one step of the delay's time
+    /// grid over the delay (the front-to-rear wheelset distance over the speed). A pass of
+    /// a few seconds (a segment, a stretch) is refined by the delay; a record longer than
+    /// about 19 s (80 km/h, the paper's vehicle) is not.
+    sleeper_finer: bool,
 }
 
 impl SpeedStart {
-    /// The refined speed if there is one, else the sleeper speed, m/s.
+    /// The finer of the two: the speed refined by the delay if there is one and the sleeper
+    /// line does not resolve it better, else the sleeper speed, m/s.
     fn best_m_s(&self) -> f64 {
-        self.delay.map_or(self.sleeper_m_s, |d| d.0)
+        match self.delay {
+            Some(d) if !self.sleeper_finer => d.0,
+            _ => self.sleeper_m_s,
+        }
     }
 }
 
@@ -331,12 +342,23 @@ fn on_board_speed_start(
     let offs = sc.vehicle.wheelset_offsets_m();
     let delay = wheelset_lag_speed(e, active, present, &offs, ls, v)
         .filter(|&(vr, c)| c > 0.0 && (vr / v - 1.0).abs() < 0.01);
+    let record_s = match (e.times_s.first(), e.times_s.last()) {
+        (Some(a), Some(b)) => b - a,
+        _ => 0.0,
+    };
+    let front_rear_s = offs.iter().cloned().fold(f64::MIN, f64::max)
+        - offs.iter().cloned().fold(f64::MAX, f64::min);
     Some(SpeedStart {
         sleeper_hz: f,
         sleeper_m_s: v,
         delay,
+        sleeper_finer: record_s * f * DELAY_STEP_S > front_rear_s / v,
     })
 }
+
+/// The time step on which the front-to-rear wheelset delay is measured, s
+/// ([`wheelset_lag_speed`]).
+const DELAY_STEP_S: f64 = 1e-3;
 
 /// On board: the speed (m/s) of the pass `e` from its record alone, as the field method
 /// starts from it ([`on_board_speed_start`] over its on-board sensors); `None` without
@@ -367,11 +389,15 @@ fn sleeper_frequency(t: &[f64], v: &[f64], present: &[bool], f0: f64) -> (f64, f
     let var = pts.iter().map(|p| (p.1 - mean).powi(2)).sum::<f64>() / n;
     let steps = 500;
     let (fa, df) = (0.95 * f0, 0.1 * f0 / steps as f64);
-    let fs: Vec<f64> = (0..=steps).map(|k| fa + k as f64 * df).collect();
     let ps = scan_powers(&pts, mean, fa, df, steps);
+    let (i, _) = parabolic_peak(&ps, |v| v);
+    // a long record's line is narrower than the scan's step (1 / duration against 0.02 % of
+    // f0 = 0.007 Hz at 35 Hz, 140 s): scanned again within two steps of the peak
+    let fine = 100;
+    let (fa2, df2) = (fa + (i - 2.0) * df, 4.0 * df / fine as f64);
+    let ps = scan_powers(&pts, mean, fa2, df2, fine);
     let (i, pb) = parabolic_peak(&ps, |v| v);
-    let f = fs[0] + i * (fs[1] - fs[0]);
-    (f, pb / var.max(f64::MIN_POSITIVE))
+    (fa2 + i * df2, pb / var.max(f64::MIN_POSITIVE))
 }
 
 /// Per frequency `f_k = fa + k df` (`k = 0 ..= steps`): the power of the de-meaned samples
