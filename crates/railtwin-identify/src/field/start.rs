@@ -565,6 +565,22 @@ mod tests {
         assert!(wheelset_lag_speed(&e1, &[true, true], &present, &offs, ls, v).is_none());
     }
 
+    /// A long record's ripple (60 s, its line 0.017 Hz wide, narrower than the first scan's
+    /// 0.007 Hz steps can place by a parabola) is found within 2e-6 from a guess 2 % off:
+    /// the second, finer scan.
+    #[test]
+    fn sleeper_frequency_of_a_long_record() {
+        let f = 35.2013;
+        let t: Vec<f64> = (0..60_000).map(|k| k as f64 * 1e-3).collect();
+        let w = 2.0 * std::f64::consts::PI * f;
+        let v: Vec<f64> = t
+            .iter()
+            .map(|t| (w * t).cos() + 0.3 * (2.0 * w * t + 0.4).cos())
+            .collect();
+        let (got, _) = sleeper_frequency(&t, &v, &vec![true; t.len()], f * 0.98);
+        assert!((got / f - 1.0).abs() < 2e-6, "{got} Hz for {f}");
+    }
+
     /// A ripple at 35.2 Hz with its harmonics is found within 0.05 % from a guess 3 % off.
     #[test]
     fn sleeper_frequency_of_a_ripple() {
