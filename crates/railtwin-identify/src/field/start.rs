@@ -565,18 +565,24 @@ mod tests {
         assert!(wheelset_lag_speed(&e1, &[true, true], &present, &offs, ls, v).is_none());
     }
 
+    /// `n` samples at 1 kHz of a ripple at `f` Hz with a second harmonic (phase `phase2`).
+    fn ripple(f: f64, n: usize, phase2: f64) -> (Vec<f64>, Vec<f64>) {
+        let t: Vec<f64> = (0..n).map(|k| k as f64 * 1e-3).collect();
+        let w = 2.0 * std::f64::consts::PI * f;
+        let v = t
+            .iter()
+            .map(|t| (w * t).cos() + 0.3 * (2.0 * w * t + phase2).cos())
+            .collect();
+        (t, v)
+    }
+
     /// A long record's ripple (60 s, its line 0.017 Hz wide, narrower than the first scan's
     /// 0.007 Hz steps can place by a parabola) is found within 2e-6 from a guess 2 % off:
     /// the second, finer scan.
     #[test]
     fn sleeper_frequency_of_a_long_record() {
         let f = 35.2013;
-        let t: Vec<f64> = (0..60_000).map(|k| k as f64 * 1e-3).collect();
-        let w = 2.0 * std::f64::consts::PI * f;
-        let v: Vec<f64> = t
-            .iter()
-            .map(|t| (w * t).cos() + 0.3 * (2.0 * w * t + 0.4).cos())
-            .collect();
+        let (t, v) = ripple(f, 60_000, 0.4);
         let (got, _) = sleeper_frequency(&t, &v, &vec![true; t.len()], f * 0.98);
         assert!((got / f - 1.0).abs() < 2e-6, "{got} Hz for {f}");
     }
@@ -585,12 +591,7 @@ mod tests {
     #[test]
     fn sleeper_frequency_of_a_ripple() {
         let f = 35.2;
-        let t: Vec<f64> = (0..2000).map(|k| k as f64 * 1e-3).collect();
-        let w = 2.0 * std::f64::consts::PI * f;
-        let v: Vec<f64> = t
-            .iter()
-            .map(|t| (w * t).cos() + 0.3 * (2.0 * w * t).cos())
-            .collect();
+        let (t, v) = ripple(f, 2000, 0.0);
         let (got, rel) = sleeper_frequency(&t, &v, &vec![true; t.len()], f * 1.03);
         assert!((got / f - 1.0).abs() < 5e-4, "{got} Hz");
         assert!(rel > 0.1, "relative power {rel}");
