@@ -73,6 +73,11 @@ pub struct SynthArgs {
     /// Write each sensor's noise_sigma into the experiment file (else identify estimates it).
     #[arg(long)]
     pub declare_noise: bool,
+    /// Write each sensor's offset_sd into the experiment file, as this fraction of the
+    /// signal's peak (0 < F <= 1): the sensors' zeros known that well, as after a
+    /// calibration (else identify takes each offset as free).
+    #[arg(long, value_name = "F")]
+    pub declare_offset_sd: Option<f64>,
     /// Output directory.
     #[arg(long, value_name = "DIR", default_value = "synth")]
     pub out: PathBuf,
@@ -587,6 +592,7 @@ pub fn parse_sensor(s: &str) -> Result<Sensor, String> {
         quantity: q,
         place,
         noise_sigma: None,
+        offset_sd: None,
     })
 }
 
@@ -649,6 +655,14 @@ pub fn spec(args: &SynthArgs, mut sc: railtwin_model::Scenario) -> Result<SynthS
         path: PathBuf::from("command line"),
         message: format!("{key}: {message}"),
     };
+    if let Some(f) = args.declare_offset_sd {
+        if !(f.is_finite() && f > 0.0 && f <= 1.0) {
+            return Err(bad(
+                "--declare-offset-sd",
+                format!("{f}: allowed a fraction of the signal's peak, 0 < F <= 1"),
+            ));
+        }
+    }
     if !(args.noise.is_finite() && args.noise >= 0.0) {
         return Err(bad(
             "--noise",
@@ -733,6 +747,7 @@ pub fn spec(args: &SynthArgs, mut sc: railtwin_model::Scenario) -> Result<SynthS
         seed: args.seed,
         search_x_m: (from, to),
         declare_noise: args.declare_noise,
+        declare_offset_sd: args.declare_offset_sd,
         field,
     })
 }

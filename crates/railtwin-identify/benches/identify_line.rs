@@ -18,7 +18,9 @@
 //! against the truth; `-- per-km R` tests at R false alarms per km of line; `-- healthy K`
 //! maps K lines without a failure (seeds from 101, or `-- first-seed S`) and counts the
 //! false detections; `-- dt S`
-//! fits with a time step of S seconds (the data keep theirs, 1e-4 s).
+//! fits with a time step of S seconds (the data keep theirs, 1e-4 s); `-- free-offsets`
+//! drops the sensors' declared `offset_sd` (the data's file declares each zero within 1 %
+//! of the signal's peak), so that every offset is free.
 
 use std::time::Instant;
 
@@ -65,6 +67,8 @@ struct Case {
     nuisance_case: bool,
     /// The fitting model's time step, s (None: the data's).
     fit_dt_s: Option<f64>,
+    /// Every sensor's offset free (the file's `offset_sd` dropped).
+    free_offsets: bool,
 }
 
 /// Maps one line; its wall time, whether every point is met, and its false detections.
@@ -102,6 +106,11 @@ fn run_line(
     }
     if let Some(sw) = switches {
         set.search.field.switches = sw;
+    }
+    if case.free_offsets {
+        for s in &mut set.experiments[0].sensors {
+            s.offset_sd = None;
+        }
     }
     if let Some(dt) = case.fit_dt_s {
         // the data keep the synthesis's 1e-4 s step; only the fitting model's changes
@@ -364,7 +373,7 @@ fn healthy_lines(
     settings: &LineSettings,
     profile: bool,
     switches: Option<NuisanceSwitches>,
-    fit_dt_s: Option<f64>,
+    template: Case,
 ) {
     let (mut counts, mut expected) = (Vec::new(), 0.0);
     let k = seeds.end - seeds.start;
@@ -374,7 +383,7 @@ fn healthy_lines(
             seed,
             healthy: true,
             nuisance_case: false,
-            fit_dt_s,
+            ..template
         };
         let (wall, _, n, e) = run_line(length_m, settings, profile, switches, case);
         expected += e;
@@ -465,6 +474,13 @@ fn main() {
         time_step_error(dt);
         return;
     }
+    let template = Case {
+        seed: SEED,
+        healthy: false,
+        nuisance_case,
+        fit_dt_s: value("dt"),
+        free_offsets: args.iter().any(|a| a == "free-offsets"),
+    };
     if let Some(k) = value("healthy") {
         let first = value("first-seed").map_or(101, |s| s as u64);
         healthy_lines(
@@ -473,19 +489,13 @@ fn main() {
             &settings,
             profile,
             switches,
-            value("dt"),
+            template,
         );
         return;
     }
     let mut times = Vec::new();
     for l in lengths {
-        let case = Case {
-            seed: SEED,
-            healthy: false,
-            nuisance_case,
-            fit_dt_s: value("dt"),
-        };
-        times.push((l, run_line(l, &settings, profile, switches, case)));
+        times.push((l, run_line(l, &settings, profile, switches, template)));
     }
     if let [(l1, (t1, ..)), (l2, (t2, ..))] = times[..] {
         eprintln!(

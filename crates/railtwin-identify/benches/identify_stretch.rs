@@ -63,6 +63,7 @@ fn synthesize(
         seed,
         search_x_m: (STRETCH_FROM_M, STRETCH_TO_M),
         declare_noise: false,
+        declare_offset_sd: None,
         field,
     })
 }

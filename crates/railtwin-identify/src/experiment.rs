@@ -14,6 +14,8 @@
 //! x_m = 40.0                        # rail quantities: the sensor's position, m
 //! # wheelset = 1                    # on-board quantities: the wheelset, 1-4
 //! # noise_sigma = 2.8e-5            # optional, in the quantity's unit; else from the residual
+//! # offset_sd = 1.0e-5              # optional, in the quantity's unit: how well the sensor's
+//!                                   # zero is known (calibration); else its offset is free
 //!
 //! [search]
 //! x_min_m = 40.0                    # the fasteners to identify; all others are healthy
@@ -105,6 +107,10 @@ pub struct Sensor {
     pub place: Place,
     /// Noise standard deviation in the quantity's unit, if the file gives it.
     pub noise_sigma: Option<f64>,
+    /// Standard deviation of the sensor's zero in the quantity's unit, if the file gives it
+    /// (a calibrated transducer: the field method's offset of this sensor then has this
+    /// Gaussian prior about 0; without it the offset is free).
+    pub offset_sd: Option<f64>,
 }
 
 /// One pass of the vehicle: its scenario, sensors and measurements.
@@ -200,6 +206,7 @@ struct RawSensor {
     x_m: Option<Spanned<f64>>,
     wheelset: Option<Spanned<i64>>,
     noise_sigma: Option<Spanned<f64>>,
+    offset_sd: Option<Spanned<f64>>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -659,22 +666,28 @@ fn load_pass(
             }
             Place::Wheelset(wv as usize - 1)
         };
-        let noise_sigma = match &r.noise_sigma {
-            Some(s) if !(s.get_ref().is_finite() && *s.get_ref() > 0.0) => {
-                return Err(src.at(
-                    s.span(),
-                    &format!("{key}.noise_sigma"),
-                    format!("noise_sigma = {}: allowed a finite number > 0", s.get_ref()),
-                ))
-            }
-            Some(s) => Some(*s.get_ref()),
-            None => None,
+        let positive = |v: &Option<Spanned<f64>>, name: &str| match v {
+            Some(s) if !(s.get_ref().is_finite() && *s.get_ref() > 0.0) => Err(src.at(
+                s.span(),
+                &format!("{key}.{name}"),
+                format!(
+                    "{name} = {}: allowed a finite number > 0, in the unit of {} ({})",
+                    s.get_ref(),
+                    r.quantity.name(),
+                    r.quantity.unit()
+                ),
+            )),
+            Some(s) => Ok(Some(*s.get_ref())),
+            None => Ok(None),
         };
+        let noise_sigma = positive(&r.noise_sigma, "noise_sigma")?;
+        let offset_sd = positive(&r.offset_sd, "offset_sd")?;
         sensors.push(Sensor {
             column: r.column.get_ref().clone(),
             quantity: r.quantity,
             place,
             noise_sigma,
+            offset_sd,
         });
     }
     let time_column = meas.time_column.get_ref();

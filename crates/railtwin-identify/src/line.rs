@@ -578,6 +578,14 @@ pub const SPEED_RECORD_S: f64 = 6.0;
 /// +0.12 % on 2 km from 6 s of record refined by the wheelset delay).
 pub const RECORD_SPEED_UNCERTAINTY: f64 = 2e-3;
 
+/// How far a pilot searches the record's clock offset (with the clock estimated and a rail
+/// profile given), s, beside what the speed's uncertainty adds: a recorder started by a
+/// trigger or a balise is not at the stated position to the sleeper (0.1 s is 2.2 m at
+/// 80 km/h). Searched only as far as the speed's uncertainty, a pilot 300 m down the
+/// nuisance line case (clock 0.05 s) took the sleeper two spacings off (-0.005 s) and the
+/// segments near it absorbed the error in their supports.
+pub const RECORD_CLOCK_UNCERTAINTY_S: f64 = 0.1;
+
 /// Snaps `x` onto the rail's node grid, downwards or upwards.
 fn snap(sc: &Scenario, x: f64, up: bool) -> f64 {
     let le = sc.element_length_m();
@@ -720,11 +728,18 @@ pub fn segment_set(
     // along the line as odometry does), from the pass's
     search.field.switches.profile_shift = set.search.field.switches.profile_shift;
     search.field.on_board_clock = true;
-    // a pilot's position is the record speed's: its error grows with the distance down the
-    // line, and with a rail profile the lag to the nominal run is searched that far
+    // a pilot's position is the record speed's and clock's: the speed's error grows with the
+    // distance down the line, and with a rail profile the lag to the nominal run is searched
+    // that far, and as far as the record's clock is uncertain where it is estimated
     if pilot && sc.irregularity.is_some() {
         let from_x0 = 0.5 * (plan.core_from_m + plan.core_to_m) - x0;
-        search.field.on_board_lag_search_s = from_x0.abs().max(50.0) * RECORD_SPEED_UNCERTAINTY / v;
+        let clock_s = if set.search.field.switches.clock {
+            RECORD_CLOCK_UNCERTAINTY_S
+        } else {
+            0.0
+        };
+        search.field.on_board_lag_search_s =
+            from_x0.abs().max(50.0) * RECORD_SPEED_UNCERTAINTY / v + clock_s;
     }
     // a segment carries its sensitivities on a window of rail around the vehicle
     search.field.sensitivity_row_margin_m = search

@@ -77,7 +77,8 @@ pub fn line_failures(length_m: f64) -> Vec<(f64, f64)> {
 /// differently from the fit: a rail of 4 elements per spacing solved on a moving window,
 /// healthy stiffness scatter CoV 10 % (the failed fasteners keep exactly `1 - gamma` of the
 /// nominal), and a rail profile generated from the German low-disturbance spectrum (phases
-/// from `seed`) that the experiment file gives the fit.
+/// from `seed`) that the experiment file gives the fit. The file declares each sensor's zero
+/// within [`LINE_OFFSET_SD_FRACTION`] of its peak (`offset_sd`).
 pub fn line_spec(length_m: f64, failed: &[(f64, f64)], seed: u64) -> SynthSpec {
     let mut sc = line_scenario(length_m);
     sc.track.failed_fasteners = failed
@@ -98,6 +99,10 @@ pub fn line_spec(length_m: f64, failed: &[(f64, f64)], seed: u64) -> SynthSpec {
         seed,
         search_x_m: line_search_m(length_m),
         declare_noise: false,
+        // the sensors' zeros known within 1 % of their peak, as after a calibration (the
+        // nuisance case's offsets are within 0.7 %): with free offsets a pilot's car body
+        // mass is left to the dynamics (the offsets take the static load)
+        declare_offset_sd: Some(LINE_OFFSET_SD_FRACTION),
         field: FieldEffects {
             elements_per_spacing: Some(4),
             scatter_cov: 0.10,
@@ -107,6 +112,9 @@ pub fn line_spec(length_m: f64, failed: &[(f64, f64)], seed: u64) -> SynthSpec {
         },
     }
 }
+
+/// The `offset_sd` [`line_spec`] declares for each sensor, as a fraction of its peak.
+pub const LINE_OFFSET_SD_FRACTION: f64 = 0.01;
 
 /// [`line_spec`] with every nuisance of a pass: the speed stated 1 % low (the true speed
 /// is 1.01 x the stated), a clock offset of 0.05 s, the car body 20 % heavier than stated,
@@ -137,6 +145,9 @@ pub struct SynthSpec {
     pub search_x_m: (f64, f64),
     /// Whether the experiment file declares each sensor's noise_sigma.
     pub declare_noise: bool,
+    /// The `offset_sd` the experiment file declares for each sensor, as a fraction of the
+    /// signal's peak |value| (`None`: not declared, the offsets free).
+    pub declare_offset_sd: Option<f64>,
     /// What makes the data differ from the fitting model (none by default).
     pub field: FieldEffects,
 }
@@ -685,6 +696,8 @@ struct SensorOut {
     wheelset: Option<usize>,
     #[serde(skip_serializing_if = "Option::is_none")]
     noise_sigma: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    offset_sd: Option<f64>,
 }
 
 #[derive(Serialize)]
@@ -791,7 +804,8 @@ pub fn write(dir: &Path, spec: &SynthSpec, data: &SynthData) -> Result<(), Ident
             .sensors
             .iter()
             .zip(&data.sigma)
-            .map(|(s, &sd)| SensorOut {
+            .zip(&data.clean)
+            .map(|((s, &sd), clean)| SensorOut {
                 column: s.column.clone(),
                 quantity: s.quantity,
                 x_m: match s.place {
@@ -803,6 +817,9 @@ pub fn write(dir: &Path, spec: &SynthSpec, data: &SynthData) -> Result<(), Ident
                     Place::Rail { .. } => None,
                 },
                 noise_sigma: spec.declare_noise.then_some(sd),
+                offset_sd: spec
+                    .declare_offset_sd
+                    .map(|f| f * clean.iter().fold(0.0f64, |a, v| a.max(v.abs()))),
             })
             .collect(),
         scenario: &healthy,
@@ -857,6 +874,7 @@ pub fn on_board_sensors(wheelsets: &[usize]) -> Vec<Sensor> {
                 quantity: q,
                 place,
                 noise_sigma: None,
+                offset_sd: None,
             });
         }
     }
@@ -884,6 +902,7 @@ pub fn wayside_sensors(
                 quantity,
                 place,
                 noise_sigma: None,
+                offset_sd: None,
             }
         })
         .collect()

@@ -81,6 +81,7 @@ fn small_set_case(
         quantity: Quantity::ContactForce,
         place: Place::Wheelset(0),
         noise_sigma: None,
+        offset_sd: None,
     });
     let spec = SynthSpec {
         scenario: sc,
@@ -90,6 +91,7 @@ fn small_set_case(
         seed: 7,
         search_x_m: (10.2, 20.2),
         declare_noise: false,
+        declare_offset_sd: None,
         field,
     };
     let data = synth::synthesize(&spec).unwrap();

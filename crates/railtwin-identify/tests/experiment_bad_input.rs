@@ -259,6 +259,34 @@ fn profile_sd_out_of_range() {
     }
 }
 
+/// A sensor's `offset_sd` (how well its zero is known) must be a positive number in the
+/// quantity's unit; a valid one is read.
+#[test]
+fn offset_sd_out_of_range() {
+    for v in ["0", "-700.0", "nan"] {
+        let toml = EXPERIMENT.replace("wheelset = 1", &format!("wheelset = 1\noffset_sd = {v}"));
+        bad(
+            &toml,
+            CSV,
+            &[
+                "e.toml",
+                "sensors[1].offset_sd",
+                "allowed a finite number > 0",
+                "contact_force (N)",
+                "line 23",
+            ],
+        );
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let toml = EXPERIMENT.replace("wheelset = 1", "wheelset = 1\noffset_sd = 700.0");
+    let set = load(dir.path(), &toml, CSV).unwrap();
+    let sensors = &set.experiments[0].sensors;
+    assert_eq!(
+        (sensors[0].offset_sd, sensors[1].offset_sd),
+        (None, Some(700.0))
+    );
+}
+
 /// The field method fits what it can: a missing value is masked and a record longer than
 /// the run is fitted where it overlaps (both reported by the identification), not refused.
 #[test]

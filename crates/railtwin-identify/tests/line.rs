@@ -193,23 +193,14 @@ fn two_segments_of_an_on_board_line() {
 
 /// A 100 m line with every nuisance of a pass ([`synth::line_spec_with_nuisances`]: the
 /// speed stated 1 % off, a clock offset of 0.05 s, the car body 20 % heavier, sensor gains
-/// +-5 % and offsets): the pilots (both segments) estimate them; every failure found,
-/// nothing else, the speed within 0.01 % and the car body mass within 5 % of the truth.
-///
-/// Not met (measured, seed 3, 2 pilots of 50 m). With the gains averaging 1 over all the
-/// sensors of the pass (1479 s on a loaded machine): speed -0.014 %, car body -9.3 %, the
-/// gains of the acceleration 0.58 / 0.53 and of the rail deflection 1.32 / 1.44 (true 1 +-
-/// 5 %), nominal fastener stiffness x 1.028, healthy spread 0.20, the gamma-0.8 failure at
-/// 58.95 m missed. With the gains averaging 1 per quantity (488 s): every gain within
-/// 0.947-1.053, but the speed -0.030 % (80.7758 km/h against 80.8), the car body +15.2 %
-/// (30145 +- 2063 kg against 26160), the nominal fastener stiffness x 0.927, the healthy
-/// spread 0.25 in both segments and the same failure missed; the contact forces' offsets
-/// come out -11.1 and -10.8 kN (+- 5.5 kN): a free offset of the force takes the static
-/// load, so the car body mass is left to the dynamics, which tell it from the fastener
-/// stiffness poorly over 50 m. Ignored until the pilots separate these (a prior on the
-/// offsets of calibrated sensors, or more pilot length).
+/// +-5 % and offsets within 0.7 % of each signal's peak, the file giving each sensor's zero
+/// within 1 %): the pilots (both segments) estimate them; every failure found, nothing
+/// else, the speed within 0.01 % and the car body mass within 5 % of the truth (measured,
+/// seed 3, 36 s: speed -0.008 %, car body -1.6 %, gammas 0.789 and 0.593 for 0.8 and 0.6).
+/// With every offset free (the file without `offset_sd`) the contact forces' offsets took
+/// the static load (-11 kN +- 5.5 kN), the car body came out +15 % and the gamma-0.8
+/// failure was missed.
 #[test]
-#[ignore = "not met: the pilots' car body mass, fastener stiffness and force offsets are near-degenerate (see the doc comment)"]
 fn a_line_with_every_nuisance() {
     let dir = tempfile::tempdir().unwrap();
     let failed = [(fastener_x(30), 0.8), (fastener_x(81), 0.6)];

@@ -357,8 +357,20 @@ fn the_paper_model_finds_the_failures_and_reports_its_error() {
     });
 }
 
+/// Not met since the gains average 1 per measured quantity (seeds 1, 2, 3: gamma 0.720 /
+/// 0.964, 0.692 / 0.932, 0.731 / 0.961 for the true 0.6 / 0.8; no false detection). With the
+/// gains averaging 1 over the pass they were within 0.097: the contact force's gains went to
+/// 0.85 and the acceleration's to 1.18, taking the vehicle's and the pads' error out of the
+/// supports. Now every deviation of a support from the nominal comes out about 1.2 times the
+/// truth (the failures' gammas 1.15-1.22 times, the healthy spread 0.119-0.128 for 0.1): a
+/// shear-flexible rail on pads makes each fastener's support count more in the on-board
+/// signals than the point-supported Euler-Bernoulli rail does. The rail's bending stiffness
+/// estimated too (`rail_bending`, seed 1) overshoots: x 0.652, gammas 0.427 / 0.576, spread
+/// 0.078, car body +35 %, the discrepancy terms 6.8 and 6.6 times their noise (65 and 75
+/// without). The Jacobian's reuse tolerance is not the cause (0.05 and 0.15 give the same
+/// to 0.016).
 #[test]
-#[ignore = "acceptance: about 2 minutes per fit"]
+#[ignore = "not met: the supports' deviations come out 1.2 x the truth (see the doc comment)"]
 fn on_board_the_paper_model_finds_the_failures() {
     let case = |seed| Case::paper(seed, &FAILED, true);
     failure_seeds(case, false, |_, _| Vec::new());

@@ -55,6 +55,7 @@ fn two_passes_at_two_speeds() {
             seed,
             search_x_m: (10.2, 20.2),
             declare_noise: false,
+            declare_offset_sd: None,
             field: Default::default(),
         };
         let data = synth::synthesize(&spec).unwrap();

@@ -399,6 +399,7 @@ fn synth_args() -> SynthArgs {
         seed: 1,
         rate_hz: 1000.0,
         declare_noise: false,
+        declare_offset_sd: None,
         out: PathBuf::from("synth"),
         field_like: false,
         data_elements_per_spacing: None,
@@ -451,7 +452,8 @@ fn synth_args() -> SynthArgs {
     scenario = None, *, failed = Vec::new(), wayside_every = None,
     from_m = synth::STRETCH_FROM_M, to_m = synth::STRETCH_TO_M,
     wayside_quantity = "rail_displacement", sensors = Vec::new(), noise = 0.02, seed = 1,
-    rate_hz = 1000.0, declare_noise = false, out = None, field_like = false,
+    rate_hz = 1000.0, declare_noise = false, declare_offset_sd = None, out = None,
+    field_like = false,
     data_elements_per_spacing = None, scatter_cov = None, speed_factor = None,
     clock_offset_s = None, gain_spread = None, offset_fraction = None,
     carbody_mass_factor = None, dropouts = None, spikes = None, dead = Vec::new(),
@@ -475,6 +477,7 @@ fn synthesize<'py>(
     seed: u64,
     rate_hz: f64,
     declare_noise: bool,
+    declare_offset_sd: Option<f64>,
     out: Option<PathBuf>,
     field_like: bool,
     data_elements_per_spacing: Option<u32>,
@@ -542,6 +545,7 @@ fn synthesize<'py>(
     args.seed = seed;
     args.rate_hz = rate_hz;
     args.declare_noise = declare_noise;
+    args.declare_offset_sd = declare_offset_sd;
     args.field_like = field_like;
     args.data_elements_per_spacing = data_elements_per_spacing;
     args.scatter_cov = scatter_cov;

@@ -39,6 +39,9 @@ pub(super) struct Layout {
     /// Per pass: the gains' basis coefficients ([`GainBasis`]).
     pub(super) gains: Vec<Option<GainBasis>>,
     pub(super) offsets: Vec<Vec<Option<usize>>>,
+    /// The offsets of sensors whose zero is known ([`crate::Sensor::offset_sd`]): (index,
+    /// prior standard deviation in the quantity's unit).
+    pub(super) offset_priors: Vec<(usize, f64)>,
     pub(super) n: usize,
     pub(super) bounds: Vec<(f64, f64)>,
     pub(super) names: Vec<String>,
@@ -193,6 +196,7 @@ impl Layout {
         let (mut speed, mut clock, mut mass, mut gains, mut offsets) =
             (vec![], vec![], vec![], vec![], vec![]);
         let (mut wheelset_mass, mut hertz, mut profile_shift) = (vec![], vec![], vec![]);
+        let mut offset_priors = Vec::new();
         for (p, pd) in passes.iter().enumerate() {
             let wayside = pd
                 .sensors
@@ -241,7 +245,10 @@ impl Layout {
             );
             let act: Vec<usize> = (0..pd.sensors.len()).filter(|&s| pd.active[s]).collect();
             let quantities: Vec<_> = pd.sensors.iter().map(|s| s.quantity).collect();
-            let mut basis = GainBasis::new(0, act, &quantities).filter(|_| sw.gains);
+            let mut basis = sw
+                .gains
+                .then(|| GainBasis::new(0, act, &quantities))
+                .flatten();
             if let Some(b) = &mut basis {
                 let idx: Vec<usize> = (0..b.n_coef())
                     .map(|j| push((-0.5, 0.5), format!("gain basis {j} [{p}]")))
@@ -253,10 +260,14 @@ impl Layout {
                 (0..pd.sensors.len())
                     .map(|s| {
                         (sw.offsets && pd.active[s]).then(|| {
-                            push(
+                            let i = push(
                                 (f64::NEG_INFINITY, f64::INFINITY),
                                 format!("offset[{}] [{p}]", pd.sensors[s].column),
-                            )
+                            );
+                            if let Some(sd) = pd.sensors[s].offset_sd {
+                                offset_priors.push((i, sd));
+                            }
+                            i
                         })
                     })
                     .collect(),
@@ -276,6 +287,7 @@ impl Layout {
             profile_shift,
             gains,
             offsets,
+            offset_priors,
             n,
             bounds,
             names,
@@ -392,7 +404,8 @@ impl Layout {
     /// The priors of a round: the fasteners not taken as `failed` are members of the healthy
     /// population `N(0, tau_h^2)`; the global factors `N(1, GLOBAL_FACTOR_PRIOR_SD^2)`; the
     /// wheelset mass and Hertz factors `N(1, WHEELSET_MASS_PRIOR_SD^2)` and
-    /// `N(1, HERTZ_PRIOR_SD^2)`; the profile shift `N(0, PROFILE_SHIFT_PRIOR_SD_M^2)`; the gain basis coefficients `N(0, GAIN_PRIOR_SD^2)`; the discrepancy coefficients
+    /// `N(1, HERTZ_PRIOR_SD^2)`; the profile shift `N(0, PROFILE_SHIFT_PRIOR_SD_M^2)`; the gain basis coefficients `N(0, GAIN_PRIOR_SD^2)`;
+    /// the offsets of sensors with an `offset_sd` `N(0, offset_sd^2)`; the discrepancy coefficients
     /// `N(0, prior_sd^2)`, those of a term `dropped` pinned at zero.
     pub(super) fn priors(&self, failed: &[bool], tau_h: f64, dropped: &[bool]) -> Priors {
         let mut priors: Priors = Vec::new();
@@ -425,6 +438,9 @@ impl Layout {
             for i in gb.indices() {
                 priors.push((i, 0.0, nuisance::GAIN_PRIOR_SD));
             }
+        }
+        for &(i, sd) in &self.offset_priors {
+            priors.push((i, 0.0, sd));
         }
         for (j, g) in self.discrepancy.iter().enumerate() {
             let sd = if dropped.get(j).copied().unwrap_or(false) {
@@ -496,6 +512,9 @@ pub(super) fn cov_prior_sd(lay: &Layout, i: usize, tau_h: f64, failed: &[bool]) 
         .any(|gb| gb.indices().contains(&i))
     {
         return nuisance::GAIN_PRIOR_SD;
+    }
+    if let Some(&(_, sd)) = lay.offset_priors.iter().find(|(j, _)| *j == i) {
+        return sd;
     }
     if let Some(g) = lay
         .discrepancy
@@ -616,15 +635,17 @@ mod tests {
 
     /// With every nuisance on: the supports first (the guard named so), then the global
     /// factors (stiffness, damping, rail bending), the pass's speed, clock (two wayside sensors), mass, one gain coefficient for
-    /// the two used sensors and their offsets; the start and the priors follow the layout;
+    /// the two used sensors and their offsets; the start and the priors follow the layout
+    /// (the offset of the sensor with an `offset_sd` has that prior, the other none);
     /// the gains multiply to a zero-sum change.
     #[test]
     fn layout_start_and_priors_of_one_pass() {
-        let passes = [pass(
+        let mut passes = [pass(
             vec![vec![1.0; 3], vec![1.0; 3], vec![1.0; 3]],
             vec![true, false, true],
             0,
         )];
+        passes[0].sensors[2].offset_sd = Some(2e-5);
         let lay = Layout::new(&cands(3), 2, &passes, &NuisanceSwitches::all(true), false);
         assert_eq!(lay.nc, 3);
         assert_eq!(
@@ -656,9 +677,12 @@ mod tests {
                 (3, 1.0, nuisance::GLOBAL_FACTOR_PRIOR_SD),
                 (4, 1.0, nuisance::GLOBAL_FACTOR_PRIOR_SD),
                 (5, 1.0, nuisance::BENDING_FACTOR_PRIOR_SD),
-                (9, 0.0, nuisance::GAIN_PRIOR_SD)
+                (9, 0.0, nuisance::GAIN_PRIOR_SD),
+                (11, 0.0, 2e-5)
             ]
         );
+        assert_eq!(cov_prior_sd(&lay, 10, 0.1, &[false; 3]), f64::INFINITY);
+        assert_eq!(cov_prior_sd(&lay, 11, 0.1, &[false; 3]), 2e-5);
         let mut t = theta.clone();
         t[9] = 0.2;
         let g = lay.gains_of(&t, 0, 3);
@@ -706,6 +730,7 @@ mod tests {
             quantity: Quantity::ContactForce,
             place: Place::Wheelset(0),
             noise_sigma: None,
+            offset_sd: None,
         };
         let lay = Layout::new(&cands(2), 2, &[on_board], &sw, false);
         assert_eq!(

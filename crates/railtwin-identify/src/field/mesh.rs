@@ -148,6 +148,7 @@ mod tests {
             quantity: Quantity::ContactForce,
             place: Place::Wheelset(0),
             noise_sigma: None,
+            offset_sd: None,
         };
         let set = set_of(vec![rail_sensor(40.0), on_board.clone()], 1);
         let refined = on_board_mesh(&set, &st, false).expect("refined");

@@ -966,6 +966,7 @@ mod tests {
             quantity: Quantity::RailDisplacement,
             place: Place::Rail { x_m: cands[1].x_m },
             noise_sigma: None,
+            offset_sd: None,
         });
         // a second sensor of one quantity: the gains of a quantity average 1, so a gain
         // coefficient needs two
@@ -974,6 +975,7 @@ mod tests {
             quantity: Quantity::RailDisplacement,
             place: Place::Rail { x_m: cands[2].x_m },
             noise_sigma: None,
+            offset_sd: None,
         });
         let dt = sc.run.dt_s;
         let dur = sc.run.n_steps() as f64 * dt;

@@ -411,6 +411,7 @@ pub(super) mod testing {
             quantity: Quantity::RailDisplacement,
             place: Place::Rail { x_m },
             noise_sigma: None,
+            offset_sd: None,
         }
     }
 

@@ -106,7 +106,7 @@ pub(super) fn start_values(
             ));
             // refined by the time between the front and the rear wheelset (where the
             // sleeper line does not resolve the speed better)
-            if let Some((v, c)) = start.delay.filter(|_| !start.sleeper_finer) {
+            if let Some((v, c)) = start.delay {
                 let refined = v / v0;
                 if refined >= range.0 && refined <= range.1 {
                     vf = refined;
@@ -300,24 +300,20 @@ struct SpeedStart {
     sleeper_hz: f64,
     sleeper_m_s: f64,
     /// The speed refined by the front-to-rear wheelset delay, m/s, and the correlation
-    /// there (if the delay gives one within 1 % of the sleeper speed).
+    /// there: measured only where the sleeper line does not resolve the speed more finely
+    /// (its width, 1 / (record duration x frequency) of the speed, against one step of the
+    /// delay's time grid over the delay, the front-to-rear wheelset distance over the
+    /// speed: a pass of a few seconds, a segment or a stretch, is refined by the delay; a
+    /// record longer than about 19 s at 80 km/h on the paper's vehicle is not), and kept
+    /// if within 1 % of the sleeper speed.
     delay: Option<(f64, f64)>,
-    /// Whether the sleeper line resolves the speed more finely than the delay: its width,
-    /// 1 / (record duration x frequency) of the speed, against one step of the delay's time
-    /// grid over the delay (the front-to-rear wheelset distance over the speed). A pass of
-    /// a few seconds (a segment, a stretch) is refined by the delay; a record longer than
-    /// about 19 s (80 km/h, the paper's vehicle) is not.
-    sleeper_finer: bool,
 }
 
 impl SpeedStart {
-    /// The finer of the two: the speed refined by the delay if there is one and the sleeper
-    /// line does not resolve it better, else the sleeper speed, m/s.
+    /// The finer of the two: the speed refined by the delay if there is one, else the
+    /// sleeper speed, m/s.
     fn best_m_s(&self) -> f64 {
-        match self.delay {
-            Some(d) if !self.sleeper_finer => d.0,
-            _ => self.sleeper_m_s,
-        }
+        self.delay.map_or(self.sleeper_m_s, |d| d.0)
     }
 }
 
@@ -340,19 +336,21 @@ fn on_board_speed_start(
         .max_by(|a, b| a.1.total_cmp(&b.1))?;
     let v = f * ls;
     let offs = sc.vehicle.wheelset_offsets_m();
-    let delay = wheelset_lag_speed(e, active, present, &offs, ls, v)
-        .filter(|&(vr, c)| c > 0.0 && (vr / v - 1.0).abs() < 0.01);
     let record_s = match (e.times_s.first(), e.times_s.last()) {
         (Some(a), Some(b)) => b - a,
         _ => 0.0,
     };
-    let front_rear_s = offs.iter().cloned().fold(f64::MIN, f64::max)
+    let front_rear_m = offs.iter().cloned().fold(f64::MIN, f64::max)
         - offs.iter().cloned().fold(f64::MAX, f64::min);
+    let sleeper_finer = record_s * f * DELAY_STEP_S > front_rear_m / v;
+    let delay = (!sleeper_finer)
+        .then(|| wheelset_lag_speed(e, active, present, &offs, ls, v))
+        .flatten()
+        .filter(|&(vr, c)| c > 0.0 && (vr / v - 1.0).abs() < 0.01);
     Some(SpeedStart {
         sleeper_hz: f,
         sleeper_m_s: v,
         delay,
-        sleeper_finer: record_s * f * DELAY_STEP_S > front_rear_s / v,
     })
 }
 
@@ -530,6 +528,7 @@ mod tests {
             quantity: Quantity::RailDeflectionUnderWheel,
             place: Place::Wheelset(w),
             noise_sigma: None,
+            offset_sd: None,
         };
         let x_front0 = 30.0;
         let values: Vec<Vec<f64>> = [0usize, 3]

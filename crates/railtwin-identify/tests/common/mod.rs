@@ -50,6 +50,7 @@ pub fn make(
         seed,
         search_x_m: (X_FROM_M, X_TO_M),
         declare_noise: false,
+        declare_offset_sd: None,
         field: Default::default(),
     };
     let data = synth::synthesize(&spec).unwrap();
@@ -81,6 +82,7 @@ pub fn make_field(
         seed,
         search_x_m,
         declare_noise: false,
+        declare_offset_sd: None,
         field,
     };
     let data = synth::synthesize(&spec).unwrap();

@@ -59,6 +59,7 @@ def synthesize(
     seed: int = 1,
     rate_hz: float = 1000.0,
     declare_noise: bool = False,
+    declare_offset_sd: Optional[float] = None,
     out: Optional[PathLike] = None,
     field_like: bool = False,
     data_elements_per_spacing: Optional[int] = None,
