@@ -728,6 +728,9 @@ pub fn segment_set(
     // along the line as odometry does), from the pass's
     search.field.switches.profile_shift = set.search.field.switches.profile_shift;
     search.field.on_board_clock = true;
+    // a pilot's speed starts from the whole record's (the stated speed here), not from its
+    // own few seconds
+    search.field.on_board_speed_scan = false;
     // a pilot's position is the record speed's and clock's: the speed's error grows with the
     // distance down the line, and with a rail profile the lag to the nominal run is searched
     // that far, and as far as the record's clock is uncertain where it is estimated

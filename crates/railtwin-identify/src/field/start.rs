@@ -90,10 +90,10 @@ pub(super) fn start_values(
                 "pass {pass_no}: clock offset not estimated: on-board signals alone cannot tell it from the position of the vehicle (0 s assumed: give position-referenced times)", pass_no = p + 1
             ));
         }
-        // on board: the speed from the sleeper-passing frequency v / l_s
-        // (not scanned when the speed is not estimated: a line's segments take the pilots')
-        let start = sw
-            .speed
+        // on board: the speed from the sleeper-passing frequency v / l_s (not scanned when
+        // the speed is not estimated, a line's segments take the pilots', nor when the
+        // stated speed is already the record's, a line's pilots take the whole record's)
+        let start = (sw.speed && settings.on_board_speed_scan)
             .then(|| on_board_speed_start(e, active, present))
             .flatten();
         if let Some(start) = start {
