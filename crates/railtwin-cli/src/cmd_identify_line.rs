@@ -68,7 +68,8 @@ pub struct IdentifyLineArgs {
     /// CSV): each segment is fitted once the record covers it and written at once to
     /// DIR/segments/segment_NNNN.json, with fasteners.csv rewritten; the run ends when
     /// `<measurements file>.end` exists or the record has not grown for
-    /// --follow-timeout-s.
+    /// --follow-timeout-s. Started again on the same record and DIR after a stop, it takes
+    /// each segment already done (once the record covers it again) instead of fitting it.
     #[arg(long)]
     pub follow: bool,
     /// With --follow: the record has ended once it has not grown for this long, s.

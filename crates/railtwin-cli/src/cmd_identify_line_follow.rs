@@ -58,6 +58,7 @@ pub fn run(args: &IdentifyLineArgs) -> Result<(), CliError> {
         settings,
         &follow,
         &args.out,
+        !args.fresh,
         &pool,
         &bars,
     );
@@ -65,7 +66,21 @@ pub fn run(args: &IdentifyLineArgs) -> Result<(), CliError> {
     let f = f.map_err(cli_error)?;
     let r = &f.line;
     print_summary(r);
-    let lags: Vec<f64> = f.segments.iter().map(|s| s.lag_s).collect();
+    let reused = f.segments.iter().filter(|s| s.reused).count();
+    if reused > 0 {
+        println!(
+            "resumed: {reused} of {} segment(s) done by an earlier run of the same record, reused from {}/segments",
+            f.segments.len(),
+            args.out.display()
+        );
+    }
+    // the lag of the segments fitted by this run
+    let lags: Vec<f64> = f
+        .segments
+        .iter()
+        .filter(|s| !s.reused)
+        .map(|s| s.lag_s)
+        .collect();
     println!(
         "followed: the record ended {}; lag from a segment's data to its result {:.1} s on average, {:.1} s at most",
         if f.by_marker { "at its marker" } else { "by the timeout" },

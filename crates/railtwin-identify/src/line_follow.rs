@@ -18,6 +18,13 @@
 //! the marker `<measurements file>.end` exists or it has not grown for
 //! [`FollowSettings::timeout_s`]; what is left is fitted on the record as it is, and the
 //! line's fasteners.csv, segments.csv and summary.json are written as in batch.
+//!
+//! A followed run that stopped (the process killed, the machine restarted) resumes when it is
+//! started again on the same record and directory: each segment file carries the
+//! fingerprints of its own inputs (the record up to the end of its data) and of the pass's
+//! nuisances it was fitted with ([`line_store::FollowedStore`]); once the record covers a
+//! segment again and both match, the stored outcome is taken instead of a fit, and the map is
+//! the one an uninterrupted run makes.
 
 use std::collections::BTreeMap;
 use std::io::{Read, Seek, SeekFrom};
@@ -33,7 +40,7 @@ use crate::identify::Options;
 use crate::line::{
     self, LineObserver, LineResult, LineSettings, PilotPlacement, SegmentOutcome, SharedNuisances,
 };
-use crate::line_store::{self, SegmentFile};
+use crate::line_store::{self, FollowedStore, SegmentFile};
 
 /// How a growing record is followed.
 #[derive(Debug, Clone, PartialEq)]
@@ -160,6 +167,8 @@ impl RecordReader {
 pub struct FollowedSegment {
     pub index: usize,
     pub pilot: bool,
+    /// Taken from an earlier run's file (its timing then this run's, lag about 0).
+    pub reused: bool,
     pub data_arrived_s: f64,
     pub written_s: f64,
     pub lag_s: f64,
@@ -176,13 +185,16 @@ pub struct FollowResult {
 
 /// Follows the growing record of the experiment file `experiment` on `pool`'s threads and
 /// writes the map to `out` as it goes (see the module). `settings.pilot_placement` must be
-/// [`PilotPlacement::First`] when pilots are needed.
+/// [`PilotPlacement::First`] when pilots are needed. With `resume`, the segment files an
+/// earlier run left in `out` are taken where they match (without, they are removed first).
+#[allow(clippy::too_many_arguments)]
 pub fn follow_line(
     experiment: &Path,
     prepare: &dyn Fn(&mut ExperimentSet),
     settings: &LineSettings,
     follow: &FollowSettings,
     out: &Path,
+    resume: bool,
     pool: &rayon::ThreadPool,
     observer: &dyn LineObserver,
 ) -> Result<FollowResult, IdentifyError> {
@@ -218,10 +230,7 @@ pub fn follow_line(
     let plans = line::plan(&set, settings)?;
     let n = plans.len();
     let seg_dir = out.join(line_store::SEGMENTS_DIR);
-    std::fs::create_dir_all(&seg_dir).map_err(|source| IdentifyError::Io {
-        path: seg_dir.clone(),
-        source,
-    })?;
+    let mut store = FollowedStore::open(out, n, resume)?;
     let opts = Options::from_set(&set);
 
     let mut last_growth = Instant::now();
@@ -236,7 +245,7 @@ pub fn follow_line(
     let mut pilot_outcomes: Vec<SegmentOutcome> = Vec::new();
     let mut timing: Vec<FollowedSegment> = Vec::new();
     let mut running = 0usize;
-    let (tx, rx) = mpsc::channel::<(SegmentOutcome, bool)>();
+    let (tx, rx) = mpsc::channel::<Finished>();
 
     pool.in_place_scope(|scope| -> Result<(), IdentifyError> {
         loop {
@@ -279,14 +288,9 @@ pub fn follow_line(
                         arrived[j].get_or_insert(now_s);
                         started[j] = true;
                         running += 1;
-                        let (plan, s, tx) = (&plans[j], s.clone(), tx.clone());
-                        let mut o = opts.clone();
-                        observer.started(plan, true, &mut o);
-                        let set_now = set.clone();
-                        scope.spawn(move |_| {
-                            let out = line::fit_segment(&set_now, plan, &s, settings, &o, true);
-                            let _ = tx.send((out, true));
-                        });
+                        let end_s = line::segment_data_end_s(&set, &plans[j], s);
+                        let job = Job::new(&set, settings, &plans[j], s, true, end_s);
+                        job.run(&mut store, scope, &set, settings, &opts, observer, &tx);
                     }
                 }
                 if p.is_empty() {
@@ -300,20 +304,15 @@ pub fn follow_line(
                     if started[j] || p.contains(&j) {
                         continue;
                     }
-                    if !covers(line::segment_data_end_s(&set, &plans[j], sh)) {
+                    let end_s = line::segment_data_end_s(&set, &plans[j], sh);
+                    if !covers(end_s) {
                         continue;
                     }
                     arrived[j].get_or_insert(now_s);
                     started[j] = true;
                     running += 1;
-                    let (plan, s, tx) = (&plans[j], sh.clone(), tx.clone());
-                    let mut o = opts.clone();
-                    observer.started(plan, false, &mut o);
-                    let set_now = set.clone();
-                    scope.spawn(move |_| {
-                        let out = line::fit_segment(&set_now, plan, &s, settings, &o, false);
-                        let _ = tx.send((out, false));
-                    });
+                    let job = Job::new(&set, settings, &plans[j], sh, false, end_s);
+                    job.run(&mut store, scope, &set, settings, &opts, observer, &tx);
                 }
             } else if let Some(st) = &start {
                 // the arrival of a segment's data before the nuisances are known (at the
@@ -327,9 +326,18 @@ pub fn follow_line(
             }
             // the finished ones
             let mut got = rx.recv_timeout(poll).ok();
-            while let Some((o, pilot)) = got.take() {
+            while let Some(Finished {
+                outcome: o,
+                pilot,
+                inputs,
+                nuisances_in,
+                reused,
+            }) = got.take()
+            {
                 running -= 1;
-                observer.done(&o, pilot);
+                if !reused {
+                    observer.done(&o, pilot);
+                }
                 let j = o.plan.index;
                 if pilot {
                     pilot_outcomes.push(o.clone());
@@ -340,22 +348,26 @@ pub fn follow_line(
                 let f = FollowedSegment {
                     index: j,
                     pilot,
+                    reused,
                     data_arrived_s,
                     written_s,
                     lag_s: written_s - data_arrived_s,
                 };
-                line_store::write_segment(
-                    &seg_dir,
-                    &SegmentFile {
-                        outcome: outcomes[&j].clone(),
-                        pilot,
-                        inputs: None,
-                        nuisances_in: None,
-                        data_arrived_s: Some(data_arrived_s),
-                        written_s: Some(written_s),
-                        lag_s: Some(f.lag_s),
-                    },
-                )?;
+                if !reused {
+                    // (a reused segment's file is on disk as the earlier run wrote it)
+                    line_store::write_segment(
+                        &seg_dir,
+                        &SegmentFile {
+                            outcome: outcomes[&j].clone(),
+                            pilot,
+                            inputs: Some(inputs),
+                            nuisances_in: Some(nuisances_in),
+                            data_arrived_s: Some(data_arrived_s),
+                            written_s: Some(written_s),
+                            lag_s: Some(f.lag_s),
+                        },
+                    )?;
+                }
                 timing.push(f);
                 // the pilots' nuisances once every pilot is in
                 if shared.is_none() {
@@ -409,4 +421,91 @@ pub fn follow_line(
         segments: timing,
         by_marker,
     })
+}
+
+/// A segment's result as it comes back to the following loop.
+struct Finished {
+    outcome: SegmentOutcome,
+    pilot: bool,
+    /// The fingerprint of its own inputs and of the nuisances it was fitted with.
+    inputs: String,
+    nuisances_in: String,
+    /// Taken from an earlier run's file.
+    reused: bool,
+}
+
+/// A segment whose data have arrived: fitted on the pool, or taken from the store.
+struct Job<'p> {
+    plan: &'p line::SegmentPlan,
+    shared: SharedNuisances,
+    pilot: bool,
+    inputs: String,
+}
+
+impl<'p> Job<'p> {
+    /// Segment `plan` (a pilot or not) fitted with `shared`, its data ending at `end_s`.
+    fn new(
+        set: &ExperimentSet,
+        settings: &LineSettings,
+        plan: &'p line::SegmentPlan,
+        shared: &SharedNuisances,
+        pilot: bool,
+        end_s: f64,
+    ) -> Self {
+        Self {
+            plan,
+            shared: shared.clone(),
+            pilot,
+            inputs: line_store::followed_inputs_fingerprint(set, settings, end_s),
+        }
+    }
+
+    /// Takes the segment's stored outcome if the store has one of the same inputs and
+    /// nuisances (the observer told), else fits it on the pool; the result goes to `tx`.
+    #[allow(clippy::too_many_arguments)]
+    fn run<'s>(
+        self,
+        store: &mut FollowedStore,
+        scope: &rayon::Scope<'s>,
+        set: &ExperimentSet,
+        settings: &'s LineSettings,
+        opts: &Options,
+        observer: &dyn LineObserver,
+        tx: &mpsc::Sender<Finished>,
+    ) where
+        'p: 's,
+    {
+        let nuisances_in = line_store::nuisances_fingerprint(&self.shared);
+        let (pilot, tx) = (self.pilot, tx.clone());
+        if let Some(f) = store.take(self.plan.index, pilot, &self.inputs, &self.shared) {
+            observer.reused(&f.outcome, pilot);
+            let _ = tx.send(Finished {
+                outcome: f.outcome,
+                pilot,
+                inputs: self.inputs,
+                nuisances_in,
+                reused: true,
+            });
+            return;
+        }
+        let mut o = opts.clone();
+        observer.started(self.plan, pilot, &mut o);
+        let set_now = set.clone();
+        let Job {
+            plan,
+            shared,
+            inputs,
+            ..
+        } = self;
+        scope.spawn(move |_| {
+            let outcome = line::fit_segment(&set_now, plan, &shared, settings, &o, pilot);
+            let _ = tx.send(Finished {
+                outcome,
+                pilot,
+                inputs,
+                nuisances_in,
+                reused: false,
+            });
+        });
+    }
 }

@@ -18,8 +18,12 @@
 //! other settings, another version) are removed when the store is opened: they describe a
 //! map this run overwrites.
 //!
-//! `railtwin identify-line --follow` writes the same files with its timing (the record
-//! grows while it runs, so they carry no `inputs` and are not reused).
+//! `railtwin identify-line --follow` writes the same files with its timing. Its record grows
+//! while it runs, so each file's `inputs` is that segment's own
+//! ([`followed_inputs_fingerprint`]: the experiment as above, but of the record only the
+//! rows up to the end of the segment's data); a restarted `--follow` over the same record
+//! ([`FollowedStore`]) takes a stored outcome once that segment's data have arrived again
+//! and match.
 
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
@@ -118,6 +122,32 @@ pub fn inputs_fingerprint(set: &ExperimentSet, settings: &LineSettings) -> Strin
         ]);
     }
     fingerprint(&parts)
+}
+
+/// The fingerprint of one segment's inputs in a followed record (one pass): as
+/// [`inputs_fingerprint`], but of the record only the rows at times up to `through_s` (the
+/// end of the segment's data), so that rows appended later do not change it.
+pub fn followed_inputs_fingerprint(
+    set: &ExperimentSet,
+    settings: &LineSettings,
+    through_s: f64,
+) -> String {
+    let e = &set.experiments[0];
+    let k = e.times_s.partition_point(|&t| t <= through_s);
+    let times = &e.times_s[..k];
+    let values: Vec<&[f64]> = e.values.iter().map(|v| &v[..k.min(v.len())]).collect();
+    fingerprint(&[
+        &env!("CARGO_PKG_VERSION"),
+        &"followed",
+        settings,
+        &set.search,
+        &set.candidates,
+        &e.scenario,
+        &e.sensors,
+        &times,
+        &values,
+        &e.time_column,
+    ])
 }
 
 /// The fingerprint of the pass's nuisances a segment is fitted with.
@@ -249,6 +279,80 @@ impl SegmentCache for SegmentStore {
                 lag_s: None,
             },
         )
+    }
+}
+
+/// The segment files a restarted `identify-line --follow` found (see the module): each is
+/// taken when its segment's own inputs and nuisances match those of this run.
+#[derive(Debug, Default)]
+pub struct FollowedStore {
+    kept: BTreeMap<(usize, bool), SegmentFile>,
+}
+
+impl FollowedStore {
+    /// The files of `out`/segments: with `resume`, each readable one that a followed run
+    /// wrote (its own inputs and nuisances fingerprinted), fitted without error and of one
+    /// of the `n_segments` segments is kept; every other segment file is removed (a fresh
+    /// run removes them all). Creates the directory.
+    pub fn open(out: &Path, n_segments: usize, resume: bool) -> Result<Self, IdentifyError> {
+        let dir = out.join(SEGMENTS_DIR);
+        let io = |path: &Path| {
+            let path = path.to_path_buf();
+            move |source| IdentifyError::Io { path, source }
+        };
+        std::fs::create_dir_all(&dir).map_err(io(&dir))?;
+        let mut kept = BTreeMap::new();
+        for entry in std::fs::read_dir(&dir).map_err(io(&dir))? {
+            let path = entry.map_err(io(&dir))?.path();
+            let name = path.file_name().and_then(|n| n.to_str()).unwrap_or("");
+            if !(name.starts_with("segment_") && name.ends_with(".json")) {
+                continue;
+            }
+            let file = std::fs::read_to_string(&path)
+                .ok()
+                .and_then(|t| serde_json::from_str::<SegmentFile>(&t).ok())
+                .filter(|f| {
+                    resume
+                        && f.inputs.is_some()
+                        && f.nuisances_in.is_some()
+                        && f.outcome.error.is_none()
+                        && f.outcome.plan.index < n_segments
+                        && path == segment_path(&dir, f.outcome.plan.index)
+                });
+            match file {
+                Some(f) => {
+                    kept.insert((f.outcome.plan.index, f.pilot), f);
+                }
+                None => std::fs::remove_file(&path).map_err(io(&path))?,
+            }
+        }
+        Ok(Self { kept })
+    }
+
+    /// How many files were kept.
+    pub fn len(&self) -> usize {
+        self.kept.len()
+    }
+
+    /// Whether no file was kept.
+    pub fn is_empty(&self) -> bool {
+        self.kept.is_empty()
+    }
+
+    /// The stored outcome of segment `index` (a pilot or not) whose inputs fingerprint is
+    /// `inputs` and which was fitted with `shared` (taken: asked again, it is not there).
+    pub fn take(
+        &mut self,
+        index: usize,
+        pilot: bool,
+        inputs: &str,
+        shared: &SharedNuisances,
+    ) -> Option<SegmentFile> {
+        let f = self.kept.get(&(index, pilot))?;
+        let want = nuisances_fingerprint(shared);
+        (f.inputs.as_deref() == Some(inputs) && f.nuisances_in.as_deref() == Some(want.as_str()))
+            .then(|| self.kept.remove(&(index, pilot)))
+            .flatten()
     }
 }
 

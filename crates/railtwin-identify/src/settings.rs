@@ -59,11 +59,11 @@ pub struct FieldSettings {
     /// the response a unique pattern along the rail: a line's pilot far down the line).
     pub on_board_lag_search_s: f64,
     /// Start an estimated speed of an on-board pass from its own record (the sleeper-passing
-    /// frequency, refined by the front-to-rear wheelset delay on a short record). Off for a
-    /// line's pilots: their stated speed is the whole record's sleeper line
-    /// ([`crate::line::record_speed_kmh`]), which a segment's few seconds resolve a hundred
-    /// times worse (a pilot's own start came out 0.33 % off on a field-like line, from the
-    /// wheelset delay, and the pilot settled two sleepers off).
+    /// frequency). Off for a line's pilots: their stated speed is the whole record's sleeper
+    /// line ([`crate::line::record_speed_kmh`]), which a segment's few seconds resolve a
+    /// hundred times worse (a pilot's own start, then refined by the front-to-rear wheelset
+    /// delay, came out 0.33 % off on a field-like line, and the pilot settled two sleepers
+    /// off).
     pub on_board_speed_scan: bool,
     /// Whether a fastener's support parameter scales its damping with its stiffness (as
     /// gamma does) or its stiffness only (as the scatter of pads does).

@@ -449,6 +449,7 @@ fn probe_bench_segment() {
 #[test]
 fn a_growing_record_is_mapped_as_it_arrives() {
     use railtwin_identify::line_follow::{self, FollowSettings};
+    use railtwin_identify::line_store;
     let case = two_segments();
     let settings = &case.settings;
     // the record as the recorder writes it (a copy of the case's files): the header, then
@@ -491,16 +492,20 @@ fn a_growing_record_is_mapped_as_it_arrives() {
             s.search.field.switches = railtwin_identify::NuisanceSwitches::all(false);
         }
     };
-    let f = line_follow::follow_line(
-        &dir.path().join("experiment.toml"),
-        &prepare,
-        settings,
-        &FollowSettings::default(),
-        &out,
-        &pool,
-        &line::Quiet,
-    )
-    .unwrap();
+    let follow = |observer: &dyn line::LineObserver| {
+        line_follow::follow_line(
+            &dir.path().join("experiment.toml"),
+            &prepare,
+            settings,
+            &FollowSettings::default(),
+            &out,
+            true,
+            &pool,
+            observer,
+        )
+        .unwrap()
+    };
+    let f = follow(&line::Quiet);
     let written_s = writer.join().unwrap();
     eprintln!(
         "  the record was written in {written_s:.2} s, ended by its marker: {}",
@@ -537,4 +542,53 @@ fn a_growing_record_is_mapped_as_it_arrives() {
         "the followed map is the batch map, bit for bit"
     );
     assert_eq!(f.line.nuisances, batch.nuisances);
+
+    // Stopped after the pilot (segment 0): the files a killed run leaves (segment files are
+    // written whole or not at all; its fasteners.csv may be there or not). Started again
+    // on the finished record, the run takes the pilot from its file and fits segment 1
+    // only, and the map is the uninterrupted run's.
+    std::fs::remove_file(out.join("segments/segment_0001.json")).unwrap();
+    std::fs::remove_file(out.join("fasteners.csv")).unwrap();
+    let counted = Counted::default();
+    let again = follow(&counted);
+    let reused: Vec<(usize, bool)> = again.segments.iter().map(|s| (s.index, s.reused)).collect();
+    assert_eq!(reused, vec![(0, true), (1, false)]);
+    assert_eq!(counted.reused.load(std::sync::atomic::Ordering::SeqCst), 1);
+    assert_eq!(counted.fitted.load(std::sync::atomic::Ordering::SeqCst), 1);
+    assert_eq!(
+        std::fs::read_to_string(out.join("fasteners.csv")).unwrap(),
+        followed,
+        "the resumed map is the uninterrupted one, bit for bit"
+    );
+
+    // A segment's own inputs are the record up to the end of its data: a later row does
+    // not change them, an earlier one does (and then its file is not taken).
+    let mut set = ExperimentSet::load(&dir.path().join("experiment.toml")).unwrap();
+    prepare(&mut set);
+    let t_mid = set.experiments[0].times_s[n_rows / 2];
+    let fp = |s: &ExperimentSet| line_store::followed_inputs_fingerprint(s, settings, t_mid);
+    let before = fp(&set);
+    let last = set.experiments[0].values[0].len() - 1;
+    set.experiments[0].values[0][last] += 1e-9;
+    assert_eq!(fp(&set), before, "a row after the segment's data");
+    set.experiments[0].values[0][n_rows / 4] += 1e-9;
+    assert_ne!(fp(&set), before, "a row within the segment's data");
+}
+
+/// Counts the segments a line run fits and those it takes from an earlier run.
+#[derive(Default)]
+struct Counted {
+    fitted: std::sync::atomic::AtomicUsize,
+    reused: std::sync::atomic::AtomicUsize,
+}
+
+impl line::LineObserver for Counted {
+    fn done(&self, _: &line::SegmentOutcome, _: bool) {
+        self.fitted
+            .fetch_add(1, std::sync::atomic::Ordering::SeqCst);
+    }
+    fn reused(&self, _: &line::SegmentOutcome, _: bool) {
+        self.reused
+            .fetch_add(1, std::sync::atomic::Ordering::SeqCst);
+    }
 }

@@ -11,7 +11,9 @@
 //!   (no other check fired);
 //! - on board (wheelsets 1 and 4: contact force, wheelset acceleration, rail deflection; the
 //!   speed 0.7 % off the stated one), the paper's model: both failures found within 0.1,
-//!   nothing else;
+//!   nothing else (not met: the paper's rail misreads on-board supports, see
+//!   [`on_board_the_paper_model_finds_the_failures`]); with the data's rail and pads in the
+//!   fit: the same, with the absolute coverage;
 //! - healthy tracks with the same error, wayside and on board: no detection;
 //! - in every case, the true support within two standard deviations for at least 90 % of the
 //!   fasteners: as it stands for the fit with the data's physics; against each side's
@@ -333,6 +335,26 @@ fn on_board_the_data_physics_in_the_fit_explain_the_data() {
     data_physics_explain(true);
 }
 
+/// On board with the data's rail and pads in the fit and the nominal vehicle (its factors
+/// not estimated): both failures within 0.1, nothing else, the absolute coverage. Met on
+/// seeds 1, 2, 3: 0.621 / 0.831, 0.627 / 0.821, 0.638 / 0.838, coverage 0.988 / 1.000 /
+/// 0.951, "not explained" (the vehicle's error: acceleration residuals structured, the
+/// force and acceleration terms 5-6 times their noise), 386-627 s a fit on the shared
+/// machine. What the on-board case needs where the paper's model cannot give it: a
+/// shear-flexible rail makes
+/// each fastener count more in the contact force and the wheelset acceleration than a
+/// point-supported Euler-Bernoulli rail does (docs/identify.md, "Why the paper's rail
+/// misreads on-board supports"), so the rail's shear has to be in the fit.
+#[test]
+#[ignore = "acceptance: about 4 minutes per fit"]
+fn on_board_the_rails_shear_in_the_fit_finds_the_failures() {
+    let case = |seed| Case {
+        data_physics: true,
+        ..Case::paper(seed, &FAILED, true)
+    };
+    failure_seeds(case, true, |_, _| Vec::new());
+}
+
 #[test]
 #[ignore = "acceptance: about 1.5 minutes per fit"]
 fn the_paper_model_finds_the_failures_and_reports_its_error() {
@@ -357,20 +379,20 @@ fn the_paper_model_finds_the_failures_and_reports_its_error() {
     });
 }
 
-/// Not met since the gains average 1 per measured quantity (seeds 1, 2, 3: gamma 0.720 /
-/// 0.964, 0.692 / 0.932, 0.731 / 0.961 for the true 0.6 / 0.8; no false detection). With the
-/// gains averaging 1 over the pass they were within 0.097: the contact force's gains went to
-/// 0.85 and the acceleration's to 1.18, taking the vehicle's and the pads' error out of the
-/// supports. Now every deviation of a support from the nominal comes out about 1.2 times the
-/// truth (the failures' gammas 1.15-1.22 times, the healthy spread 0.119-0.128 for 0.1): a
-/// shear-flexible rail on pads makes each fastener's support count more in the on-board
-/// signals than the point-supported Euler-Bernoulli rail does. The rail's bending stiffness
-/// estimated too (`rail_bending`, seed 1) overshoots: x 0.652, gammas 0.427 / 0.576, spread
-/// 0.078, car body +35 %, the discrepancy terms 6.8 and 6.6 times their noise (65 and 75
-/// without). The Jacobian's reuse tolerance is not the cause (0.05 and 0.15 give the same
-/// to 0.016).
+/// Not met, and not to be met reliably by the paper's rail. Seeds 1, 2, 3 (the speed from
+/// the sleeper line): gamma 0.569 / 0.782, 0.639 / 0.869, 0.729 / 0.945 for the true 0.6 /
+/// 0.8 (seed 3 off by 0.13 and 0.15), no false detection, each reported "not reliable" (the
+/// fastener damping at its bound; seed 1's car body +42 %). The estimates move with where
+/// the car body, the damping and the speed settle, because the rail's shear makes each
+/// fastener count 1.13-1.16 times more in the contact force and the wheelset acceleration
+/// than the paper's point-supported rail gives (`railtwin-model`'s
+/// `shear_makes_each_fastener_count_more_under_the_wheel`), which no nuisance of the
+/// paper's model reproduces: with the speed started 0.03 % high (the wheelset-delay start
+/// of earlier versions) every deviation came out about 1.2 times the truth (0.720 / 0.964,
+/// 0.692 / 0.932, 0.731 / 0.961). With the rail's shear in the fit the failures are found
+/// within 0.1 on every seed ([`on_board_the_rails_shear_in_the_fit_finds_the_failures`]).
 #[test]
-#[ignore = "not met: the supports' deviations come out 1.2 x the truth (see the doc comment)"]
+#[ignore = "not met: seed 3 off by 0.13 / 0.15, the paper's rail lacks the rail's shear (see the doc comment)"]
 fn on_board_the_paper_model_finds_the_failures() {
     let case = |seed| Case::paper(seed, &FAILED, true);
     failure_seeds(case, false, |_, _| Vec::new());

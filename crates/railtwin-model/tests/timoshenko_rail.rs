@@ -949,3 +949,126 @@ fn convergence_table() {
         timoshenko_winkler_deflection(p, k, d.ei, d.kga) * 1e3
     );
 }
+
+/// What the wheelset 1 of a pass reads of one fastener (gamma 0.2 at 58.95 m, the front
+/// wheelset from 40 m for 30 m at 80 km/h): the change the failure makes in its contact
+/// force, wheelset acceleration and rail deflection under the wheel.
+fn failure_signature(theory: RailBeamTheory, n: u32, pad_m: f64) -> [Vec<f64>; 3] {
+    let run = |gamma: f64| {
+        let mut sc = Scenario::default();
+        sc.run.x_front_start_m = 40.0;
+        sc.run.distance_m = 30.0;
+        sc.track.rail_beam = theory;
+        sc.track.elements_per_spacing = n;
+        sc.track.pad_length_m = pad_m;
+        if gamma > 0.0 {
+            sc.track.failed_fasteners = vec![FailedFastener { x_m: 58.95, gamma }];
+        }
+        let mut sim = Simulation::new(&sc).unwrap();
+        let mut out: [Vec<f64>; 3] = Default::default();
+        for _ in 0..sc.run.n_steps() {
+            sim.step().unwrap();
+            out[0].push(sim.contact_force_n()[0]);
+            // the vehicle's DOFs: car body (z, pitch), bogies (z, pitch each), wheelsets
+            out[1].push(sim.vehicle_acceleration()[6]);
+            out[2].push(sim.rail_displacement_under_wheels_m()[0]);
+        }
+        out
+    };
+    let (failed, healthy) = (run(0.2), run(0.0));
+    [0, 1, 2].map(|q| {
+        failed[q]
+            .iter()
+            .zip(&healthy[q])
+            .map(|(a, b)| a - b)
+            .collect()
+    })
+}
+
+/// `d` (sampled every `dt_s`) smoothed by a Gaussian of standard deviation `sigma_s`.
+fn low_pass(d: &[f64], dt_s: f64, sigma_s: f64) -> Vec<f64> {
+    let half = (4.0 * sigma_s / dt_s).ceil() as usize;
+    let w: Vec<f64> = (0..=2 * half)
+        .map(|k| (-0.5 * ((k as f64 - half as f64) * dt_s / sigma_s).powi(2)).exp())
+        .collect();
+    (0..d.len())
+        .map(|i| {
+            let (mut s, mut ws) = (0.0, 0.0);
+            for (k, wk) in w.iter().enumerate() {
+                if let Some(v) = (i + k).checked_sub(half).and_then(|j| d.get(j)) {
+                    s += wk * v;
+                    ws += wk;
+                }
+            }
+            s / ws
+        })
+        .collect()
+}
+
+/// How much more each fastener counts under the wheel on the Timoshenko rail than on the
+/// paper's rail: the least-squares factor of the change a failure makes in each of the
+/// wheelset's signals (another rail's, 8 elements per spacing, on the paper's, 1 element:
+/// what a fit of the paper's rail that reads the fastener from that signal multiplies its
+/// deviation by), below about 11 Hz (a Gaussian low-pass of 12 ms, half power at 11 Hz: the
+/// band where the paper's rail on 1 and on 8 elements agree, so that the change has the same
+/// shape on every rail) and as computed (where the change rings at the wheelset-on-track
+/// resonance, whose frequency, phase and damping differ between the rails and meshes). The
+/// docs/identify.md table "Why the paper's rail misreads on-board supports" is printed
+/// here: `cargo test --release -p railtwin-model --test timoshenko_rail -- --nocapture shear`.
+/// Shear flexibility concentrates the load on the fasteners nearest the wheel, so the
+/// factor exceeds 1 in the force and the acceleration; the deflection under the wheel,
+/// which the foundation as a whole carries, barely feels it; pads alone change little.
+#[test]
+fn shear_makes_each_fastener_count_more_under_the_wheel() {
+    let project = |a: &[f64], b: &[f64]| {
+        let ab: f64 = a.iter().zip(b).map(|(x, y)| x * y).sum();
+        let bb: f64 = b.iter().map(|y| y * y).sum();
+        ab / bb
+    };
+    let (dt, sigma) = (Scenario::default().run.dt_s, 0.012);
+    let paper = failure_signature(RailBeamTheory::EulerBernoulli, 1, 0.0);
+    let paper_low = paper.clone().map(|d| low_pass(&d, dt, sigma));
+    let mut factors = Vec::new();
+    for (name, theory, n, pad) in [
+        (
+            "paper's rail, 8 el.",
+            RailBeamTheory::EulerBernoulli,
+            8,
+            0.0,
+        ),
+        (
+            "pads 0.156 m, 8 el.",
+            RailBeamTheory::EulerBernoulli,
+            8,
+            0.156,
+        ),
+        ("Timoshenko, 8 el.", RailBeamTheory::Timoshenko, 8, 0.0),
+        (
+            "Timoshenko on pads, 8 el.",
+            RailBeamTheory::Timoshenko,
+            8,
+            0.156,
+        ),
+    ] {
+        let other = failure_signature(theory, n, pad);
+        let low = [0, 1, 2].map(|q| project(&low_pass(&other[q], dt, sigma), &paper_low[q]));
+        let full = [0, 1, 2].map(|q| project(&other[q], &paper[q]));
+        eprintln!(
+            "| {name} | {:.2} / {:.2} / {:.2} | {:.2} / {:.2} / {:.2} |",
+            low[0], low[1], low[2], full[0], full[1], full[2]
+        );
+        factors.push(low);
+    }
+    // below 11 Hz: the finer paper's rail and the pads within 5 % of the paper's rail in
+    // every signal; the shear-flexible rail above it by 10 % in force and acceleration,
+    // within 5 % in deflection
+    for f in &factors[..2] {
+        assert!(f.iter().all(|v| (v - 1.0).abs() < 0.05), "{f:?}");
+    }
+    for f in &factors[2..] {
+        assert!(
+            f[0] > 1.1 && f[1] > 1.1 && (f[2] - 1.0).abs() < 0.05,
+            "{f:?}"
+        );
+    }
+}

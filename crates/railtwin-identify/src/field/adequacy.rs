@@ -182,12 +182,15 @@ pub(super) struct Inputs<'a> {
 }
 
 /// What to try when the detections are not reliable, for a fit of `track` (the experiment's)
-/// with or without the discrepancy term: the richer rail and pads when the track is the
-/// paper's point-supported Euler-Bernoulli rail, the discrepancy term when it is off.
+/// with or without the discrepancy term, `vehicle_signals` whether a pass has contact force
+/// or wheelset acceleration sensors: the richer rail and pads when the track is the
+/// paper's point-supported Euler-Bernoulli rail (with what that rail does to on-board
+/// supports), the discrepancy term when it is off.
 pub(super) fn suggestions(
     a: &Adequacy,
     track: &railtwin_model::TrackParams,
     discrepancy: bool,
+    vehicle_signals: bool,
 ) -> Vec<String> {
     let mut out = Vec::new();
     if a.detections_reliable {
@@ -196,9 +199,15 @@ pub(super) fn suggestions(
     if track.rail_beam == railtwin_model::RailBeamTheory::EulerBernoulli
         && track.pad_length_m == 0.0
     {
-        out.push(
-            "fit the track's rail and pads: [scenario.track] rail_beam = \"timoshenko\", pad_length_m = the pads' length (0.15 .. 0.2 m), elements_per_spacing = 4 (a real rail's shear and pads of finite length make the deflection under a wheel differ from the paper's rail on point supports by several percent)".into(),
+        let mut s = String::from(
+            "fit the track's rail and pads: [scenario.track] rail_beam = \"timoshenko\", pad_length_m = the pads' length (0.15 .. 0.2 m), elements_per_spacing = 4 (a real rail's shear and pads of finite length make the deflection under a wheel differ from the paper's rail on point supports by several percent)",
         );
+        if vehicle_signals {
+            s.push_str(
+                "; the contact force and wheelset acceleration read each fastener through the rail's shear: a shear-flexible rail makes a fastener count 1.1 to 1.2 times more in them than the paper's rail does, so this fit misreads every support's deviation from nominal (the failures' gamma and the healthy spread off by up to about 20 %, with where the car body, the damping and the speed settle)",
+            );
+        }
+        out.push(s);
     }
     if !discrepancy {
         out.push(
@@ -507,17 +516,22 @@ mod tests {
         // reliable: nothing to suggest; not reliable on the paper's track without the term:
         // the richer track and the term; on a Timoshenko rail on pads with the term: nothing
         let mut track = railtwin_model::Scenario::default().track;
-        assert!(suggestions(&a, &track, false).is_empty());
+        assert!(suggestions(&a, &track, false, false).is_empty());
         let not = Adequacy {
             detections_reliable: false,
             ..a
         };
-        let s = suggestions(&not, &track, false);
+        let s = suggestions(&not, &track, false, false);
         assert_eq!(s.len(), 2, "{s:?}");
         assert!(s[0].contains("rail_beam = \"timoshenko\"") && s[1].contains("discrepancy = true"));
+        assert!(!s[0].contains("misreads"));
+        // with on-board vehicle signals it says what the paper's rail does to them
+        let s = suggestions(&not, &track, true, true);
+        assert_eq!(s.len(), 1, "{s:?}");
+        assert!(s[0].contains("misreads every support's deviation"), "{s:?}");
         track.rail_beam = railtwin_model::RailBeamTheory::Timoshenko;
         track.pad_length_m = 0.156;
-        assert!(suggestions(&not, &track, true).is_empty());
+        assert!(suggestions(&not, &track, true, true).is_empty());
     }
 
     /// The board's rounds (100 %, 56 %, 33 %, 31 %) did not settle; 100 %, 4.5 %, 0.4 % did;

@@ -48,7 +48,7 @@
 //! **Stages.** [`identify_field`] runs them in order:
 //! 1. [`passes`]: each pass prepared: masks, noise from the data, a nominal run, sensors
 //!    flagged, the start values of speed and clock ([`start`]: axle-passage lags, sleeper
-//!    frequency, wheelset delay), the overlap with the model run; the rows of the residual;
+//!    frequency), the overlap with the model run; the rows of the residual;
 //! 2. [`layout`]: the parameter vector (candidates, guards, nuisances), its start and the
 //!    priors of a round;
 //! 3. rounds of: the fit ([`problem`]: residual and Jacobian of [`model`], support columns

@@ -7,7 +7,7 @@ use std::time::Instant;
 
 use nalgebra::{DMatrix, DVector};
 
-use crate::experiment::{ExperimentSet, Method};
+use crate::experiment::{ExperimentSet, Method, Quantity};
 use crate::result::{
     Detection, FastenerEstimate, FieldReport, Identification, IdentifyResult, NuisanceEstimate,
     SensorFit,
@@ -81,10 +81,19 @@ pub(super) fn assemble(o: Outcome) -> (Identification, FieldReport) {
         &mut warnings,
     );
     let mut adequacy = adequacy::assess(&o.checks, &sensors);
+    let vehicle_signals = passes.iter().any(|pd| {
+        pd.sensors.iter().any(|s| {
+            matches!(
+                s.quantity,
+                Quantity::ContactForce | Quantity::WheelsetAcceleration
+            )
+        })
+    });
     adequacy.suggestions = adequacy::suggestions(
         &adequacy,
         &set.experiments[0].scenario.track,
         o.settings.discrepancy,
+        vehicle_signals,
     );
     warnings.extend(adequacy.reasons.iter().cloned());
     let (residual_rms, n_used) = residual_rms(o.rows, o.wts, o.pred);

@@ -2,18 +2,18 @@
 //! local: a start more than a sleeper period off ends on the wrong sleeper).
 //!
 //! Wayside: each sensor's axle passages lag the nominal run by `(x - x_eff)(1/v - 1/v0) -
-//! clock` ([`wayside_start`]). On board: the sleeper-passing frequency `v / l_s`, refined by
-//! the front-to-rear wheelset delay ([`on_board_speed_start`]); with a clock that is a
+//! clock` ([`wayside_start`]). On board: the sleeper-passing frequency `v / l_s`
+//! ([`on_board_speed_start`]); with a clock that is a
 //! position along the rail, the drift of the lag to the nominal run along the record
 //! ([`windowed_lag_start`]). [`start_values`] takes what applies.
 
-use crate::experiment::{Experiment, Place, Quantity};
+use crate::experiment::Experiment;
 use crate::nuisance::{self, NuisanceSwitches};
 use crate::settings::FieldSettings;
 use railtwin_model::Scenario;
 
 use super::passes::Screening;
-use super::signal::{lag_correlations, parabolic_peak, resample};
+use super::signal::{lag_correlations, parabolic_peak};
 
 /// Wayside: the speed factor and the clock offset (s) from the lags of the axle passages at
 /// the sensors, `(x_m, lag_s, |correlation|)`, to the nominal run (speed `v0` m/s): the
@@ -104,18 +104,6 @@ pub(super) fn start_values(
                 start.sleeper_hz,
                 sc.run.speed_kmh * vf, pass_no = p + 1
             ));
-            // refined by the time between the front and the rear wheelset (where the
-            // sleeper line does not resolve the speed better)
-            if let Some((v, c)) = start.delay {
-                let refined = v / v0;
-                if refined >= range.0 && refined <= range.1 {
-                    vf = refined;
-                    say(&format!(
-                        "pass {pass_no}: refined by the front-to-rear wheelset delay (correlation {c:.2}): speed {:.3} km/h",
-                        sc.run.speed_kmh * vf, pass_no = p + 1
-                    ));
-                }
-            }
         }
         // a clock that is a position along the rail: speed and clock from the drift of
         // the lag between the data and the nominal run along the record
@@ -208,113 +196,12 @@ fn windowed_lag_start(
     Some((vf, c, cmin))
 }
 
-/// On board: the speed (m/s) from the time a rear wheelset takes to reach where a front one
-/// was. The same quantity on two wheelsets `d` apart reads the same fasteners (their healthy
-/// scatter, failures, the sleeper ripple) `d / v` later. The signals, resampled at step `h`
-/// and less their moving average over two sleeper periods, are cross-correlated (summed
-/// over the quantities measured on two wheelsets) within half a sleeper period of `d /
-/// v_guess` (the ripple repeats every sleeper period: `v_guess` must be within a few tenths
-/// of a per cent, as the sleeper-passing frequency gives). `None` without such a pair.
-fn wheelset_lag_speed(
-    e: &Experiment,
-    active: &[bool],
-    present: &[Vec<bool>],
-    offsets_m: &[f64; 4],
-    spacing_m: f64,
-    v_guess: f64,
-) -> Option<(f64, f64)> {
-    let h = DELAY_STEP_S;
-    let (t0, t1) = (*e.times_s.first()?, *e.times_s.last()?);
-    let n = ((t1 - t0) / h).floor() as usize + 1;
-    let period = spacing_m / v_guess;
-    let win = ((2.0 * period / h).round() as usize).max(1);
-    let prepared = |s: usize| -> Vec<f64> {
-        let y: Vec<f64> = (0..n)
-            .map(|k| resample(&e.times_s, &e.values[s], &present[s], t0 + k as f64 * h))
-            .collect();
-        // less the centred moving average (a running sum)
-        let mut cum = vec![0.0; n + 1];
-        for k in 0..n {
-            cum[k + 1] = cum[k] + y[k];
-        }
-        (0..n)
-            .map(|k| {
-                let (a, b) = (k.saturating_sub(win / 2), (k + win / 2 + 1).min(n));
-                y[k] - (cum[b] - cum[a]) / (b - a) as f64
-            })
-            .collect()
-    };
-    let mut total: Option<(f64, Vec<f64>)> = None;
-    let mut quantities: Vec<Quantity> = Vec::new();
-    for sensor in &e.sensors {
-        if !quantities.contains(&sensor.quantity) && !sensor.quantity.is_wayside() {
-            quantities.push(sensor.quantity);
-        }
-    }
-    for q in quantities {
-        let on: Vec<(usize, usize)> = e
-            .sensors
-            .iter()
-            .enumerate()
-            .filter(|(s, sn)| active[*s] && sn.quantity == q)
-            .filter_map(|(s, sn)| match sn.place {
-                Place::Wheelset(w) => Some((s, w)),
-                Place::Rail { .. } => None,
-            })
-            .collect();
-        let front = on.iter().min_by_key(|x| x.1);
-        let rear = on.iter().max_by_key(|x| x.1);
-        let (Some(&(sf, wf)), Some(&(sr, wr))) = (front, rear) else {
-            continue;
-        };
-        if wf == wr {
-            continue;
-        }
-        let d = offsets_m[wf] - offsets_m[wr];
-        let lag0 = d / v_guess / h;
-        let half = 0.5 * period / h;
-        let (lo, hi) = ((lag0 - half).floor() as i64, (lag0 + half).ceil() as i64);
-        let cs = lag_correlations(&prepared(sr), &prepared(sf), lo..=hi);
-        match &mut total {
-            None => total = Some((d, cs)),
-            Some((d0, acc)) if (*d0 - d).abs() < 1e-9 => {
-                for (a, c) in acc.iter_mut().zip(&cs) {
-                    *a += c;
-                }
-            }
-            Some(_) => {}
-        }
-    }
-    let (d, cs) = total?;
-    let lag0 = d / v_guess / h;
-    let lo = (lag0 - 0.5 * period / h).floor();
-    let (i, c) = parabolic_peak(&cs, |v| v);
-    let lag = (lo + i) * h;
-    (lag > 0.0).then(|| (d / lag, c))
-}
-
 /// On board: where the speed of a pass starts from, from its record alone.
 struct SpeedStart {
     /// The sleeper-passing frequency of the sensor that shows it best, Hz, and the speed it
     /// gives, m/s.
     sleeper_hz: f64,
     sleeper_m_s: f64,
-    /// The speed refined by the front-to-rear wheelset delay, m/s, and the correlation
-    /// there: measured only where the sleeper line does not resolve the speed more finely
-    /// (its width, 1 / (record duration x frequency) of the speed, against one step of the
-    /// delay's time grid over the delay, the front-to-rear wheelset distance over the
-    /// speed: a pass of a few seconds, a segment or a stretch, is refined by the delay; a
-    /// record longer than about 19 s at 80 km/h on the paper's vehicle is not), and kept
-    /// if within 1 % of the sleeper speed.
-    delay: Option<(f64, f64)>,
-}
-
-impl SpeedStart {
-    /// The finer of the two: the speed refined by the delay if there is one, else the
-    /// sleeper speed, m/s.
-    fn best_m_s(&self) -> f64 {
-        self.delay.map_or(self.sleeper_m_s, |d| d.0)
-    }
 }
 
 /// On board: the speed start of the pass `e` from the sensors `active` (their samples
@@ -334,29 +221,11 @@ fn on_board_speed_start(
         .filter(|(s, _)| active[*s])
         .map(|(s, _)| sleeper_frequency(&e.times_s, &e.values[s], &present[s], v0 / ls))
         .max_by(|a, b| a.1.total_cmp(&b.1))?;
-    let v = f * ls;
-    let offs = sc.vehicle.wheelset_offsets_m();
-    let record_s = match (e.times_s.first(), e.times_s.last()) {
-        (Some(a), Some(b)) => b - a,
-        _ => 0.0,
-    };
-    let front_rear_m = offs.iter().cloned().fold(f64::MIN, f64::max)
-        - offs.iter().cloned().fold(f64::MAX, f64::min);
-    let sleeper_finer = record_s * f * DELAY_STEP_S > front_rear_m / v;
-    let delay = (!sleeper_finer)
-        .then(|| wheelset_lag_speed(e, active, present, &offs, ls, v))
-        .flatten()
-        .filter(|&(vr, c)| c > 0.0 && (vr / v - 1.0).abs() < 0.01);
     Some(SpeedStart {
         sleeper_hz: f,
-        sleeper_m_s: v,
-        delay,
+        sleeper_m_s: f * ls,
     })
 }
-
-/// The time step on which the front-to-rear wheelset delay is measured, s
-/// ([`wheelset_lag_speed`]).
-const DELAY_STEP_S: f64 = 1e-3;
 
 /// On board: the speed (m/s) of the pass `e` from its record alone, as the field method
 /// starts from it ([`on_board_speed_start`] over its on-board sensors); `None` without
@@ -368,7 +237,7 @@ pub(crate) fn on_board_speed_m_s(e: &Experiment) -> Option<f64> {
         .map(|v| v.iter().map(|x| x.is_finite()).collect())
         .collect();
     let active: Vec<bool> = e.sensors.iter().map(|s| !s.quantity.is_wayside()).collect();
-    on_board_speed_start(e, &active, &present).map(|s| s.best_m_s())
+    on_board_speed_start(e, &active, &present).map(|s| s.sleeper_m_s)
 }
 
 /// The frequency (Hz) within +-5 % of `f0` at which the de-meaned signal has the most power
@@ -430,7 +299,6 @@ fn scan_powers(pts: &[(f64, f64)], mean: f64, fa: f64, df: f64, steps: usize) ->
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::experiment::Sensor;
 
     /// The rotated phasors give the Fourier sums term by term: against the direct sum of
     /// cosines and sines at every tenth frequency of a 500-step scan, on unevenly spaced
@@ -472,9 +340,6 @@ mod tests {
             );
         }
     }
-    use rand::{rngs::StdRng, SeedableRng};
-    use rand_distr::Distribution;
-
     /// Lags made from a speed 2 % above the nominal and a clock offset of 0.05 s give them
     /// back; with the speed switched off, the clock alone from the mean lag.
     #[test]
@@ -497,71 +362,6 @@ mod tests {
         let (f, c) = wayside_start(&lags, x_eff, v0, &clock_only);
         assert_eq!(f, 1.0);
         assert!((c + mean_lag).abs() < 1e-12, "{c}");
-    }
-
-    /// A signal along the track: a sleeper ripple of period `ls` plus a random fingerprint
-    /// (the healthy scatter), read by a wheelset passing `x` at time `(x - x0) / v`.
-    fn along(x: f64, ls: f64, bumps: &[(f64, f64)]) -> f64 {
-        let ripple = (2.0 * std::f64::consts::PI * x / ls).cos();
-        let print: f64 = bumps
-            .iter()
-            .map(|(xb, a)| a * (-((x - xb) / 0.3).powi(2)).exp())
-            .sum();
-        1.0 + 0.3 * ripple + print
-    }
-
-    /// The front-to-rear delay gives the speed that made the signals (constructed, not
-    /// simulated), to 0.02 %, from a guess 0.4 % off, with the ripple (period 28 ms here)
-    /// repeating far inside the +-3 % of a stated speed.
-    #[test]
-    fn wheelset_delay_gives_the_speed() {
-        let (v, ls) = (22.6, 0.625);
-        let offs = [0.0, -2.5, -15.7, -18.2];
-        let mut rng = StdRng::seed_from_u64(3);
-        let unit = rand_distr::Normal::new(0.0, 1.0).unwrap();
-        let bumps: Vec<(f64, f64)> = (0..200)
-            .map(|k| (k as f64 * ls, 0.1 * unit.sample(&mut rng)))
-            .collect();
-        let times: Vec<f64> = (0..3000).map(|k| k as f64 * 1e-3).collect();
-        let sensor = |w: usize| Sensor {
-            column: format!("w{w}"),
-            quantity: Quantity::RailDeflectionUnderWheel,
-            place: Place::Wheelset(w),
-            noise_sigma: None,
-            offset_sd: None,
-        };
-        let x_front0 = 30.0;
-        let values: Vec<Vec<f64>> = [0usize, 3]
-            .iter()
-            .map(|&w| {
-                times
-                    .iter()
-                    .map(|t| {
-                        along(x_front0 + offs[w] + v * t, ls, &bumps) + 0.01 * unit.sample(&mut rng)
-                    })
-                    .collect()
-            })
-            .collect();
-        let e = Experiment {
-            scenario: Scenario::default(),
-            sensors: vec![sensor(0), sensor(3)],
-            times_s: times.clone(),
-            values,
-            file: "test.csv".into(),
-            lines: Vec::new(),
-            time_column: "time_s".into(),
-        };
-        let present = vec![vec![true; times.len()]; 2];
-        let (got, c) =
-            wheelset_lag_speed(&e, &[true, true], &present, &offs, ls, v * 1.004).unwrap();
-        assert!((got / v - 1.0).abs() < 2e-4, "speed {got} m/s for {v}");
-        assert!(c > 0.5, "correlation {c}");
-        // one wheelset only: no estimate
-        let e1 = Experiment {
-            sensors: vec![sensor(0), sensor(0)],
-            ..e
-        };
-        assert!(wheelset_lag_speed(&e1, &[true, true], &present, &offs, ls, v).is_none());
     }
 
     /// `n` samples at 1 kHz of a ripple at `f` Hz with a second harmonic (phase `phase2`).
