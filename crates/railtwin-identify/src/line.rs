@@ -20,9 +20,9 @@
 //! line, combined (inverse-variance weighted means), and applied to every segment, which
 //! then fits its fasteners and its own clock offset. The record's time axis maps to
 //! positions through the pass's speed, first taken from the whole record (the
-//! sleeper-passing frequency) and then from the pilots; a speed error of 1e-4 moves a segment 1 km down the line by 0.1 m, and the
-//! segment's clock (a shift along the rail on board: the sleeper ripple and the profile fix
-//! it) absorbs what is left.
+//! sleeper-passing frequency) and then from the pilots; a speed error of 1e-4 moves a
+//! segment 1 km down the line by 0.1 m, and the segment's clock (a shift along the rail on
+//! board: the sleeper ripple and the profile fix it) absorbs what is left.
 //!
 //! **The test over the line.** Each segment tests its fasteners at the false-alarm rate
 //! `rate x n_segment / n_line` (Bonferroni over the line's fasteners), so that a healthy line

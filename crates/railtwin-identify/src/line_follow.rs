@@ -477,7 +477,7 @@ impl<'p> Job<'p> {
     {
         let nuisances_in = line_store::nuisances_fingerprint(&self.shared);
         let (pilot, tx) = (self.pilot, tx.clone());
-        if let Some(f) = store.take(self.plan.index, pilot, &self.inputs, &self.shared) {
+        if let Some(f) = store.take(self.plan.index, pilot, &self.inputs, &nuisances_in) {
             observer.reused(&f.outcome, pilot);
             let _ = tx.send(Finished {
                 outcome: f.outcome,

@@ -155,6 +155,45 @@ pub fn nuisances_fingerprint(shared: &SharedNuisances) -> String {
     fingerprint(&[shared])
 }
 
+/// The segment files of `dir` (created if absent), by name, each with its content where it
+/// reads as a segment file stored at its own segment's path (else `None`: unreadable, or
+/// another file renamed).
+fn segment_files(dir: &Path) -> Result<Vec<(PathBuf, Option<SegmentFile>)>, IdentifyError> {
+    let io = |source| IdentifyError::Io {
+        path: dir.to_path_buf(),
+        source,
+    };
+    std::fs::create_dir_all(dir).map_err(io)?;
+    let mut names: Vec<PathBuf> = std::fs::read_dir(dir)
+        .map_err(io)?
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| {
+            p.file_name()
+                .and_then(|n| n.to_str())
+                .is_some_and(|n| n.starts_with("segment_") && n.ends_with(".json"))
+        })
+        .collect();
+    names.sort();
+    Ok(names
+        .into_iter()
+        .map(|path| {
+            let file = std::fs::read_to_string(&path)
+                .ok()
+                .and_then(|t| serde_json::from_str::<SegmentFile>(&t).ok())
+                .filter(|f| path == segment_path(dir, f.outcome.plan.index));
+            (path, file)
+        })
+        .collect())
+}
+
+/// Removes the file `path`.
+fn remove(path: &Path) -> Result<(), IdentifyError> {
+    std::fs::remove_file(path).map_err(|source| IdentifyError::Io {
+        path: path.to_path_buf(),
+        source,
+    })
+}
+
 /// What opening a store found in its directory.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
 pub struct StoreFound {
@@ -188,33 +227,11 @@ impl SegmentStore {
         resume: bool,
     ) -> Result<Self, IdentifyError> {
         let dir = out.join(SEGMENTS_DIR);
-        let io = |path: &Path| {
-            let path = path.to_path_buf();
-            move |source| IdentifyError::Io { path, source }
-        };
-        std::fs::create_dir_all(&dir).map_err(io(&dir))?;
         let inputs = inputs_fingerprint(set, settings);
         let mut kept = BTreeMap::new();
         let mut found = StoreFound::default();
-        let mut names: Vec<PathBuf> = std::fs::read_dir(&dir)
-            .map_err(io(&dir))?
-            .filter_map(|e| e.ok().map(|e| e.path()))
-            .filter(|p| {
-                p.file_name()
-                    .and_then(|n| n.to_str())
-                    .is_some_and(|n| n.starts_with("segment_") && n.ends_with(".json"))
-            })
-            .collect();
-        names.sort();
-        for path in names {
-            let file = std::fs::read_to_string(&path)
-                .ok()
-                .and_then(|t| serde_json::from_str::<SegmentFile>(&t).ok())
-                .filter(|f| {
-                    resume
-                        && f.inputs.as_deref() == Some(inputs.as_str())
-                        && path == segment_path(&dir, f.outcome.plan.index)
-                });
+        for (path, file) in segment_files(&dir)? {
+            let file = file.filter(|f| resume && f.inputs.as_deref() == Some(inputs.as_str()));
             match file {
                 Some(f) if f.outcome.error.is_none() => {
                     found.reusable += 1;
@@ -222,7 +239,7 @@ impl SegmentStore {
                 }
                 Some(_) => found.failed += 1,
                 None => {
-                    std::fs::remove_file(&path).map_err(io(&path))?;
+                    remove(&path)?;
                     found.removed += 1;
                 }
             }
@@ -295,62 +312,37 @@ impl FollowedStore {
     /// of the `n_segments` segments is kept; every other segment file is removed (a fresh
     /// run removes them all). Creates the directory.
     pub fn open(out: &Path, n_segments: usize, resume: bool) -> Result<Self, IdentifyError> {
-        let dir = out.join(SEGMENTS_DIR);
-        let io = |path: &Path| {
-            let path = path.to_path_buf();
-            move |source| IdentifyError::Io { path, source }
-        };
-        std::fs::create_dir_all(&dir).map_err(io(&dir))?;
         let mut kept = BTreeMap::new();
-        for entry in std::fs::read_dir(&dir).map_err(io(&dir))? {
-            let path = entry.map_err(io(&dir))?.path();
-            let name = path.file_name().and_then(|n| n.to_str()).unwrap_or("");
-            if !(name.starts_with("segment_") && name.ends_with(".json")) {
-                continue;
-            }
-            let file = std::fs::read_to_string(&path)
-                .ok()
-                .and_then(|t| serde_json::from_str::<SegmentFile>(&t).ok())
-                .filter(|f| {
-                    resume
-                        && f.inputs.is_some()
-                        && f.nuisances_in.is_some()
-                        && f.outcome.error.is_none()
-                        && f.outcome.plan.index < n_segments
-                        && path == segment_path(&dir, f.outcome.plan.index)
-                });
+        for (path, file) in segment_files(&out.join(SEGMENTS_DIR))? {
+            let file = file.filter(|f| {
+                resume
+                    && f.inputs.is_some()
+                    && f.nuisances_in.is_some()
+                    && f.outcome.error.is_none()
+                    && f.outcome.plan.index < n_segments
+            });
             match file {
                 Some(f) => {
                     kept.insert((f.outcome.plan.index, f.pilot), f);
                 }
-                None => std::fs::remove_file(&path).map_err(io(&path))?,
+                None => remove(&path)?,
             }
         }
         Ok(Self { kept })
     }
 
-    /// How many files were kept.
-    pub fn len(&self) -> usize {
-        self.kept.len()
-    }
-
-    /// Whether no file was kept.
-    pub fn is_empty(&self) -> bool {
-        self.kept.is_empty()
-    }
-
     /// The stored outcome of segment `index` (a pilot or not) whose inputs fingerprint is
-    /// `inputs` and which was fitted with `shared` (taken: asked again, it is not there).
+    /// `inputs` and which was fitted with the nuisances of fingerprint `nuisances_in`
+    /// (taken: asked again, it is not there).
     pub fn take(
         &mut self,
         index: usize,
         pilot: bool,
         inputs: &str,
-        shared: &SharedNuisances,
+        nuisances_in: &str,
     ) -> Option<SegmentFile> {
         let f = self.kept.get(&(index, pilot))?;
-        let want = nuisances_fingerprint(shared);
-        (f.inputs.as_deref() == Some(inputs) && f.nuisances_in.as_deref() == Some(want.as_str()))
+        (f.inputs.as_deref() == Some(inputs) && f.nuisances_in.as_deref() == Some(nuisances_in))
             .then(|| self.kept.remove(&(index, pilot)))
             .flatten()
     }

@@ -3,7 +3,7 @@
 //!
 //! Wayside: each sensor's axle passages lag the nominal run by `(x - x_eff)(1/v - 1/v0) -
 //! clock` ([`wayside_start`]). On board: the sleeper-passing frequency `v / l_s`
-//! ([`on_board_speed_start`]); with a clock that is a
+//! ([`sleeper_passing_hz`]); with a clock that is a
 //! position along the rail, the drift of the lag to the nominal run along the record
 //! ([`windowed_lag_start`]). [`start_values`] takes what applies.
 
@@ -57,7 +57,7 @@ pub(super) fn wayside_start(
 /// The start values `(speed factor, clock offset s)` of pass `p` (record `e`, its fitted
 /// scenario `sc`, the sensors screened in `scr` on a grid of step `h` s, samples `present`):
 /// from the wayside lags with two wayside sensors or more; without any, on board, from the
-/// sleeper frequency and the wheelset delay, then (with `on_board_clock`) the drift of the
+/// sleeper frequency, then (with `on_board_clock`) the drift of the
 /// lag along the record. Progress goes to `say`, what cannot be estimated to `warnings`.
 #[allow(clippy::too_many_arguments)]
 pub(super) fn start_values(
@@ -93,15 +93,15 @@ pub(super) fn start_values(
         // on board: the speed from the sleeper-passing frequency v / l_s (not scanned when
         // the speed is not estimated, a line's segments take the pilots', nor when the
         // stated speed is already the record's, a line's pilots take the whole record's)
-        let start = (sw.speed && settings.on_board_speed_scan)
-            .then(|| on_board_speed_start(e, active, present))
+        let sleeper = (sw.speed && settings.on_board_speed_scan)
+            .then(|| sleeper_passing_hz(e, active, present))
             .flatten();
-        if let Some(start) = start {
+        if let Some(f) = sleeper {
             let range = nuisance::SPEED_FACTOR_RANGE;
-            vf = (start.sleeper_m_s / v0).clamp(range.0, range.1);
+            vf = (f * sc.track.fastener_spacing_m / v0).clamp(range.0, range.1);
             say(&format!(
                 "pass {pass_no}: start value from the sleeper-passing frequency {:.3} Hz: speed {:.3} km/h",
-                start.sleeper_hz,
+                f,
                 sc.run.speed_kmh * vf, pass_no = p + 1
             ));
         }
@@ -196,39 +196,23 @@ fn windowed_lag_start(
     Some((vf, c, cmin))
 }
 
-/// On board: where the speed of a pass starts from, from its record alone.
-struct SpeedStart {
-    /// The sleeper-passing frequency of the sensor that shows it best, Hz, and the speed it
-    /// gives, m/s.
-    sleeper_hz: f64,
-    sleeper_m_s: f64,
-}
-
-/// On board: the speed start of the pass `e` from the sensors `active` (their samples
-/// `present`); `None` without an active sensor.
-fn on_board_speed_start(
-    e: &Experiment,
-    active: &[bool],
-    present: &[Vec<bool>],
-) -> Option<SpeedStart> {
+/// On board: the sleeper-passing frequency of the pass `e`, Hz, as the sensor among
+/// `active` (their samples `present`) that shows it best reads it (the speed starts from it
+/// times the fastener spacing); `None` without an active sensor.
+fn sleeper_passing_hz(e: &Experiment, active: &[bool], present: &[Vec<bool>]) -> Option<f64> {
     let sc = &e.scenario;
-    let ls = sc.track.fastener_spacing_m;
-    let v0 = sc.run.speed_m_s();
-    let (f, _) = e
-        .sensors
+    let f0 = sc.run.speed_m_s() / sc.track.fastener_spacing_m;
+    e.sensors
         .iter()
         .enumerate()
         .filter(|(s, _)| active[*s])
-        .map(|(s, _)| sleeper_frequency(&e.times_s, &e.values[s], &present[s], v0 / ls))
-        .max_by(|a, b| a.1.total_cmp(&b.1))?;
-    Some(SpeedStart {
-        sleeper_hz: f,
-        sleeper_m_s: f * ls,
-    })
+        .map(|(s, _)| sleeper_frequency(&e.times_s, &e.values[s], &present[s], f0))
+        .max_by(|a, b| a.1.total_cmp(&b.1))
+        .map(|(f, _)| f)
 }
 
 /// On board: the speed (m/s) of the pass `e` from its record alone, as the field method
-/// starts from it ([`on_board_speed_start`] over its on-board sensors); `None` without
+/// starts from it ([`sleeper_passing_hz`] over its on-board sensors); `None` without
 /// on-board sensors.
 pub(crate) fn on_board_speed_m_s(e: &Experiment) -> Option<f64> {
     let present: Vec<Vec<bool>> = e
@@ -237,7 +221,7 @@ pub(crate) fn on_board_speed_m_s(e: &Experiment) -> Option<f64> {
         .map(|v| v.iter().map(|x| x.is_finite()).collect())
         .collect();
     let active: Vec<bool> = e.sensors.iter().map(|s| !s.quantity.is_wayside()).collect();
-    on_board_speed_start(e, &active, &present).map(|s| s.sleeper_m_s)
+    sleeper_passing_hz(e, &active, &present).map(|f| f * e.scenario.track.fastener_spacing_m)
 }
 
 /// The frequency (Hz) within +-5 % of `f0` at which the de-meaned signal has the most power
