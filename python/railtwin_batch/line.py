@@ -2,7 +2,7 @@
 
 The work is ``railtwin identify-line``'s, placed on Dask instead of the local cores: the
 Python bindings plan the line (``railtwin.line_plan``), each pilot segment and then each
-segment is a Dask task (``railtwin.line_segment``, one call into Rust that releases the GIL),
+segment (the pilots' again, with the combined nuisances) is a Dask task (``railtwin.line_segment``, one call into Rust that releases the GIL),
 the pilots' nuisances are combined (``railtwin.line_combine``) and the outcomes stitched and
 written by the same Rust code as the CLI's (``railtwin.line_stitch``: fasteners.csv,
 segments.csv, summary.json). A segment whose fit fails, whose task raises or whose worker is
@@ -202,7 +202,7 @@ def run_line(experiment: str, out_dir: Optional[Path], settings: Optional[dict] 
              plan: Optional[dict] = None, resume: bool = True) -> LineRun:
     """Identifies the line of ``experiment`` on Dask (an in-process LocalCluster of
     ``n_workers`` processes x ``threads_per_worker`` threads, the cluster at ``scheduler``,
-    or ``client``): the pilots, the pass's nuisances, every other segment, the stitched map
+    or ``client``): the pilots, the pass's nuisances, every segment, the stitched map
     (written to ``out_dir`` when given). ``model_threads``: the model's threads in each
     LocalCluster worker (RAYON_NUM_THREADS; default 1: a worker fits one segment at a time,
     its Jacobian in one chunk; the map does not depend on it). ``plan``: ``railtwin.line_plan(experiment, **settings)`` if already made. ``settings``: ``segment_m``, ``overlap_m``,
@@ -250,19 +250,16 @@ def run_line(experiment: str, out_dir: Optional[Path], settings: Optional[dict] 
                                           disable=not progress, position=0))
             fbar = bars.enter_context(tqdm(total=plan["fasteners"], desc="fasteners (all)",
                                            unit="fastener", disable=not progress, position=1))
-            # a pilot's fit is its segment's
-            for j in pilots:
-                bar.update()
-                fbar.update(plans[j]["core_fasteners"])
-            # the longest fits first: the workers end together
-            order = sorted((j for j in range(len(plans)) if j not in pilots),
-                           key=lambda j: -plans[j]["core_fasteners"])
+            # every segment with the combined nuisances, the pilots' again (a pilot's
+            # supports move with its own nuisances); the longest fits first: the workers
+            # end together
+            order = sorted(range(len(plans)), key=lambda j: -plans[j]["core_fasteners"])
             outcomes = _gather(client, experiment, plans, order, shared, False, kw, bar,
                                _writer(log, progress), workers, fbar, live=progress,
                                store=store)
-            outcomes += pilot_outcomes
         t3 = time.perf_counter()
-    result = railtwin.line_stitch(experiment, shared, pilots, outcomes, time.perf_counter() - t0,
+    result = railtwin.line_stitch(experiment, shared, pilot_outcomes, outcomes,
+                                  time.perf_counter() - t0,
                                   out_dir=None if out_dir is None else str(out_dir),
                                   false_alarm_rate_per_km=kw.get("false_alarm_rate_per_km"))
     return LineRun(result=result, workers=workers, startup_s=t1 - t0, pilots_s=t2 - t1,

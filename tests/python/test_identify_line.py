@@ -75,7 +75,7 @@ def _batch(*args, cwd=None):
 
 def test_dask_equals_the_cli(line20, cli_map, tmp_path):
     """Two Dask workers fit the segments that the CLI fits on its threads, through the same
-    Rust function with the same inputs (the pilot's outcome is its segment's in both), so
+    Rust function with the same inputs (the pilot, then both segments with its nuisances), so
     the map is the same to the last bit: fasteners.csv (every value written in full,
     shortest round-trip form) is byte-identical, and so are the segments' rows and the
     summary but for the wall times."""
@@ -101,11 +101,14 @@ def test_dask_equals_the_cli(line20, cli_map, tmp_path):
     assert dj["pilot_segments"] == [1]
     # the map: whole line and a zoom on the detection
     assert (dask_out / "map.png").stat().st_size > 10_000
-    # the pilot's fit is its segment's: one pilot, one other segment
+    # one pilot, then each segment once (the pilot's again, with the pass's nuisances)
     lines = d.stderr.splitlines()
     assert sum(line.startswith("pilot 1 ") for line in lines) == 1, d.stderr
     assert sum(line.startswith("segment 0 ") for line in lines) == 1, d.stderr
-    assert not any(line.startswith("segment 1 ") for line in lines), d.stderr
+    assert sum(line.startswith("segment 1 ") for line in lines) == 1, d.stderr
+    assert dj["forward_runs"] == sum(int(r["forward_runs"]) for r in ds) + sum(
+        o["forward_runs"] for o in
+        (json.loads(p.read_text())["outcome"] for p in (dask_out / "segments").glob("pilot_*")))
 
 
 def _without_wall(rows):
@@ -116,8 +119,8 @@ def _without_wall(rows):
 
 def test_a_killed_cli_run_resumes_where_it_was(line20, railtwin_cli, cli_map, tmp_path):
     """`railtwin identify-line` is killed (SIGKILL: nothing of it runs after) once the pilot
-    has ended and while the other segment is being fitted. Restarted, it says that it
-    resumes, takes the pilot from DIR/segments instead of fitting it, fits the other segment
+    has ended and while the segments are being fitted. Restarted, it says that it
+    resumes, takes the pilot from DIR/segments instead of fitting it, fits both segments
     with the pass's nuisances combined from the stored pilot, and gives the map of the
     uninterrupted run byte for byte (fasteners.csv; segments.csv but for the wall times)."""
     import signal
@@ -127,23 +130,24 @@ def test_a_killed_cli_run_resumes_where_it_was(line20, railtwin_cli, cli_map, tm
     cmd = [railtwin_cli, "identify-line", "--experiment", str(line20), "--out", str(out),
            *SEG, "--pilot-segments", "1", "--no-plots", "--jobs", "1"]
     run = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    pilot_file = out / "segments" / "segment_0001.json"
+    pilot_file = out / "segments" / "pilot_0001.json"
     t0 = time.monotonic()
     while not pilot_file.exists() and run.poll() is None and time.monotonic() - t0 < 600:
         time.sleep(0.05)
     run.send_signal(signal.SIGKILL)
     run.wait()
     assert pilot_file.exists()
-    # killed mid-run: the other segment and the map were not written
-    assert not (out / "segments" / "segment_0000.json").exists()
+    # killed mid-run: the segments and the map were not written
+    assert not list((out / "segments").glob("segment_*.json"))
     assert not (out / "fasteners.csv").exists()
     r = subprocess.run(cmd, capture_output=True, text=True, timeout=900)
     assert r.returncode == 0, r.stderr
     assert "resuming: 1 segment done by an earlier run of the same inputs" in r.stderr, r.stderr
     lines = r.stderr.splitlines()
     assert sum("pilot 1 (" in x and x.endswith("(reused)") for x in lines) == 1, r.stderr
-    assert sum("segment 0 (" in x and "detection(s)" in x and not x.endswith("(reused)")
-               for x in lines) == 1, r.stderr
+    for j in (0, 1):
+        assert sum(f"segment {j} (" in x and "detection(s)" in x and not x.endswith("(reused)")
+                   for x in lines) == 1, r.stderr
     assert (out / "fasteners.csv").read_bytes() == (cli_map / "fasteners.csv").read_bytes()
     assert _without_wall(_rows(out / "segments.csv")) == \
         _without_wall(_rows(cli_map / "segments.csv"))
@@ -165,28 +169,29 @@ def test_the_store_keeps_only_segments_of_the_same_inputs(line20, cli_map, tmp_p
     moved = tmp_path / "moved"
     shutil.copytree(line20.parent, moved)
     store = railtwin.LineStore(str(out), str(moved / "experiment.toml"), **kw)
-    assert store.found == {"reusable": 2, "failed": 0, "removed": 0}
+    assert store.found == {"reusable": 3, "failed": 0, "removed": 0}
     assert store.take(0, plan["start"]) is None  # fitted with the pilot's nuisances
+    assert store.take(1, plan["start"]) is None  # the pilot's segment: the same
     pilot = store.take(1, plan["start"], pilot=True)
-    stored = json.loads((out / "segments" / "segment_0001.json").read_text())
+    stored = json.loads((out / "segments" / "pilot_0001.json").read_text())
     assert pilot == stored["outcome"] and stored["pilot"] is True
     assert store.take(1, plan["start"], pilot=True) is None  # taken once
     other = railtwin.LineStore(str(out), str(line20), segment_m=12.0, pilot_segments=1)
-    assert other.found == {"reusable": 0, "failed": 0, "removed": 2}
+    assert other.found == {"reusable": 0, "failed": 0, "removed": 3}
     assert list((out / "segments").iterdir()) == []
     # a fresh run (--fresh) removes the files of the same inputs too
     shutil.copytree(cli_map / "segments", out / "segments", dirs_exist_ok=True)
     fresh = railtwin.LineStore(str(out), str(line20), resume=False, **kw)
-    assert fresh.found == {"reusable": 0, "failed": 0, "removed": 2}
+    assert fresh.found == {"reusable": 0, "failed": 0, "removed": 3}
     assert fresh.take(1, plan["start"], pilot=True) is None
 
 
 def test_a_dask_run_resumes_and_survives_a_killed_worker(line20, cli_map, tmp_path):
-    """A run stopped after its pilot (the pilot's file in DIR/segments, the segment's not:
+    """A run stopped after its pilot (the pilot's file in DIR/segments, the segments' not:
     copied from the CLI's run of the same inputs) is resumed on a LocalCluster of two worker
-    processes: the pilot is reused, not fitted; the worker fitting the remaining segment is
-    killed (SIGKILL) in the middle of its fit, Dask runs the task again on a live worker, and
-    the map is the uninterrupted CLI's, byte for byte."""
+    processes: the pilot is reused, not fitted; a worker fitting a segment is killed
+    (SIGKILL) in the middle of its fit, Dask runs the task again on a live worker, and the
+    map is the uninterrupted CLI's, byte for byte."""
     import shutil
     import signal
     import threading
@@ -196,10 +201,11 @@ def test_a_dask_run_resumes_and_survives_a_killed_worker(line20, cli_map, tmp_pa
 
     out = tmp_path / "dask"
     (out / "segments").mkdir(parents=True)
-    stored = sorted((cli_map / "segments").glob("segment_*.json"))
-    assert [p.name for p in stored] == ["segment_0000.json", "segment_0001.json"], stored
+    stored = sorted((cli_map / "segments").glob("*.json"))
+    assert [p.name for p in stored] == \
+        ["pilot_0001.json", "segment_0000.json", "segment_0001.json"], stored
     pilot = [p for p in stored if json.loads(p.read_text())["pilot"]]
-    assert [p.name for p in pilot] == ["segment_0001.json"], stored
+    assert [p.name for p in pilot] == ["pilot_0001.json"], stored
     shutil.copy(pilot[0], out / "segments")
     kw = {"segment_m": 10.0, "pilot_segments": 1}
     killed = {}
@@ -225,12 +231,13 @@ def test_a_dask_run_resumes_and_survives_a_killed_worker(line20, cli_map, tmp_pa
         run = batch_line.run_line(str(line20), out, kw, client=client, log=logs.append)
         killer.join()
     assert "pid" in killed, logs
-    # segment 0 came back from another worker process than the killed one
-    assert not run.workers[0].endswith(f":{killed['pid']}"), (run.workers, killed)
+    # both segments came back from other worker processes than the killed one
+    for j in (0, 1):
+        assert not run.workers[j].endswith(f":{killed['pid']}"), (run.workers, killed)
     assert not any("FAILED" in x for x in logs), logs
     assert any(x.startswith("resuming: 1 segment(s) done by an earlier run") for x in logs), logs
     assert [x.startswith("pilot 1 (") and x.endswith("(reused)") for x in logs[1:]] == \
-        [True, False], logs
+        [True, False, False], logs
     assert (out / "fasteners.csv").read_bytes() == (cli_map / "fasteners.csv").read_bytes()
 
 
@@ -279,7 +286,7 @@ def test_two_passes_are_fused(line20, pass2, cli_map, fused_map):
     assert truth2 == truth1
     assert r.returncode == 0, r.stderr
     assert "fused 2 passes" in r.stdout, r.stdout
-    assert "resuming: 2 segments done by an earlier run" in r.stderr, r.stderr
+    assert "resuming: 3 segments done by an earlier run" in r.stderr, r.stderr
     assert (out / "pass_1" / "fasteners.csv").read_bytes() == (cli_map / "fasteners.csv").read_bytes()
     passes = _rows(out / "passes.csv")
     assert [p["pass"] for p in passes] == ["1", "2"]
@@ -317,7 +324,7 @@ def test_dask_fuses_passes_as_the_cli(line20, pass2, fused_map, tmp_path):
     d = _batch(line20, pass2, "--out", out, *SEG, "--pilot-segments", "1", "--no-plots")
     assert d.returncode == 0, d.stderr
     assert "fused 2 passes" in d.stdout, d.stdout
-    assert d.stderr.count("(reused)") == 4, d.stderr
+    assert d.stderr.count("(reused)") == 6, d.stderr
     for name in ("fasteners.csv", "pass_1/fasteners.csv", "pass_2/fasteners.csv"):
         assert (out / name).read_bytes() == (cli_out / name).read_bytes(), name
     assert [p["pass"] for p in _rows(out / "passes.csv")] == ["1", "2"]
@@ -342,7 +349,7 @@ def test_passes_of_other_segments_are_not_fused(line20, pass2, fused_map, tmp_pa
             shutil.copytree(cli_out / f"pass_{k}" / "segments", out / "segments")
             logs = []
             run = batch_line.run_line(str(exp), out, kw, client=client, log=logs.append)
-            assert sum(x.endswith("(reused)") for x in logs) == 2, logs
+            assert sum(x.endswith("(reused)") for x in logs) == 3, logs
             results.append(run.result)
     exps = [str(line20), str(pass2)]
     fused = railtwin.line_fuse(exps, results, 0.0, **kw)
@@ -505,7 +512,7 @@ def test_bindings_line_errors_and_failed_outcomes(line20):
     assert failed["healthy_scatter"] != failed["healthy_scatter"]  # NaN
     with pytest.raises(railtwin.RunError, match="the pilot segment 1 .* failed: lost"):
         railtwin.line_combine(line20, plan["start"], [failed])
-    r = railtwin.line_stitch(line20, plan["start"], plan["pilots"], [failed], 3.0)
+    r = railtwin.line_stitch(line20, plan["start"], [], [failed], 3.0)
     assert r["segments"][0]["healthy_scatter"] != r["segments"][0]["healthy_scatter"]
     assert r["wall_s"] == 3.0 and r["fasteners"] == []
     assert r["warnings"][0].startswith("segment 1 (")

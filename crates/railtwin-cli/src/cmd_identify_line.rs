@@ -106,8 +106,10 @@ Outputs (DIR):
                   standard deviations, totals, warnings
   map.png         support along the line (km) with its +-2 std band and the detections
   detection_*.png support within 15 m of each detection
-  segments/       each finished segment (segment_NNNN.json), written as it ends: run the
-                  same command again after a stop and it resumes (--fresh: from nothing)
+  segments/       each finished segment (segment_NNNN.json; a pilot's fit, which gives
+                  the pass's nuisances before its segment is fitted again with them:
+                  pilot_NNNN.json), written as it ends: run the same command again after a
+                  stop and it resumes (--fresh: from nothing)
 
 Several passes of the same line (--experiment repeated: other trains, speeds, days): each
 pass is mapped into DIR/pass_K with its own nuisances, and DIR holds the fused map (each
@@ -213,7 +215,6 @@ impl LineObserver for Bars {
             pb.finish_and_clear();
             self.multi.remove(&pb);
         }
-        // a pilot's fit is its segment's
         self.ended(o.summary_line(pilot));
     }
 
@@ -313,6 +314,12 @@ fn map_pass(
 ) -> Result<LineResult, CliError> {
     let plans = line::plan(set, settings).map_err(cli_error)?;
     crate::outputs::check_dir("--out", out)?;
+    // the pilots' fits, then every segment
+    let n_pilots = if line::needs_pilots(set, settings) {
+        settings.pilot_segments.min(plans.len())
+    } else {
+        0
+    };
     eprintln!(
         "{}: {} fasteners from {} to {} m in {} of {:.1} m{}",
         set.path.display(),
@@ -321,18 +328,15 @@ fn map_pass(
         set.search.x_max_m,
         count(plans.len(), "segment"),
         plans.first().map_or(0.0, |p| p.core_to_m - p.core_from_m),
-        if line::needs_pilots(set, settings) {
-            format!(
-                "; the pass's nuisances from {} pilot segment(s)",
-                settings.pilot_segments.min(plans.len())
-            )
+        if n_pilots > 0 {
+            format!("; the pass's nuisances from {n_pilots} pilot segment(s)")
         } else {
             String::new()
         }
     );
     let store = SegmentStore::open(out, set, settings, !args.fresh).map_err(cli_error)?;
     announce_store(&store);
-    let bars = Bars::new(plans.len());
+    let bars = Bars::new(n_pilots + plans.len());
     let opts = Options::from_set(set);
     let r = pool.install(|| line::identify_line_cached(set, &opts, settings, &bars, Some(&store)));
     bars.all.finish_and_clear();

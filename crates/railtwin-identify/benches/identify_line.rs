@@ -265,11 +265,8 @@ fn run_line(
 /// one core, its Jacobian in one chunk, so these are seconds of one core).
 fn time_breakdown(r: &LineResult) {
     let stats = |pilot: bool| {
-        let s: Vec<&SegmentOutcome> = r
-            .segments
-            .iter()
-            .filter(|s| r.pilot_segments.contains(&s.plan.index) == pilot && s.error.is_none())
-            .collect();
+        let fits = if pilot { &r.pilot_fits } else { &r.segments };
+        let s: Vec<&SegmentOutcome> = fits.iter().filter(|s| s.error.is_none()).collect();
         let n = s.len().max(1) as f64;
         let sum = |f: &dyn Fn(&SegmentOutcome) -> f64| s.iter().map(|o| f(o)).sum::<f64>();
         (
@@ -290,7 +287,12 @@ fn time_breakdown(r: &LineResult) {
     }
     // wall_s ~ a runs + b columns over the segments
     let (mut s11, mut s12, mut s22, mut y1, mut y2) = (0.0, 0.0, 0.0, 0.0, 0.0);
-    for o in r.segments.iter().filter(|s| s.error.is_none()) {
+    for o in r
+        .segments
+        .iter()
+        .chain(&r.pilot_fits)
+        .filter(|s| s.error.is_none())
+    {
         let (x1, x2) = (o.forward_runs as f64, o.sensitivity_columns as f64);
         s11 += x1 * x1;
         s12 += x1 * x2;
@@ -302,12 +304,7 @@ fn time_breakdown(r: &LineResult) {
     if det > 0.0 {
         let a = (y1 * s22 - y2 * s12) / det;
         let b = (s11 * y2 - s12 * y1) / det;
-        let runs: f64 = r.segments.iter().map(|s| s.forward_runs as f64).sum();
-        let cols: f64 = r
-            .segments
-            .iter()
-            .map(|s| s.sensitivity_columns as f64)
-            .sum();
+        let (runs, cols) = (r.forward_runs as f64, r.sensitivity_columns as f64);
         eprintln!(
             "  where the time goes: {a:.3} s per forward run, {b:.3} s per sensitivity column (least squares over the segments): runs {:.0} %, columns {:.0} % of the fits' time",
             100.0 * a * runs / (a * runs + b * cols),

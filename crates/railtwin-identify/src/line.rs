@@ -18,7 +18,12 @@
 //! offsets, the nominal fastener stiffness and damping) are the same along the line. They
 //! are estimated once, by the field method on `pilot_segments` segments spread along the
 //! line, combined (inverse-variance weighted means), and applied to every segment, which
-//! then fits its fasteners and its own clock offset. The record's time axis maps to
+//! then fits its fasteners and its own clock offset. The pilots' segments are fitted again
+//! with the combined nuisances, like every other: a pilot's supports, fitted with its own
+//! nuisances, move with them as a block (a pilot's car body 10 % heavier than the pass's
+//! moved its supports by about 0.05), and the map's supports must all rest on the same
+//! nuisances (passes compared fastener by fastener, campaign against campaign, would
+//! otherwise see a pilot's segment change). The record's time axis maps to
 //! positions through the pass's speed, first taken from the whole record (the
 //! sleeper-passing frequency) and then from the pilots; a speed error of 1e-4 moves a
 //! segment 1 km down the line by 0.1 m, and the segment's clock (a shift along the rail on
@@ -383,7 +388,14 @@ pub struct LineResult {
     /// The pass's nuisances (shared by the segments) with their standard deviations.
     pub nuisances: Vec<NuisanceEstimate>,
     pub pilot_segments: Vec<usize>,
+    /// Every segment's fit with the pass's nuisances (one per segment; a pilot's segment
+    /// fitted again with the combined nuisances, like the others).
     pub segments: Vec<SegmentOutcome>,
+    /// The pilots' fits (each with its own estimates of the pass's nuisances), which gave
+    /// `nuisances`; their supports are not in the map (they move with the pilot's own
+    /// nuisances: a pilot's car body 10 % heavier moves its supports by about 0.05).
+    #[serde(default)]
+    pub pilot_fits: Vec<SegmentOutcome>,
     pub false_alarm_rate: f64,
     /// The rate the line was tested at, what it is per, and the threshold (None: not
     /// stated by the caller of [`stitch`], see [`LineResult::with_test`]).
@@ -1042,15 +1054,18 @@ pub fn adequacy_warnings(segments: &[SegmentOutcome]) -> Vec<String> {
     out
 }
 
-/// Stitches the segments' outcomes into the line's map (one per segment, the pilots'
-/// among them; of two for the same segment the first is kept, with a warning).
+/// Stitches the segments' outcomes (one per segment, each fitted with the pass's
+/// nuisances `shared`; of two for the same segment the first is kept, with a warning) into
+/// the line's map; `pilot_fits` are the pilots' fits that gave `shared` (kept in the
+/// result, not in the map).
 pub fn stitch(
     set: &ExperimentSet,
     shared: &SharedNuisances,
-    pilots: Vec<usize>,
+    mut pilot_fits: Vec<SegmentOutcome>,
     mut segments: Vec<SegmentOutcome>,
     wall_s: f64,
 ) -> LineResult {
+    pilot_fits.sort_by_key(|s| s.plan.index);
     segments.sort_by_key(|s| s.plan.index);
     let mut warnings = Vec::new();
     let n_given = segments.len();
@@ -1099,10 +1114,19 @@ pub fn stitch(
         detections,
         length_m,
         nuisances: shared.estimates.clone(),
-        pilot_segments: pilots,
-        forward_runs: segments.iter().map(|s| s.forward_runs).sum(),
-        sensitivity_columns: segments.iter().map(|s| s.sensitivity_columns).sum(),
+        pilot_segments: pilot_fits.iter().map(|s| s.plan.index).collect(),
+        forward_runs: segments
+            .iter()
+            .chain(&pilot_fits)
+            .map(|s| s.forward_runs)
+            .sum(),
+        sensitivity_columns: segments
+            .iter()
+            .chain(&pilot_fits)
+            .map(|s| s.sensitivity_columns)
+            .sum(),
         segments,
+        pilot_fits,
         false_alarm_rate: set.search.field.false_alarm_rate,
         test: None,
         wall_s,
@@ -1183,7 +1207,7 @@ pub struct Quiet;
 impl LineObserver for Quiet {}
 
 /// Identifies the line of `set` on this machine's cores (rayon): the pilots, then every
-/// other segment, then the map (a pilot's outcome is its segment's).
+/// segment with their combined nuisances (the pilots' segments again), then the map.
 pub fn identify_line(
     set: &ExperimentSet,
     opts: &Options,
@@ -1233,15 +1257,17 @@ pub fn identify_line_cached(
             .collect();
         shared = combine_pilots_checked(set, &shared, &pilot_outcomes)?;
     }
-    // a pilot's fit is its segment's (its fasteners fitted with its own nuisances)
-    let mut segments: Vec<SegmentOutcome> = plans
-        .par_iter()
-        .filter(|p| !pilots.contains(&p.index))
-        .map(|p| fit(p, &shared, false))
-        .collect();
-    segments.extend(pilot_outcomes);
-    let mut r =
-        stitch(set, &shared, pilots, segments, t0.elapsed().as_secs_f64()).with_test(set, settings);
+    // every segment with the combined nuisances, the pilots' too: a pilot's supports, fitted
+    // with its own nuisances, move with them as a block
+    let segments: Vec<SegmentOutcome> = plans.par_iter().map(|p| fit(p, &shared, false)).collect();
+    let mut r = stitch(
+        set,
+        &shared,
+        pilot_outcomes,
+        segments,
+        t0.elapsed().as_secs_f64(),
+    )
+    .with_test(set, settings);
     let unsaved = unsaved.into_inner().unwrap_or_default();
     if !unsaved.is_empty() {
         r.warnings.push(format!(

@@ -6,13 +6,15 @@
 //! [`FollowSettings::poll_s`]. The pilots are the first segments
 //! ([`PilotPlacement::First`]): they are fitted once the record covers them (and the
 //! [`line::SPEED_RECORD_S`] of record around their middle that the pass's speed is first
-//! taken from), the pass's nuisances are combined from them, and every other segment is
-//! fitted once the record has a sample after its last one ([`line::segment_data_end_s`]:
+//! taken from), the pass's nuisances are combined from them, and every segment (the pilots'
+//! again, with the combined nuisances, as in batch) is fitted once the record has a sample
+//! after its last one ([`line::segment_data_end_s`]:
 //! its span, the vehicle's length and the guards beyond). A segment's data are then those
 //! of the finished record, so that the map of the finished record is, bit for bit, the batch
 //! map with the same pilot placement (`railtwin identify-line --pilots first`).
 //!
-//! Each finished segment is written at once: `segments/segment_NNNN.json` (its outcome, the
+//! Each finished segment is written at once: `segments/segment_NNNN.json` (a pilot's fit:
+//! `pilot_NNNN.json`; its outcome, the
 //! wall time its data arrived and its result was written, s since the start) and the map so
 //! far, fasteners.csv (rewritten whole through a temporary file). The record has ended when
 //! the marker `<measurements file>.end` exists or it has not grown for
@@ -240,6 +242,7 @@ pub fn follow_line(
     let mut start: Option<SharedNuisances> = None;
     let mut shared: Option<SharedNuisances> = None;
     let mut started = vec![false; n];
+    let mut pilot_started = vec![false; n];
     let mut arrived: Vec<Option<f64>> = vec![None; n];
     let mut outcomes: BTreeMap<usize, SegmentOutcome> = BTreeMap::new();
     let mut pilot_outcomes: Vec<SegmentOutcome> = Vec::new();
@@ -279,14 +282,14 @@ pub fn follow_line(
                 }
             }
             if let (Some(p), Some(s), None) = (&pilots, &start, &shared) {
-                let todo = p.iter().any(|&j| !started[j]);
+                let todo = p.iter().any(|&j| !pilot_started[j]);
                 if todo
                     && p.iter()
                         .all(|&j| covers(line::segment_data_end_s(&set, &plans[j], s)))
                 {
                     for &j in p {
                         arrived[j].get_or_insert(now_s);
-                        started[j] = true;
+                        pilot_started[j] = true;
                         running += 1;
                         let end_s = line::segment_data_end_s(&set, &plans[j], s);
                         let job = Job::new(&set, settings, &plans[j], s, true, end_s);
@@ -297,11 +300,11 @@ pub fn follow_line(
                     shared = Some(s.clone());
                 }
             }
-            // the other segments, once the pass's nuisances are known and the record covers
-            // them
-            if let (Some(sh), Some(p)) = (&shared, &pilots) {
+            // every segment (the pilots' again), once the pass's nuisances are known and the
+            // record covers it
+            if let Some(sh) = &shared {
                 for j in 0..n {
-                    if started[j] || p.contains(&j) {
+                    if started[j] {
                         continue;
                     }
                     let end_s = line::segment_data_end_s(&set, &plans[j], sh);
@@ -339,10 +342,6 @@ pub fn follow_line(
                     observer.done(&o, pilot);
                 }
                 let j = o.plan.index;
-                if pilot {
-                    pilot_outcomes.push(o.clone());
-                }
-                outcomes.insert(j, o);
                 let written_s = t0.elapsed().as_secs_f64();
                 let data_arrived_s = arrived[j].unwrap_or(written_s);
                 let f = FollowedSegment {
@@ -358,7 +357,7 @@ pub fn follow_line(
                     line_store::write_segment(
                         &seg_dir,
                         &SegmentFile {
-                            outcome: outcomes[&j].clone(),
+                            outcome: o.clone(),
                             pilot,
                             inputs: Some(inputs),
                             nuisances_in: Some(nuisances_in),
@@ -369,6 +368,11 @@ pub fn follow_line(
                     )?;
                 }
                 timing.push(f);
+                if pilot {
+                    pilot_outcomes.push(o);
+                } else {
+                    outcomes.insert(j, o);
+                }
                 // the pilots' nuisances once every pilot is in
                 if shared.is_none() {
                     if let (Some(p), Some(st)) = (&pilots, &start) {
@@ -377,14 +381,24 @@ pub fn follow_line(
                         }
                     }
                 }
+                // (a pilot's segment from its pilot's fit until it is fitted again)
+                let so_far_segments = outcomes
+                    .values()
+                    .chain(
+                        pilot_outcomes
+                            .iter()
+                            .filter(|o| !outcomes.contains_key(&o.plan.index)),
+                    )
+                    .cloned()
+                    .collect();
                 let so_far = line::stitch(
                     &set,
                     shared
                         .as_ref()
                         .or(start.as_ref())
                         .expect("started after the start"),
-                    pilots.clone().unwrap_or_default(),
-                    outcomes.values().cloned().collect(),
+                    pilot_outcomes.clone(),
+                    so_far_segments,
                     written_s,
                 );
                 crate::synth::write_atomic(
@@ -409,7 +423,7 @@ pub fn follow_line(
     let r = line::stitch(
         &set,
         &shared,
-        pilots.unwrap_or_default(),
+        pilot_outcomes,
         outcomes.into_values().collect(),
         t0.elapsed().as_secs_f64(),
     )

@@ -2,7 +2,9 @@
 //! reboot, a lost machine) resumes where it was instead of starting again from nothing.
 //!
 //! Each segment's outcome is written, the moment its fit ends, to
-//! `DIR/segments/segment_NNNN.json` (through a temporary file: a file is whole or absent).
+//! `DIR/segments/segment_NNNN.json`, and a pilot's fit of it (with the pass's nuisances; the
+//! segment is then fitted again with the combined ones) to `DIR/segments/pilot_NNNN.json`
+//! (through a temporary file: a file is whole or absent).
 //! The file carries two fingerprints (SHA-256):
 //! - `inputs`: of everything the line's fit depends on: the loaded experiment (scenario,
 //!   sensors, every measured value, the search range, the nuisance switches), the line's
@@ -40,7 +42,7 @@ use crate::line::{LineSettings, SegmentCache, SegmentOutcome, SharedNuisances};
 /// The directory of the segment files within a line's output directory.
 pub const SEGMENTS_DIR: &str = "segments";
 
-/// `segments/segment_NNNN.json`.
+/// `segments/segment_NNNN.json` (or `pilot_NNNN.json`).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct SegmentFile {
     pub outcome: SegmentOutcome,
@@ -63,9 +65,11 @@ pub struct SegmentFile {
     pub lag_s: Option<f64>,
 }
 
-/// The path of segment `index`'s file in the segment directory `dir`.
-pub fn segment_path(dir: &Path, index: usize) -> PathBuf {
-    dir.join(format!("segment_{index:04}.json"))
+/// The path of segment `index`'s file in the segment directory `dir` (`pilot`: of its
+/// pilot's fit).
+pub fn segment_path(dir: &Path, index: usize, pilot: bool) -> PathBuf {
+    let kind = if pilot { "pilot" } else { "segment" };
+    dir.join(format!("{kind}_{index:04}.json"))
 }
 
 /// Writes `file` to its place in `dir` (whole or not at all).
@@ -73,7 +77,7 @@ pub fn write_segment(dir: &Path, file: &SegmentFile) -> Result<(), IdentifyError
     let j = file.outcome.plan.index;
     let text = serde_json::to_string_pretty(file)
         .map_err(|e| IdentifyError::Solver(format!("cannot encode segment {j}: {e}")))?;
-    crate::synth::write_atomic(&segment_path(dir, j), text.as_bytes())
+    crate::synth::write_atomic(&segment_path(dir, j, file.pilot), text.as_bytes())
 }
 
 /// SHA-256 (hex) of the `Debug` text of `parts`, fed to the hash as it is formatted (a
@@ -168,9 +172,9 @@ fn segment_files(dir: &Path) -> Result<Vec<(PathBuf, Option<SegmentFile>)>, Iden
         .map_err(io)?
         .filter_map(|e| e.ok().map(|e| e.path()))
         .filter(|p| {
-            p.file_name()
-                .and_then(|n| n.to_str())
-                .is_some_and(|n| n.starts_with("segment_") && n.ends_with(".json"))
+            p.file_name().and_then(|n| n.to_str()).is_some_and(|n| {
+                (n.starts_with("segment_") || n.starts_with("pilot_")) && n.ends_with(".json")
+            })
         })
         .collect();
     names.sort();
@@ -180,7 +184,7 @@ fn segment_files(dir: &Path) -> Result<Vec<(PathBuf, Option<SegmentFile>)>, Iden
             let file = std::fs::read_to_string(&path)
                 .ok()
                 .and_then(|t| serde_json::from_str::<SegmentFile>(&t).ok())
-                .filter(|f| path == segment_path(dir, f.outcome.plan.index));
+                .filter(|f| path == segment_path(dir, f.outcome.plan.index, f.pilot));
             (path, file)
         })
         .collect())

@@ -521,14 +521,27 @@ fn a_growing_record_is_mapped_as_it_arrives() {
             s.lag_s
         );
         assert!(
-            out.join(format!("segments/segment_{:04}.json", s.index))
-                .exists(),
-            "segment {} written",
-            s.index
+            line_store::segment_path(&out.join("segments"), s.index, s.pilot).exists(),
+            "segment {} (pilot {}) written",
+            s.index,
+            s.pilot
         );
     }
     assert!(f.by_marker, "the record ended by its marker");
-    assert_eq!(f.segments.len(), 2);
+    // the pilot's fit, then both segments with its nuisances
+    let fits = |f: &line_follow::FollowResult| {
+        let mut v: Vec<(usize, bool, bool)> = f
+            .segments
+            .iter()
+            .map(|s| (s.index, s.pilot, s.reused))
+            .collect();
+        v.sort();
+        v
+    };
+    assert_eq!(
+        fits(&f),
+        vec![(0, false, false), (0, true, false), (1, false, false)]
+    );
     report(&f.line);
     check(&f.line, &case.failed, &case.data);
     // the batch map of the finished record
@@ -543,18 +556,22 @@ fn a_growing_record_is_mapped_as_it_arrives() {
     );
     assert_eq!(f.line.nuisances, batch.nuisances);
 
-    // Stopped after the pilot (segment 0): the files a killed run leaves (segment files are
-    // written whole or not at all; its fasteners.csv may be there or not). Started again
-    // on the finished record, the run takes the pilot from its file and fits segment 1
-    // only, and the map is the uninterrupted run's.
-    std::fs::remove_file(out.join("segments/segment_0001.json")).unwrap();
+    // Stopped after the pilot (on segment 0): the files a killed run leaves (segment files
+    // are written whole or not at all; its fasteners.csv may be there or not). Started
+    // again on the finished record, the run takes the pilot's fit from its file and fits
+    // both segments, and the map is the uninterrupted run's.
+    for j in [0, 1] {
+        std::fs::remove_file(line_store::segment_path(&out.join("segments"), j, false)).unwrap();
+    }
     std::fs::remove_file(out.join("fasteners.csv")).unwrap();
     let counted = Counted::default();
     let again = follow(&counted);
-    let reused: Vec<(usize, bool)> = again.segments.iter().map(|s| (s.index, s.reused)).collect();
-    assert_eq!(reused, vec![(0, true), (1, false)]);
+    assert_eq!(
+        fits(&again),
+        vec![(0, false, false), (0, true, true), (1, false, false)]
+    );
     assert_eq!(counted.reused.load(std::sync::atomic::Ordering::SeqCst), 1);
-    assert_eq!(counted.fitted.load(std::sync::atomic::Ordering::SeqCst), 1);
+    assert_eq!(counted.fitted.load(std::sync::atomic::Ordering::SeqCst), 2);
     assert_eq!(
         std::fs::read_to_string(out.join("fasteners.csv")).unwrap(),
         followed,

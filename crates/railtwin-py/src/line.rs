@@ -240,23 +240,25 @@ pub fn line_combine<'py>(
     to_py(py, "the nuisances", &shared)
 }
 
-/// The line's map from every segment's outcome (`line_segment` or `line_failed_segment`,
-/// any order; a pilot's outcome is its segment's, and of two for the same segment the first
-/// is kept, with a warning): a dict of `railtwin identify-line`'s result (`fasteners`, `detections`,
-/// `length_m`, `detections_per_100m`, `nuisances`, `pilot_segments`, `segments`,
+/// The line's map from every segment's outcome (`line_segment(..., pilot=False)` with
+/// `shared`, the pilots' segments too, or `line_failed_segment`; any order; of two for the
+/// same segment the first is kept, with a warning) and the pilots' outcomes that gave
+/// `shared` (`pilot_outcomes`: kept in the result's `pilot_fits`, not in the map): a dict of
+/// `railtwin identify-line`'s result (`fasteners`, `detections`, `length_m`,
+/// `detections_per_100m`, `nuisances`, `pilot_segments`, `segments`, `pilot_fits`,
 /// `false_alarm_rate`, `forward_runs`, `sensitivity_columns`, `wall_s`, `warnings`: one
 /// for each failed segment). With `out_dir`, also writes fasteners.csv, segments.csv and
 /// summary.json there as the CLI does (each file whole or not at all).
 /// `false_alarm_rate_per_km`: the rate the segments were tested at (`line_segment`'s),
 /// stated in the result's `test` with the threshold (None: the file's per-line rate).
 #[pyfunction]
-#[pyo3(signature = (experiment, shared, pilots, outcomes, wall_s, out_dir = None, false_alarm_rate_per_km = None))]
+#[pyo3(signature = (experiment, shared, pilot_outcomes, outcomes, wall_s, out_dir = None, false_alarm_rate_per_km = None))]
 #[allow(clippy::too_many_arguments)]
 pub fn line_stitch<'py>(
     py: Python<'py>,
     experiment: PathBuf,
     shared: &Bound<'py, PyAny>,
-    pilots: Vec<usize>,
+    pilot_outcomes: &Bound<'py, PyAny>,
     outcomes: &Bound<'py, PyAny>,
     wall_s: f64,
     out_dir: Option<PathBuf>,
@@ -264,6 +266,7 @@ pub fn line_stitch<'py>(
 ) -> PyResult<Bound<'py, PyAny>> {
     let shared: SharedNuisances = from_py(py, "shared", shared)?;
     let outcomes: Vec<SegmentOutcome> = from_py(py, "outcomes", outcomes)?;
+    let pilots: Vec<SegmentOutcome> = from_py(py, "pilot_outcomes", pilot_outcomes)?;
     let settings = LineSettings {
         false_alarm_rate_per_km,
         ..LineSettings::default()
