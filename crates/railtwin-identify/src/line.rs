@@ -918,16 +918,20 @@ pub fn pilot_indices(n_segments: usize, n: usize) -> Vec<usize> {
 
 /// The pass's nuisances from the pilots' estimates: for each nuisance, the
 /// inverse-variance weighted mean of the pilots that estimated it, its standard deviation
-/// `1 / sqrt(sum 1/std^2)`; what no pilot estimated keeps its value in `start`.
+/// `1 / sqrt(sum 1/std^2)`; what no pilot estimated keeps its value in `start`. The pilots
+/// are taken in the order of their segments, whatever the order given (the order they
+/// finished in), so that the sums are the same to the last bit.
 pub fn combine_pilots(
     set: &ExperimentSet,
     start: &SharedNuisances,
     pilots: &[SegmentOutcome],
 ) -> SharedNuisances {
+    let mut pilots: Vec<&SegmentOutcome> = pilots.iter().collect();
+    pilots.sort_by_key(|p| p.plan.index);
     let e = &set.experiments[0];
     let mut out = start.clone();
     let mut names: Vec<String> = Vec::new();
-    for p in pilots {
+    for p in &pilots {
         for n in &p.nuisances {
             if !names.contains(&n.name) {
                 names.push(n.name.clone());

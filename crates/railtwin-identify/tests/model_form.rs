@@ -54,6 +54,12 @@ struct Case<'a> {
     data_physics: bool,
     /// The on-board vehicle factors (wheelset mass, Hertz constant) estimated too.
     vehicle: bool,
+    /// The data's vehicle in the fit (its primary suspension, bogie and wheelset masses and
+    /// Hertz constant; the car body stays a nuisance), else the nominal one.
+    data_vehicle: bool,
+    /// Elements per fastener spacing of the fit's rail with the data's physics (the data
+    /// have 8).
+    fit_elements: u32,
 }
 
 /// The fraction of fasteners whose true support lies within two standard deviations of the
@@ -93,7 +99,20 @@ fn run(c: &Case) -> (IdentifyResult, Coverage) {
             let t = &mut e.scenario.track;
             t.rail_beam = RailBeamTheory::Timoshenko;
             t.pad_length_m = 0.156;
-            t.elements_per_spacing = 4;
+            t.elements_per_spacing = c.fit_elements;
+        }
+    }
+    if c.data_vehicle {
+        // the factors the data were made with
+        let mf = FieldEffects::default().with_model_form_error();
+        for e in &mut set.experiments {
+            let v = &mut e.scenario.vehicle;
+            v.primary_stiffness_n_per_m *= mf.primary_stiffness_factor;
+            v.primary_damping_n_s_per_m *= mf.primary_damping_factor;
+            v.bogie_mass_kg *= mf.bogie_mass_factor;
+            v.bogie_pitch_inertia_kg_m2 *= mf.bogie_mass_factor;
+            v.wheelset_mass_kg *= mf.wheelset_mass_factor;
+            e.scenario.contact.hertz_constant_n_per_m1_5 *= mf.hertz_factor;
         }
     }
     set.search.field.switches.wheelset_mass = c.vehicle;
@@ -281,6 +300,8 @@ impl Case<'static> {
             on_board,
             data_physics: false,
             vehicle: false,
+            data_vehicle: false,
+            fit_elements: 4,
         }
     }
 }
@@ -333,6 +354,32 @@ fn the_data_physics_in_the_fit_explain_the_data() {
 #[ignore = "not met: the vehicle factors go to their bounds (see the doc comment)"]
 fn on_board_the_data_physics_in_the_fit_explain_the_data() {
     data_physics_explain(true);
+}
+
+/// On board with the data's rail, pads, mesh (8 elements per spacing) and vehicle in the
+/// fit (only the car body, speed, clock, gains, offsets and nominal fasteners estimated, as
+/// always): the data's physics less their noise, healthy scatter and recorder, so the
+/// adequacy report must say the model explains the data (misfit about 1, no significant
+/// discrepancy term, residuals not structured), and the failures are found within 0.1 with
+/// the absolute coverage. Met (seed 1, 456 s): explained, detections reliable, misfit
+/// ratios 0.59-1.17, no discrepancy term significant (force 2.6, acceleration 2.9,
+/// deflection 0.03 x their noise, limit 4), 0.589 / 0.782, coverage 1.000, the mesh rounds
+/// settled (1.7 % at the fifth).
+/// Each difference left out shows in the report by name: with the fit's rail on 4
+/// elements (355 s) the accelerations' residuals are structured (lag-1 0.54, 0.59, limit
+/// 0.50; the failures 0.603 / 0.809, coverage 1.000, no discrepancy term significant);
+/// with the nominal vehicle as well (below) the contact force's discrepancy term is 5.9 x
+/// its noise.
+#[test]
+#[ignore = "acceptance: about 8 minutes per fit"]
+fn on_board_the_data_physics_and_vehicle_in_the_fit_explain_the_data() {
+    let case = |seed| Case {
+        data_physics: true,
+        data_vehicle: true,
+        fit_elements: 8,
+        ..Case::paper(seed, &FAILED, true)
+    };
+    failure_seeds(case, true, explained);
 }
 
 /// On board with the data's rail and pads in the fit and the nominal vehicle (its factors

@@ -200,13 +200,18 @@ fn windowed_lag_start(
 /// `active` (their samples `present`) that shows it best reads it (the speed starts from it
 /// times the fastener spacing); `None` without an active sensor.
 fn sleeper_passing_hz(e: &Experiment, active: &[bool], present: &[Vec<bool>]) -> Option<f64> {
+    use rayon::prelude::*;
     let sc = &e.scenario;
     let f0 = sc.run.speed_m_s() / sc.track.fastener_spacing_m;
-    e.sensors
-        .iter()
-        .enumerate()
-        .filter(|(s, _)| active[*s])
-        .map(|(s, _)| sleeper_frequency(&e.times_s, &e.values[s], &present[s], f0))
+    // the sensors' scans in parallel (a line's whole record is scanned before any fit can
+    // start); collected in order, so the choice is that of a scan in sequence
+    let scans: Vec<(f64, f64)> = (0..e.sensors.len())
+        .into_par_iter()
+        .filter(|&s| active[s])
+        .map(|s| sleeper_frequency(&e.times_s, &e.values[s], &present[s], f0))
+        .collect();
+    scans
+        .into_iter()
         .max_by(|a, b| a.1.total_cmp(&b.1))
         .map(|(f, _)| f)
 }
