@@ -592,6 +592,47 @@ fn a_growing_record_is_mapped_as_it_arrives() {
     assert_ne!(fp(&set), before, "a row within the segment's data");
 }
 
+/// The pass's nuisances are the same whatever order the pilots finished in (a followed
+/// record's or a Dask run's): three pilots' car body estimates (equal weights) whose sums in
+/// segment order and in reverse differ in the last bit combine to the segment order's mean,
+/// given either way.
+#[test]
+fn pilots_combine_alike_in_any_order() {
+    let case = two_segments();
+    let plans = line::plan(&case.set, &case.settings).unwrap();
+    let (_, start) = line::pilots_start(&case.set, &case.settings, plans.len());
+    let m = case.set.experiments[0].scenario.vehicle.carbody_mass_kg;
+    let values = [m / 3.0, m / 7.0, m / 11.0];
+    // the chosen values do take the order into account
+    assert_ne!(
+        (values[0] + values[1]) + values[2],
+        (values[2] + values[1]) + values[0]
+    );
+    let pilot = |k: usize| {
+        let mut plan = plans[k % plans.len()].clone();
+        plan.index = k;
+        line::SegmentOutcome {
+            nuisances: vec![railtwin_identify::result::NuisanceEstimate {
+                name: "carbody_mass_kg".into(),
+                experiment: None,
+                value: values[k],
+                std: 1.0,
+                nominal: m,
+                unit: "kg".into(),
+            }],
+            ..line::SegmentOutcome::empty(&plan)
+        }
+    };
+    let in_order: Vec<_> = (0..3).map(pilot).collect();
+    let reversed: Vec<_> = (0..3).rev().map(pilot).collect();
+    let a = line::combine_pilots(&case.set, &start, &in_order);
+    let b = line::combine_pilots(&case.set, &start, &reversed);
+    let want = ((values[0] + values[1]) + values[2]) / 3.0 / m;
+    assert_eq!(a.carbody_mass_factor, want);
+    assert_eq!(b.carbody_mass_factor, want);
+    assert_eq!(a, b);
+}
+
 /// Counts the segments a line run fits and those it takes from an earlier run.
 #[derive(Default)]
 struct Counted {

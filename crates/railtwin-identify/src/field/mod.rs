@@ -198,14 +198,18 @@ pub fn identify_field(
         ));
         let w = wts.fit(&rows);
         let max_iters = opts.max_iterations.min(12);
-        let round_iters;
-        (theta, round_iters) = fit(
+        let (round_iters, at_optimum);
+        (theta, round_iters, at_optimum) = fit(
             &model, &lay, &target, &w, &priors, &theta, &frozen, max_iters, rounds,
         )?;
         iterations += round_iters;
         // the Jacobian at the optimum (support columns from within REUSE_SUPPORT of it: the
-        // covariance and the test need them only to first order)
-        let (pred, jac) = model.jacobian_reusing(&theta, &frozen)?;
+        // covariance and the test need them only to first order), as the fit's last step
+        // left it when it ended there
+        let (pred, jac) = match at_optimum {
+            Some(pj) => pj,
+            None => model.jacobian_reusing(&theta, &frozen)?,
+        };
         wts.update(passes, &rows, &(&pred - &target), settings.huber);
         let cov = covariance(&jac, &wts.covariance(&rows), &priors)?;
         let (zt, pt) = (&mut z[..n_test], &mut p_fail[..n_test]);

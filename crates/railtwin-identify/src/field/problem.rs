@@ -239,8 +239,11 @@ impl FieldModel<'_> {
 /// One round's fit: the data `target` (rows of `model`) with the weights `w` and the
 /// `priors`, from `theta0` within the layout's bounds, at most `max_iters` iterations of
 /// projected Levenberg-Marquardt (cost tolerance 1e-5). The support columns are reused
-/// from and left in `frozen`. Returns the best parameters and the iterations; an error if
-/// a parameter came out non-finite (named, with the `round`).
+/// from and left in `frozen`. Returns the best parameters, the iterations, and the
+/// prediction and Jacobian at them when the last evaluation of the fit was there (the
+/// solver's last accepted step computes them: what [`FieldModel::jacobian_reusing`] would
+/// give at them again, bit for bit, with `frozen` as left); an error if a parameter came out
+/// non-finite (named, with the `round`).
 #[allow(clippy::too_many_arguments)]
 pub(super) fn fit(
     model: &FieldModel,
@@ -252,7 +255,7 @@ pub(super) fn fit(
     frozen: &Frozen,
     max_iters: u64,
     round: u32,
-) -> Result<(DVector<f64>, u64), IdentifyError> {
+) -> Result<Fitted, IdentifyError> {
     let problem = FieldProblem {
         model,
         measured: target,
@@ -281,8 +284,16 @@ pub(super) fn fit(
     }
     let problem = res.problem.problem.expect("problem returned");
     *frozen.borrow_mut() = problem.frozen.borrow_mut().take();
-    Ok((theta, iters))
+    let at_theta = match problem.cache.borrow_mut().take() {
+        Some((t, p, Some(j))) if t == theta => Some((p, j)),
+        _ => None,
+    };
+    Ok((theta, iters, at_theta))
 }
+
+/// What [`fit`] gives: the parameters, the iterations, and the prediction and Jacobian at
+/// the parameters if the fit's last evaluation was there.
+pub(super) type Fitted = (DVector<f64>, u64, Option<(DVector<f64>, DMatrix<f64>)>);
 
 /// The covariance of the estimates: the inverse of the information `J^T W^2 J` (`w`: the
 /// covariance weights per row) plus the priors' `1 / sd^2` (Cholesky, else the
