@@ -205,15 +205,16 @@ def line_combine(
 def line_stitch(
     experiment: PathLike,
     shared: Mapping[str, Any],
-    pilots: Sequence[int],
+    pilot_outcomes: Sequence[Mapping[str, Any]],
     outcomes: Sequence[Mapping[str, Any]],
     wall_s: float,
     out_dir: Optional[PathLike] = None,
     false_alarm_rate_per_km: Optional[float] = None,
 ) -> dict[str, Any]:
     """The line's map (`railtwin identify-line`'s result) from every segment's outcome
-    (the pilots' among them: a pilot's outcome is its segment's); with `out_dir`, also
-    writes fasteners.csv, segments.csv and summary.json there."""
+    fitted with `shared` (the pilots' segments too) and the pilots' outcomes that gave
+    `shared` (kept in `pilot_fits`, not in the map); with `out_dir`, also writes
+    fasteners.csv, segments.csv and summary.json there."""
 
 def line_fuse(
     experiments: Sequence[PathLike],
