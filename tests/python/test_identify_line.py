@@ -355,6 +355,10 @@ def test_passes_of_other_segments_are_not_fused(line20, pass2, fused_map, tmp_pa
     fused = railtwin.line_fuse(exps, results, 0.0, **kw)
     assert [f["x_m"] for f in fused["fasteners"] if f.get("z") is not None
             and f["z"] > fused["test"]["z_threshold"]] == [50.2]
+    # the fused map's work is its passes' work, their pilots' fits included
+    for key in ("forward_runs", "sensitivity_columns"):
+        assert fused[key] == sum(r[key] for r in results), key
+        assert fused[key] > sum(s[key] for r in results for s in r["segments"]), key
     moved = copy.deepcopy(results)
     moved[1]["segments"][0]["plan"]["core_from_m"] += 0.625
     with pytest.raises(railtwin.BadInputError) as e:

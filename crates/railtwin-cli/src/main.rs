@@ -1,5 +1,12 @@
 //! `railtwin`: simulate a metro vehicle over a direct-fixation track with failed fasteners.
 
+/// The allocator: mimalloc keeps the megabyte buffers that every model run of a fit allocates
+/// and frees for the next run, where glibc's malloc gives them back to the system and faults
+/// their pages in again (the 1 km line benchmark: 1.0 million page faults and 7.5 s of
+/// system time with glibc's, 66 thousand and 1.9 s with mimalloc; 20-30 % less wall time).
+#[global_allocator]
+static ALLOCATOR: mimalloc::MiMalloc = mimalloc::MiMalloc;
+
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};

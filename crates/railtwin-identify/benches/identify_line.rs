@@ -22,6 +22,11 @@
 //! drops the sensors' declared `offset_sd` (the data's file declares each zero within 1 %
 //! of the signal's peak), so that every offset is free.
 
+/// The command line's allocator (see its `main.rs`), so that the benchmark times what a
+/// user's run takes.
+#[global_allocator]
+static ALLOCATOR: mimalloc::MiMalloc = mimalloc::MiMalloc;
+
 use std::time::Instant;
 
 use railtwin_identify::line::{self, LineObserver, LineResult, LineSettings, SegmentOutcome};

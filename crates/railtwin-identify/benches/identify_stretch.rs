@@ -14,6 +14,11 @@
 //! vehicle, fitted with the paper's model; target 90 s) and a 90 m on-board pass of one
 //! wheelset (speed 1.5 % off, car body +20 %, a 4-element rail; target 120 s).
 
+/// The command line's allocator (see its `main.rs`), so that the benchmark times what a
+/// user's run takes.
+#[global_allocator]
+static ALLOCATOR: mimalloc::MiMalloc = mimalloc::MiMalloc;
+
 use std::time::Instant;
 
 use railtwin_identify::experiment::{Method, Quantity, Sensor};

@@ -1257,13 +1257,21 @@ pub fn identify_line_cached(
     if !pilots.is_empty() {
         pilot_outcomes = pilots
             .par_iter()
+            .with_max_len(1)
             .map(|&j| fit(&plans[j], &shared, true))
             .collect();
         shared = combine_pilots_checked(set, &shared, &pilot_outcomes)?;
     }
     // every segment with the combined nuisances, the pilots' too: a pilot's supports, fitted
     // with its own nuisances, move with them as a block
-    let segments: Vec<SegmentOutcome> = plans.par_iter().map(|p| fit(p, &shared, false)).collect();
+    // one segment per task (`with_max_len(1)`): rayon's default splits of a slice hand each
+    // core a block of segments, and a core that finishes its block early idles while the
+    // other still has several to fit
+    let segments: Vec<SegmentOutcome> = plans
+        .par_iter()
+        .with_max_len(1)
+        .map(|p| fit(p, &shared, false))
+        .collect();
     let mut r = stitch(
         set,
         &shared,

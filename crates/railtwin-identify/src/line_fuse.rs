@@ -69,7 +69,8 @@ pub fn check_same_line(sets: &[&ExperimentSet]) -> Result<(), IdentifyError> {
 /// The fused map of `passes` (each pass's map of the line of `set`, mapped with
 /// `settings`): see the module. The result is a line map like a pass's (fasteners.csv,
 /// segments.csv, summary.json; each segment's runs, columns and wall time summed over the
-/// passes; its nuisances those of every pass, each with its pass index).
+/// passes; its nuisances those of every pass, each with its pass index; the line's runs and
+/// columns those of the passes' segment and pilot fits).
 pub fn fuse(
     set: &ExperimentSet,
     settings: &LineSettings,
@@ -211,6 +212,10 @@ pub fn fuse(
         ..line::stated(set)
     };
     let mut r = line::stitch(set, &shared, Vec::new(), segments, wall_s).with_test(set, settings);
+    // the work of the passes' pilot fits too (kept apart from their segments')
+    let pilot_fits = || passes.iter().flat_map(|m| &m.pilot_fits);
+    r.forward_runs += pilot_fits().map(|s| s.forward_runs).sum::<u64>();
+    r.sensitivity_columns += pilot_fits().map(|s| s.sensitivity_columns).sum::<u64>();
     r.warnings.splice(0..0, warnings);
     Ok(r)
 }
@@ -237,7 +242,11 @@ pub fn passes_csv(sets: &[&ExperimentSet], maps: &[LineResult]) -> String {
             m.detections.len(),
             median,
             m.segments.iter().filter(|s| s.error.is_some()).count(),
-            m.segments.iter().map(|s| s.wall_s).sum::<f64>(),
+            m.segments
+                .iter()
+                .chain(&m.pilot_fits)
+                .map(|s| s.wall_s)
+                .sum::<f64>(),
             m.wall_s
         );
     }

@@ -236,6 +236,15 @@ where
             let dx = &x1 - &x;
             // predicted decrease of the linear model: -(g.dx + 0.5 dx^T H dx)
             let predicted = -(g.dot(&dx) + 0.5 * dx.dot(&(&h * &dx)));
+            // the linear model promises a decrease below the cost tolerance: a step that
+            // achieved it would end the fit by its small gain, and the steps of a larger
+            // damping promise less still, so the fit ends here without running the model
+            // (near an optimum the cost's own rounding, as the contact iterations leave it,
+            // can reject a dozen such trials in a row)
+            if predicted >= 0.0 && predicted <= self.cost_tolerance * cost {
+                self.converged = Some("predicted decrease below tolerance");
+                return Ok((state.param(x).jacobian(jac).residuals(r).cost(cost), None));
+            }
             let r1 = problem.apply(&x1)?;
             let cost1 = 0.5 * r1.norm_squared();
             let rho = if predicted > 0.0 {
@@ -319,5 +328,65 @@ mod tests {
             (&g - &want).amax()
         );
         assert_eq!(g, g.transpose());
+    }
+
+    /// A linear least-squares problem (3 equations, 2 unknowns, inconsistent) whose cost
+    /// carries a rounding-like ripple of 1e-5 of its value, as a model with iterative
+    /// contact leaves it; evaluations are counted.
+    struct Rippled {
+        applies: std::cell::Cell<u32>,
+    }
+
+    impl Rippled {
+        const A: [[f64; 2]; 3] = [[1.0, 0.0], [0.0, 1.0], [1.0, 1.0]];
+        const B: [f64; 3] = [1.0, 2.0, 4.0];
+    }
+
+    impl Operator for Rippled {
+        type Param = DVector<f64>;
+        type Output = DVector<f64>;
+        fn apply(&self, x: &DVector<f64>) -> Result<DVector<f64>, Error> {
+            self.applies.set(self.applies.get() + 1);
+            let ripple = 1.0 + 1e-5 * (1e9 * (x[0] + 2.0 * x[1])).sin();
+            Ok(DVector::from_fn(3, |i, _| {
+                (Self::A[i][0] * x[0] + Self::A[i][1] * x[1] - Self::B[i]) * ripple
+            }))
+        }
+    }
+
+    impl Jacobian for Rippled {
+        type Param = DVector<f64>;
+        type Jacobian = DMatrix<f64>;
+        fn jacobian(&self, _: &DVector<f64>) -> Result<DMatrix<f64>, Error> {
+            Ok(DMatrix::from_fn(3, 2, |i, j| Self::A[i][j]))
+        }
+    }
+
+    /// Near the optimum the linear model promises less than the cost tolerance: the fit
+    /// ends there without the dozen model runs of trials that the ripple would reject, at
+    /// the least-squares solution (normal equations: x = (4/3, 7/3)).
+    #[test]
+    fn the_fit_ends_when_the_model_promises_less_than_the_tolerance() {
+        let problem = Rippled {
+            applies: std::cell::Cell::new(0),
+        };
+        let mut solver = ProjectedLevenbergMarquardt::with_bounds(vec![(-10.0, 10.0); 2]);
+        solver.cost_tolerance = 1e-5;
+        let res = argmin::core::Executor::new(problem, solver)
+            .configure(|s| s.param(DVector::zeros(2)).max_iters(50))
+            .run()
+            .expect("fits");
+        let x = best_param(res.state()).expect("a result");
+        assert!(
+            (x[0] - 4.0 / 3.0).abs() < 1e-3 && (x[1] - 7.0 / 3.0).abs() < 1e-3,
+            "{x}"
+        );
+        // one per accepted step and one at the start; a rejected trial costs one more
+        let iters = res.state().get_iter() as u32;
+        let applies = res.problem.problem.expect("kept").applies.get();
+        assert!(
+            applies <= iters + 2,
+            "{applies} evaluations in {iters} iterations"
+        );
     }
 }
