@@ -8,7 +8,8 @@
 //! step on the others solves `(H + lambda diag(H)) dx = -g` with `H = J^T J`, `g = J^T r`
 //! (Marquardt's scaling). A trial is accepted when the actual decrease of
 //! `0.5 |r|^2` is a positive fraction of the decrease the linear model predicts for the
-//! projected step; lambda then shrinks by 3, else grows by 4 and the step is retried.
+//! projected step; lambda then shrinks by 3, else grows by 4 and the step is retried. A
+//! trial whose predicted decrease is below the cost tolerance ends the fit unrun.
 
 use std::cell::RefCell;
 
