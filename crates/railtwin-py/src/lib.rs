@@ -12,10 +12,8 @@
 
 use std::path::{Path, PathBuf};
 
-/// The allocator of the extension module's own allocations: mimalloc keeps the megabyte buffers that every model run of a fit allocates
-/// and frees for the next run, where glibc's malloc gives them back to the system and faults
-/// their pages in again (the 1 km line benchmark: 1.0 million page faults and 7.5 s of
-/// system time with glibc's, 66 thousand and 1.9 s with mimalloc; 20-30 % less wall time).
+/// The command line's allocator (see its `main.rs`) for the module's own allocations: the
+/// fits it runs allocate and free megabyte buffers at every model run.
 #[global_allocator]
 static ALLOCATOR: mimalloc::MiMalloc = mimalloc::MiMalloc;
 
