@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="railtwin" guid="{9ef7a054-faa3-8ded-2424-eb3f7217bc6e}" description="Metro vehicle (10 DOF) on a direct-fixation track with failed rail fasteners: Euler-Bernoulli rail of Hermite elements on discrete fasteners, Hertz contact, Newmark-beta (Wang, Mao &amp; Hu 2015, corrected as in docs/model.md)" version="0.1.0" generationTool="railtwin-fmu (generated from fmu/src/variables.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="railtwin" guid="{8afb0a77-a08e-c8e4-f7d1-19f1954d749b}" description="Metro vehicle (10 DOF) on a direct-fixation track with failed rail fasteners: Euler-Bernoulli rail of Hermite elements on discrete fasteners, Hertz contact, Newmark-beta (Wang, Mao &amp; Hu 2015, corrected as in docs/model.md)" version="0.1.0" generationTool="railtwin-fmu (generated from fmu/src/variables.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="railtwin" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -3402,6 +3402,9 @@
     </ScalarVariable>
     <ScalarVariable name="track.pad_length_m" valueReference="1115" description="Rail pad length along the rail, 0 .. track.fastener_spacing_m: each fastener&apos;s stiffness and damping spread uniformly over it (0 = point fasteners, the paper&apos;s model)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rail_profile_interpolation" valueReference="1116" description="How the points of rail_profile_file are read between them: 0 = linearly, 1 = through the natural cubic spline that passes through them (slope and curvature continuous; for measured profiles, whose linear reading puts a kink at every point). 1 needs a rail_profile_file" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

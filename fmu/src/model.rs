@@ -125,11 +125,32 @@ impl RailtwinModel {
             Some(a) => scenario_from(&self.values, a),
             None => scenario_from_values(&self.values),
         }?;
+        let cubic = table()
+            .vars
+            .iter()
+            .find(|v| matches!(v.binding, Binding::ProfileInterpolation))
+            .is_some_and(|v| self.values[v.vr as usize] != 0.0);
+        if cubic && self.profile_file.is_empty() {
+            return Err(
+                "rail_profile_interpolation = 1 reads the points of rail_profile_file, and no \
+                 rail_profile_file is given: give one, or leave rail_profile_interpolation at 0"
+                    .into(),
+            );
+        }
         if !self.profile_file.is_empty() {
             let path = &self.profile_file;
             let bytes = std::fs::read(path)
                 .map_err(|e| format!("rail_profile_file: cannot read {path}: {e}"))?;
             sc.set_profile_csv(&bytes, path)
+                .map(|()| {
+                    if let Some(irr) = sc.irregularity.as_mut() {
+                        irr.interpolation = if cubic {
+                            railtwin_model::Interpolation::Cubic
+                        } else {
+                            railtwin_model::Interpolation::Linear
+                        };
+                    }
+                })
                 .and_then(|()| sc.validate())
                 .map_err(|e| format!("rail_profile_file: {e}"))?;
         }
@@ -253,6 +274,7 @@ pub fn scenario_from(values: &[f64], arrays: &Arrays) -> Result<Scenario, String
             | Binding::SensorX(_)
             | Binding::Irregularity(_)
             | Binding::ProfileFile
+            | Binding::ProfileInterpolation
             | Binding::Output(_) => {}
         }
     }

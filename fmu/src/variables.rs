@@ -156,6 +156,9 @@ pub enum Binding {
     Irregularity(usize),
     /// `rail_profile_file`: path of a rail profile CSV (String parameter).
     ProfileFile,
+    /// `rail_profile_interpolation`: how the file's points are read (Integer parameter,
+    /// 0 = linear, 1 = cubic), applied with the file.
+    ProfileInterpolation,
     /// A model output.
     Output(Output),
 }
@@ -913,6 +916,23 @@ fn build() -> Table {
         track.pad_length_m,
         nonneg
     );
+    // --- how the profile file's points are read (last, for the same reason) ---
+    b.push(
+        "rail_profile_interpolation".into(),
+        VarType::Integer,
+        Causality::Parameter,
+        Variability::Fixed,
+        Some(Initial::Exact),
+        Some(0.0),
+        (Some(0.0), Some(1.0)),
+        None,
+        "How the points of rail_profile_file are read between them: 0 = linearly, 1 = through \
+         the natural cubic spline that passes through them (slope and curvature continuous; \
+         for measured profiles, whose linear reading puts a kink at every point). 1 needs a \
+         rail_profile_file"
+            .into(),
+        Binding::ProfileInterpolation,
+    );
 
     let by_name = b.vars.iter().map(|v| (v.name.clone(), v.vr)).collect();
     let guid = guid_of(&b.vars);
@@ -970,6 +990,7 @@ fn binding_tag(b: &Binding) -> String {
         Binding::SensorX(i) => format!("sensor {i}"),
         Binding::Irregularity(j) => format!("irregularity {j}"),
         Binding::ProfileFile => "profile file".into(),
+        Binding::ProfileInterpolation => "profile interpolation".into(),
         Binding::Output(o) => format!("{o:?}"),
     }
 }

@@ -195,16 +195,20 @@ def test_synthesize_with_model_form_error_equals_railtwin_synth(railtwin_cli, tm
     (tmp_path / "sc.toml").write_text(sc.to_toml())
     railtwin.synthesize(sc, out=tmp_path / "py", failed=[(46.45, 0.6)], wayside_every=4, from_m=45.2,
                         to_m=48.95, seed=2, model_form_error=True, wheelset_mass_factor=1.1,
-                        spectrum="german-low", profile_noise_m=5e-5, profile_shift_m=0.05)
+                        spectrum="german-low", profile_noise_m=5e-5, profile_shift_m=0.05,
+                        profile_interpolation="cubic")
     subprocess.run([railtwin_cli, "synth", "--scenario", str(tmp_path / "sc.toml"), "--failed", "46.45:0.6",
                     "--wayside-every", "4", "--from", "45.2", "--to", "48.95", "--seed", "2",
                     "--model-form-error", "--wheelset-mass-factor", "1.1", "--spectrum", "german-low",
                     "--profile-noise-m", "5e-5", "--profile-shift-m", "0.05",
+                    "--profile-interpolation", "cubic",
                     "--out", str(tmp_path / "cli")], check=True, capture_output=True)
     for f in ["measurements.csv", "experiment.toml", "truth.json"]:
         assert (tmp_path / "py" / f).read_text() == (tmp_path / "cli" / f).read_text(), f
     # the data are not the paper's model: the experiment file keeps the paper's rail
     assert "timoshenko" not in (tmp_path / "py" / "experiment.toml").read_text()
+    # and reads the given profile's points as asked
+    assert 'interpolation = "cubic"' in (tmp_path / "py" / "experiment.toml").read_text()
 
 
 @pytest.mark.parametrize("kwargs, words", [
@@ -218,6 +222,8 @@ def test_synthesize_with_model_form_error_equals_railtwin_synth(railtwin_cli, tm
     (dict(wayside_every=5, dead=["nope"]), ["--dead: no sensor column 'nope'"]),
     (dict(wayside_every=5, data_rail_beam="rubber"), ["data_rail_beam", "rubber"]),
     (dict(wayside_every=5, spectrum="bumpy"), ["spectrum", "unknown spectrum", "german-low"]),
+    (dict(wayside_every=5, profile_interpolation="quadratic"),
+     ["profile_interpolation", "quadratic", "linear, cubic"]),
 ])
 def test_bad_synthesize_arguments_raise(kwargs, words):
     with pytest.raises(railtwin.BadInputError) as e:

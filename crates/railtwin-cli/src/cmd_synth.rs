@@ -201,6 +201,16 @@ pub struct SynthArgs {
         help_heading = "Field effects (the data differ from the model written to experiment.toml)"
     )]
     pub profile_shift_m: Option<f64>,
+    /// How the fit reads the profile's points: linear (the default) or cubic (the natural
+    /// cubic spline through them; `interpolation` of the experiment file's
+    /// `[irregularity]`). Given, a generated profile goes to the fit as points every 0.25 m
+    /// even without the errors above.
+    #[arg(
+        long,
+        value_name = "HOW",
+        help_heading = "Field effects (the data differ from the model written to experiment.toml)"
+    )]
+    pub profile_interpolation: Option<railtwin_model::Interpolation>,
     /// Beam elements per fastener spacing of the data's rail (the experiment file keeps the
     /// scenario's mesh).
     #[arg(
@@ -480,13 +490,14 @@ fn field_effects(
     )? {
         pe.shift_m = v;
     }
+    pe.reading = args.profile_interpolation;
     if !pe.is_none() {
         match &sc.irregularity {
             None => {
                 return Err(CliError::BadFile {
                     path: PathBuf::from("command line"),
-                    message: "--profile-noise-m/--profile-short-wave-error/--profile-shift-m: \
-                              the data have no rail profile: give --spectrum NAME or a \
+                    message: "--profile-noise-m/--profile-short-wave-error/--profile-shift-m/\
+                              --profile-interpolation: the data have no rail profile: give --spectrum NAME or a \
                               scenario with [irregularity]"
                         .into(),
                 })

@@ -216,6 +216,18 @@ fn profile_points(path: &Path) -> Vec<(f64, f64)> {
         .collect()
 }
 
+/// The scenario of an experiment file (its `[scenario]` table).
+fn experiment_scenario(path: &Path) -> railtwin_model::Scenario {
+    let e: toml::Table = toml::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
+    toml::from_str(&toml::to_string(&e["scenario"]).unwrap()).unwrap()
+}
+
+/// The profile a scenario's `[irregularity]` gives over its rail.
+fn rail_profile(sc: &railtwin_model::Scenario) -> railtwin_model::RailProfile {
+    let irr = sc.irregularity.as_ref().expect("a profile");
+    irr.profile(sc.track.x_start_m, sc.track.x_end_m)
+}
+
 /// `synth --line-m 10 --spectrum german-low` into `out` with the `extra` options.
 fn synth_line(d: &Path, out: &str, extra: &[&str]) {
     let mut args = vec![
@@ -261,15 +273,8 @@ fn the_profile_given_to_the_fit_has_the_errors_asked() {
         );
     }
     // the true profile, generated from the plain experiment's scenario
-    let plain: toml::Table =
-        toml::from_str(&std::fs::read_to_string(d.join("plain/experiment.toml")).unwrap()).unwrap();
-    let sc: railtwin_model::Scenario =
-        toml::from_str(&toml::to_string(&plain["scenario"]).unwrap()).unwrap();
-    let truth = sc
-        .irregularity
-        .as_ref()
-        .unwrap()
-        .profile(sc.track.x_start_m, sc.track.x_end_m);
+    let sc = experiment_scenario(&d.join("plain/experiment.toml"));
+    let truth = rail_profile(&sc);
 
     // noise: given - true is the noise, rms within 10 % (about 260 points: the rms of the
     // estimate scatters by 1/sqrt(2 n) = 4.4 %)
@@ -331,4 +336,81 @@ fn the_profile_given_to_the_fit_has_the_errors_asked() {
     assert!((r2 / 0.2 - 1.0).abs() < 0.10, "at 2 m: {r2}");
     let r10 = coef(&err, 10.0) / coef(&tru, 10.0);
     assert!(r10 < 0.01, "at 10 m: {r10}");
+}
+
+/// `--profile-interpolation cubic` alone gives the fit the true profile as points every
+/// 0.25 m, read through the cubic spline (the data unchanged); the spline of those points
+/// is closer to the true profile than their linear reading. Without a profile the option
+/// is an error naming it.
+#[test]
+fn the_profile_interpolation_gives_points_read_as_asked() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    synth_line(d, "plain", &[]);
+    synth_line(d, "cubic", &["--profile-interpolation", "cubic"]);
+    assert_eq!(
+        std::fs::read(d.join("plain/measurements.csv")).unwrap(),
+        std::fs::read(d.join("cubic/measurements.csv")).unwrap()
+    );
+    let sc = experiment_scenario(&d.join("plain/experiment.toml"));
+    let truth = rail_profile(&sc);
+    let irr = experiment_scenario(&d.join("cubic/experiment.toml"))
+        .irregularity
+        .unwrap();
+    assert_eq!(irr.interpolation, railtwin_model::Interpolation::Cubic);
+    assert!(irr.spectrum.is_none());
+    let pts = &irr.points;
+    assert!(pts.len() > 200);
+    for p in pts.windows(2) {
+        assert!((p[1][0] - p[0][0] - 0.25).abs() < 1e-9 || p[1][0] == sc.track.x_end_m);
+    }
+    for p in pts {
+        assert_eq!(p[1], truth.at(p[0]), "at x = {} m", p[0]);
+    }
+    let (x0, x1) = (sc.track.x_start_m, sc.track.x_end_m);
+    let cubic = irr.profile(x0, x1);
+    let mut lin = irr.clone();
+    lin.interpolation = railtwin_model::Interpolation::Linear;
+    let linear = lin.profile(x0, x1);
+    let rms = |p: &railtwin_model::RailProfile| {
+        let n = 4_000;
+        let s: f64 = (0..n)
+            .map(|i| {
+                let x = x0 + 1.0 + (x1 - x0 - 2.0) * f64::from(i) / f64::from(n);
+                (p.at(x) - truth.at(x)).powi(2)
+            })
+            .sum();
+        (s / f64::from(n)).sqrt()
+    };
+    let (rc, rl) = (rms(&cubic), rms(&linear));
+    assert!(rc < rl / 3.0, "cubic {rc:e} m, linear {rl:e} m");
+
+    let out = railtwin(
+        &[
+            "synth",
+            "--wayside-every",
+            "5",
+            "--profile-interpolation",
+            "cubic",
+            "--out",
+            "x",
+        ],
+        d,
+    );
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(err.contains("--profile-interpolation"), "{err}");
+    assert!(!d.join("x").exists());
+    let out = railtwin(
+        &[
+            "synth",
+            "--wayside-every",
+            "5",
+            "--profile-interpolation",
+            "spline",
+        ],
+        d,
+    );
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("linear, cubic"));
 }

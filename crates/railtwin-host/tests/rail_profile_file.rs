@@ -78,13 +78,19 @@ fn fmu_with_a_profile_file_equals_the_in_process_model() {
     std::fs::remove_file(&path).ok();
 }
 
+/// An instance of `fmu` in initialization mode (start 0, stop 1 s).
+fn in_initialization(fmu: &railtwin_host::Fmu, name: &str) -> railtwin_host::Instance {
+    let mut inst = fmu.instantiate(name).unwrap();
+    inst.setup_experiment(0.0, Some(1.0)).unwrap();
+    inst.enter_initialization_mode().unwrap();
+    inst
+}
+
 #[test]
 fn a_bad_row_is_an_error_naming_the_file_and_the_line() {
     let path = profile_file("bad", true);
     let fmu = common::open();
-    let mut inst = fmu.instantiate("bad-profile").unwrap();
-    inst.setup_experiment(0.0, Some(1.0)).unwrap();
-    inst.enter_initialization_mode().unwrap();
+    let mut inst = in_initialization(&fmu, "bad-profile");
     inst.set_string_by_name("rail_profile_file", path.to_str().unwrap())
         .unwrap();
     let e = inst.exit_initialization_mode().unwrap_err();
@@ -102,15 +108,86 @@ fn a_bad_row_is_an_error_naming_the_file_and_the_line() {
 #[test]
 fn a_missing_profile_file_is_an_error_naming_it() {
     let fmu = common::open();
-    let mut inst = fmu.instantiate("missing-profile").unwrap();
-    inst.setup_experiment(0.0, Some(1.0)).unwrap();
-    inst.enter_initialization_mode().unwrap();
+    let mut inst = in_initialization(&fmu, "missing-profile");
     inst.set_string_by_name("rail_profile_file", "/nonexistent/profile.csv")
         .unwrap();
     let e = inst.exit_initialization_mode().unwrap_err();
     let log: Vec<String> = e.log().iter().map(|m| m.message.clone()).collect();
     assert!(
         log.iter().any(|m| m.contains("/nonexistent/profile.csv")),
+        "log: {log:?}"
+    );
+}
+
+/// `rail_profile_interpolation = 1` reads the file's points through the natural cubic
+/// spline, as the in-process model does with `interpolation = "cubic"`: the same forces to
+/// 1e-12 relative, and off the linear reading's by far more (points every 0.25 m, the
+/// spacing of a recording car's, where the two readings differ).
+#[test]
+fn a_cubic_reading_of_the_file_equals_the_in_process_model() {
+    let tau = std::f64::consts::TAU;
+    let mut text = String::from("x_m,z_m\n");
+    for i in 0..=660 {
+        let x = -39.8 + 0.25 * i as f64;
+        let z = 3e-4 * (tau * x / 5.0).sin() + 5e-5 * (tau * x / 1.3 + 1.0).cos();
+        text.push_str(&format!("{x},{z:e}\n"));
+    }
+    let path = std::env::temp_dir().join(format!("railtwin-host-{}-cubic.csv", std::process::id()));
+    std::fs::write(&path, &text).unwrap();
+    let fmu = common::open();
+    let (stop, h) = (0.5, 1e-3);
+    let mut inst = common::initialized(&fmu, "cubic-profile", stop, |i| {
+        i.set_string_by_name("rail_profile_file", path.to_str().unwrap())
+            .unwrap();
+        let vr = i.vr("rail_profile_interpolation").unwrap();
+        i.set_integer(&[vr], &[1]).unwrap();
+    });
+    let vrs = common::output_vrs(&inst);
+    let mut sc = Scenario::default();
+    sc.set_profile_csv(text.as_bytes(), "profile").unwrap();
+    let mut linear = Simulation::new(&sc).unwrap();
+    sc.irregularity.as_mut().unwrap().interpolation = railtwin_model::Interpolation::Cubic;
+    let mut cubic = Simulation::new(&sc).unwrap();
+    let mut out = vec![0.0; vrs.len()];
+    let mut apart = 0.0f64;
+    for k in 0..(stop / h).round() as usize {
+        let t = k as f64 * h;
+        assert_eq!(inst.do_step(t, h).unwrap(), StepResult::Completed);
+        cubic.advance_to(t + h).unwrap();
+        linear.advance_to(t + h).unwrap();
+        inst.get_real_into(&vrs, &mut out).unwrap();
+        let (f, g) = (cubic.contact_force_n(), linear.contact_force_n());
+        for j in 0..4 {
+            assert!(
+                common::close(out[j], f[j], 1e-12),
+                "t = {} s, wheelset {}: FMU {} vs in-process cubic {}",
+                t + h,
+                j + 1,
+                out[j],
+                f[j]
+            );
+            apart = apart.max((f[j] - g[j]).abs());
+        }
+    }
+    assert!(
+        apart > 100.0,
+        "cubic and linear readings differ by only {apart} N"
+    );
+    std::fs::remove_file(&path).ok();
+}
+
+#[test]
+fn a_cubic_reading_without_a_file_is_an_error_naming_both() {
+    let fmu = common::open();
+    let mut inst = in_initialization(&fmu, "cubic-no-file");
+    let vr = inst.vr("rail_profile_interpolation").unwrap();
+    inst.set_integer(&[vr], &[1]).unwrap();
+    let e = inst.exit_initialization_mode().unwrap_err();
+    assert_eq!(e.status(), Some(3), "fmi2Error expected: {e}");
+    let log: Vec<String> = e.log().iter().map(|m| m.message.clone()).collect();
+    assert!(
+        log.iter()
+            .any(|m| m.contains("rail_profile_interpolation") && m.contains("rail_profile_file")),
         "log: {log:?}"
     );
 }

@@ -56,7 +56,7 @@ use crate::experiment::{Candidate, Experiment, ExperimentSet, Place};
 use crate::field::identify_field;
 use crate::nuisance::{self, NuisanceSwitches};
 use crate::options::Options;
-use crate::result::{Detection, FastenerEstimate, NuisanceEstimate};
+use crate::result::{BoundHit, Detection, FastenerEstimate, NuisanceEstimate};
 
 /// How a line is split.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -303,6 +303,10 @@ pub struct SegmentOutcome {
     /// The adequacy's reasons (a subset of `warnings`).
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub adequacy_reasons: Vec<String>,
+    /// The nuisances the fit left at a bound (a pilot's: the pass's nuisances that the
+    /// data do not determine).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub nuisances_at_bounds: Vec<BoundHit>,
     pub forward_runs: u64,
     pub sensitivity_columns: u64,
     /// Levenberg-Marquardt iterations over all rounds of the segment's fit.
@@ -350,6 +354,7 @@ impl SegmentOutcome {
             model_explains_data: None,
             detections_reliable: None,
             adequacy_reasons: Vec::new(),
+            nuisances_at_bounds: Vec::new(),
             forward_runs: 0,
             sensitivity_columns: 0,
             lm_iterations: 0,
@@ -798,8 +803,9 @@ pub fn segment_data_end_s(
 }
 
 /// The profile of the segment's rail `r0 .. r1` as points: a generated one is evaluated
-/// once here (not at every run of the segment), given points are cut to the rail (with one
-/// point beyond each end, so that the interpolation on the rail is unchanged). False if no
+/// once here (not at every run of the segment), given points (read through the whole
+/// line's spline when cubic: the samples of it) are cut to the rail (with one point beyond
+/// each end, so that the interpolation on the rail is unchanged). False if no
 /// two points remain (the profile is zero on this rail).
 fn clip_profile(
     irr: &mut railtwin_model::irregularity::IrregularityParams,
@@ -809,10 +815,7 @@ fn clip_profile(
     let p = irr.profile(r0, r1);
     let lo = p.x_m.partition_point(|&x| x < r0).saturating_sub(1);
     let hi = (p.x_m.partition_point(|&x| x <= r1) + 1).min(p.x_m.len());
-    irr.points = (lo..hi).map(|i| [p.x_m[i], p.z_m[i]]).collect();
-    irr.spectrum = None;
-    irr.file = None;
-    irr.amplitude_scale = 1.0;
+    irr.set_linear_points((lo..hi).map(|i| [p.x_m[i], p.z_m[i]]).collect());
     irr.points.len() >= 2
 }
 
@@ -895,6 +898,7 @@ pub fn fit_segment(
                 out.model_explains_data = Some(a.model_explains_data);
                 out.detections_reliable = Some(a.detections_reliable);
                 out.adequacy_reasons = a.reasons.clone();
+                out.nuisances_at_bounds = a.nuisances_at_bounds.clone();
             }
             out.forward_runs = r.forward_runs;
             out.sensitivity_columns = r.sensitivity_columns;
@@ -1058,6 +1062,30 @@ pub fn adequacy_warnings(segments: &[SegmentOutcome]) -> Vec<String> {
     out
 }
 
+/// The line's warning on the pass's nuisances when a pilot's fit left any at a bound:
+/// pushed as far as allowed to absorb what the model does not explain, they are not what
+/// the data determine, and every segment is fitted with them. None otherwise.
+pub fn pilot_bounds_warning(pilot_fits: &[SegmentOutcome]) -> Option<String> {
+    let hits: Vec<String> = pilot_fits
+        .iter()
+        .filter(|p| !p.nuisances_at_bounds.is_empty())
+        .map(|p| {
+            let list: Vec<String> = p
+                .nuisances_at_bounds
+                .iter()
+                .map(|h| format!("{} {:.4} (bound {})", h.name, h.value, h.bound))
+                .collect();
+            format!("pilot {}: {}", p.plan.index, list.join(", "))
+        })
+        .collect();
+    (!hits.is_empty()).then(|| {
+        format!(
+            "the pass's nuisances are not what the data determine: the pilot fits left them at their bounds ({}); every segment is fitted with them, so the map inherits what they absorbed (segments.csv, detections_reliable, says how each segment fared)",
+            hits.join("; ")
+        )
+    })
+}
+
 /// Stitches the segments' outcomes (one per segment, each fitted with the pass's
 /// nuisances `shared`; of two for the same segment the first is kept, with a warning) into
 /// the line's map; `pilot_fits` are the pilots' fits that gave `shared` (kept in the
@@ -1081,6 +1109,7 @@ pub fn stitch(
         ));
     }
     warnings.extend(adequacy_warnings(&segments));
+    warnings.extend(pilot_bounds_warning(&pilot_fits));
     let mut fasteners = Vec::new();
     let mut detections = Vec::new();
     for s in &segments {
@@ -1430,6 +1459,19 @@ mod tests {
     use super::*;
     use statrs::distribution::{ContinuousCDF, Normal};
 
+    /// Segment `index` of a line of 50 m segments from 40 m.
+    fn plan_at(index: usize) -> SegmentPlan {
+        SegmentPlan {
+            index,
+            core_from_m: 40.0 + 50.0 * index as f64,
+            core_to_m: 90.0 + 50.0 * index as f64,
+            search_from_m: 40.0 + 50.0 * index as f64,
+            search_to_m: 90.0 + 50.0 * index as f64,
+            core_fasteners: 80,
+            last: false,
+        }
+    }
+
     /// The adequacy warnings: none when every fitted segment is explained (or not fitted);
     /// the segments whose detections are not reliable named with their range and first
     /// reason, counted over the fitted ones; those where only the discrepancy terms fired
@@ -1437,15 +1479,7 @@ mod tests {
     #[test]
     fn adequacy_warnings_name_the_unreliable_segments() {
         let seg = |index: usize, explained: Option<bool>, reliable: Option<bool>| {
-            let plan = SegmentPlan {
-                index,
-                core_from_m: 40.0 + 50.0 * index as f64,
-                core_to_m: 90.0 + 50.0 * index as f64,
-                search_from_m: 40.0 + 50.0 * index as f64,
-                search_to_m: 90.0 + 50.0 * index as f64,
-                core_fasteners: 80,
-                last: false,
-            };
+            let plan = plan_at(index);
             SegmentOutcome {
                 model_explains_data: explained,
                 detections_reliable: reliable,
@@ -1479,6 +1513,28 @@ mod tests {
         );
         assert!(!w[0].contains("reason of 2"), "{}", w[0]);
         assert!(w[1].starts_with("in 1 of 4 segment(s) only the discrepancy terms fired"));
+    }
+
+    /// A pilot whose fit left a nuisance at a bound gives a line warning naming the pilot,
+    /// the nuisance, its value and the bound; pilots within their bounds give none.
+    #[test]
+    fn pilots_at_their_bounds_are_named_in_a_warning() {
+        let within = SegmentOutcome::empty(&plan_at(1));
+        assert_eq!(pilot_bounds_warning(std::slice::from_ref(&within)), None);
+        let at = SegmentOutcome {
+            nuisances_at_bounds: vec![BoundHit {
+                name: "fastener stiffness factor".into(),
+                value: 0.6,
+                bound: 0.6,
+            }],
+            ..SegmentOutcome::empty(&plan_at(4))
+        };
+        let w = pilot_bounds_warning(&[within, at]).expect("a warning");
+        assert!(
+            w.contains("pilot 4: fastener stiffness factor 0.6000 (bound 0.6)"),
+            "{w}"
+        );
+        assert!(!w.contains("pilot 1"), "{w}");
     }
 
     /// The per-km threshold is that of one km's fasteners whatever the line's length; the

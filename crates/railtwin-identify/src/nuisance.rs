@@ -219,15 +219,13 @@ fn shift_profile(sc: &mut Scenario, shift_m: f64) {
     let (x0, x1) = (sc.track.x_start_m, sc.track.x_end_m);
     if let Some(irr) = sc.irregularity.as_mut() {
         let prof = irr.profile(x0, x1);
-        irr.points = prof
-            .x_m
-            .iter()
-            .zip(&prof.z_m)
-            .map(|(x, z)| [x - shift_m, *z])
-            .collect();
-        irr.spectrum = None;
-        irr.file = None;
-        irr.amplitude_scale = 1.0;
+        irr.set_linear_points(
+            prof.x_m
+                .iter()
+                .zip(&prof.z_m)
+                .map(|(x, z)| [x - shift_m, *z])
+                .collect(),
+        );
     }
 }
 

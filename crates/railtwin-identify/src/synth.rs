@@ -220,7 +220,8 @@ pub struct FieldEffects {
 /// Errors of the rail profile the experiment file gives the fit, as points: the true profile
 /// shifted by `shift_m` along the rail, plus `short_wave_error` times its 1-3 m wavelength
 /// band, plus white noise of standard deviation `noise_m` at each point. The points are
-/// those of a profile given as points, else every [`PROFILE_ERROR_SPACING_M`] over the rail.
+/// those of a profile given as points, else every [`PROFILE_ERROR_SPACING_M`] over the rail;
+/// `reading` says how the fit reads them.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct ProfileError {
     /// Standard deviation of the white noise at each point, m.
@@ -229,6 +230,9 @@ pub struct ProfileError {
     pub short_wave_error: f64,
     /// Shift of the given profile along the rail, m: given(x) = true(x - shift).
     pub shift_m: f64,
+    /// How the fit reads the given points (None: linear, and a generated profile without
+    /// errors is given as its spectrum; Some: as points, with or without errors).
+    pub reading: Option<railtwin_model::Interpolation>,
 }
 
 /// Spacing of the points of an erroneous generated profile, m.
@@ -785,6 +789,7 @@ pub fn write(dir: &Path, spec: &SynthSpec, data: &SynthData) -> Result<(), Ident
             .map_err(|m| IdentifyError::bad("<synth>", "profile error", m))?;
         healthy.irregularity = Some(railtwin_model::IrregularityParams {
             points,
+            interpolation: pe.reading.unwrap_or_default(),
             ..Default::default()
         });
     }

@@ -5,6 +5,23 @@
 //! the model itself reads no files) or generated from a standard spectrum. Both end up as a
 //! [`RailProfile`]: linear interpolation between increasing positions, zero outside them.
 //!
+//! # Reading given points
+//!
+//! Given points are read linearly between them (`interpolation = "linear"`, the default) or
+//! through the natural cubic spline that passes through them (`interpolation = "cubic"`).
+//! A measured profile sampled every 0.25 m and read linearly has a kink at each point: its
+//! curvature, which the wheel's acceleration and the contact force feel, is twice the true
+//! one's RMS on a metro line's profile. The spline is continuous in slope and curvature.
+//! With second derivatives `M_i` at the points (`M_0 = M_n = 0`), spacings
+//! `h_i = x_{i+1} - x_i` and slopes `d_i = (z_{i+1} - z_i) / h_i`, the `M_i` solve the
+//! symmetric tridiagonal system
+//! `h_{i-1} M_{i-1} + 2 (h_{i-1} + h_i) M_i + h_i M_{i+1} = 6 (d_i - d_{i-1})`, and on
+//! `[x_i, x_{i+1}]`, with `t = (x - x_i) / h_i`,
+//! `z(x) = (1 - t) z_i + t z_{i+1} - h_i^2 t (1 - t) ((2 - t) M_i + (1 + t) M_{i+1}) / 6`
+//! (de Boor, *A Practical Guide to Splines*, ch. IV). The spline is sampled
+//! [`SPLINE_SAMPLES_PER_INTERVAL`] times per interval and read linearly between the samples
+//! (a wave four intervals long loses at most 0.08 % of its amplitude).
+//!
 //! # Generated profiles
 //!
 //! `z(x) = s * sum_{k=1..N} sqrt(2 S(Omega_k) dOmega) cos(Omega_k x + phi_k)` with
@@ -123,6 +140,44 @@ impl Spectrum {
     }
 }
 
+/// How given points are read between them.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub enum Interpolation {
+    /// Straight lines between the points (the default).
+    #[default]
+    #[serde(rename = "linear")]
+    Linear,
+    /// The natural cubic spline through the points (continuous slope and curvature).
+    #[serde(rename = "cubic")]
+    Cubic,
+}
+
+impl Interpolation {
+    fn is_linear(&self) -> bool {
+        *self == Interpolation::Linear
+    }
+}
+
+impl std::str::FromStr for Interpolation {
+    type Err = String;
+
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        match s {
+            "linear" => Ok(Interpolation::Linear),
+            "cubic" => Ok(Interpolation::Cubic),
+            _ => Err(format!(
+                "unknown interpolation {s:?}: allowed are linear, cubic"
+            )),
+        }
+    }
+}
+
+/// How many samples per interval of given points a cubic spline is read at, dimensionless.
+/// The samples are read linearly, like a generated profile's grid: a wave `L` intervals long
+/// loses at most `(2 pi / (16 L))^2 / 12` of its amplitude (0.08 % for `L = 4`, a 1 m wave
+/// of points every 0.25 m).
+pub const SPLINE_SAMPLES_PER_INTERVAL: usize = 16;
+
 /// The scenario's `[irregularity]` table: where the vertical rail profile comes from.
 /// Exactly one of `file`, `points` and `spectrum`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -149,6 +204,10 @@ pub struct IrregularityParams {
     pub harmonics: u32,
     /// Factor on the profile (generated or given), dimensionless.
     pub amplitude_scale: f64,
+    /// How given points (`file`, `points`) are read between them: `linear` (the default)
+    /// or `cubic` (the natural cubic spline through them).
+    #[serde(skip_serializing_if = "Interpolation::is_linear")]
+    pub interpolation: Interpolation,
 }
 
 impl Default for IrregularityParams {
@@ -162,6 +221,7 @@ impl Default for IrregularityParams {
             wavelength_max_m: 80.0,
             harmonics: 1000,
             amplitude_scale: 1.0,
+            interpolation: Interpolation::Linear,
         }
     }
 }
@@ -206,6 +266,14 @@ impl IrregularityParams {
                 bad(&format!("points[{i}]"), what.0, what.1)
             })?;
         }
+        if self.spectrum.is_some() && !self.interpolation.is_linear() {
+            return Err(bad(
+                "interpolation",
+                "\"cubic\"".into(),
+                "\"linear\" with a spectrum (a generated profile is sampled finely; the \
+                 spline reads given points)",
+            ));
+        }
         if self.spectrum.is_some() {
             let (lo, hi) = (self.wavelength_min_m, self.wavelength_max_m);
             if !(lo.is_finite() && lo >= 0.01) {
@@ -239,11 +307,68 @@ impl IrregularityParams {
         if let Some(sp) = self.spectrum {
             return generate(sp, self, x_start_m, x_end_m);
         }
-        RailProfile {
-            x_m: self.points.iter().map(|p| p[0]).collect(),
-            z_m: self.points.iter().map(|p| scale * p[1]).collect(),
+        let x_m: Vec<f64> = self.points.iter().map(|p| p[0]).collect();
+        let z_m: Vec<f64> = self.points.iter().map(|p| scale * p[1]).collect();
+        match self.interpolation {
+            Interpolation::Linear => RailProfile { x_m, z_m },
+            Interpolation::Cubic => natural_spline_samples(&x_m, &z_m, SPLINE_SAMPLES_PER_INTERVAL),
         }
     }
+
+    /// Replaces the profile by `points`, read linearly (a profile already sampled as the
+    /// model reads it: a segment's clip, a shifted or corrected profile).
+    pub fn set_linear_points(&mut self, points: Vec<[f64; 2]>) {
+        self.points = points;
+        self.spectrum = None;
+        self.file = None;
+        self.amplitude_scale = 1.0;
+        self.interpolation = Interpolation::Linear;
+    }
+}
+
+/// The natural cubic spline through `(xs, zs)` (xs strictly increasing, at least 2 points),
+/// sampled `per_interval` times per interval (the points themselves included): see the
+/// module's doc for the equations.
+fn natural_spline_samples(xs: &[f64], zs: &[f64], per_interval: usize) -> RailProfile {
+    let n = xs.len();
+    let mut m = vec![0.0; n];
+    if n > 2 {
+        // the interior second derivatives M_1 .. M_{n-2}: symmetric positive definite
+        // (diagonally dominant) tridiagonal system
+        let h: Vec<f64> = xs.windows(2).map(|w| w[1] - w[0]).collect();
+        let d: Vec<f64> = (0..n - 1).map(|i| (zs[i + 1] - zs[i]) / h[i]).collect();
+        let mut a = crate::banded::SymBanded::zeros(n - 2);
+        for k in 0..n - 2 {
+            // row k is the equation of point i = k + 1
+            a.add(k, k, 2.0 * (h[k] + h[k + 1]));
+            if k > 0 {
+                a.add(k, k - 1, h[k]);
+            }
+        }
+        let mut rhs: Vec<f64> = d.windows(2).map(|w| 6.0 * (w[1] - w[0])).collect();
+        // a strictly diagonally dominant matrix with a positive diagonal is positive
+        // definite: the factor exists for any strictly increasing xs
+        if let Some(f) = a.factor() {
+            f.solve_in_place(&mut rhs);
+            m[1..n - 1].copy_from_slice(&rhs);
+        }
+    }
+    let per = per_interval.max(1);
+    let mut x_m = Vec::with_capacity((n - 1) * per + 1);
+    let mut z_m = Vec::with_capacity((n - 1) * per + 1);
+    for i in 0..n - 1 {
+        let hi = xs[i + 1] - xs[i];
+        for s in 0..per {
+            let t = s as f64 / per as f64;
+            let lin = (1.0 - t) * zs[i] + t * zs[i + 1];
+            let bend = hi * hi * t * (1.0 - t) * ((2.0 - t) * m[i] + (1.0 + t) * m[i + 1]) / 6.0;
+            x_m.push(xs[i] + t * hi);
+            z_m.push(lin - bend);
+        }
+    }
+    x_m.push(xs[n - 1]);
+    z_m.push(zs[n - 1]);
+    RailProfile { x_m, z_m }
 }
 
 /// Checks increasing finite x and finite z; `err(i, (value, allowed))` builds the error.
@@ -501,6 +626,91 @@ mod tests {
         assert_eq!(p.at(1.0), 3.0);
         assert_eq!(p.at(2.0), 1.0);
         assert_eq!(p.at(3.0), -1.0);
+    }
+
+    /// The cubic reading of points against the function they sample: `sin(k x)` on a
+    /// whole number of half waves (its curvature is zero at both ends, as the natural
+    /// spline's is), at unevenly spaced points. The spline's error is bounded by
+    /// `5/384 h^4 max|z''''|` (Hall & Meyer 1976, for a spline whose end conditions the
+    /// function meets), the linear reading of its samples adds at most `(h/16)^2 k^2 / 8`;
+    /// the points' linear reading is off by up to `h^2 k^2 / 8`, tens of times more.
+    #[test]
+    fn a_cubic_reading_of_points_follows_the_function_they_sample() {
+        let k = std::f64::consts::PI; // a 2 m wave
+        let (x0, x1) = (0.0, 6.0);
+        // points about every 0.25 m, moved by up to +- 0.05 m (none at the ends)
+        let mut xs = vec![x0];
+        let mut i = 1;
+        while 0.25 * f64::from(i) < x1 - 0.2 {
+            let jitter = 0.05 * (1.7 * f64::from(i)).sin();
+            xs.push(0.25 * f64::from(i) + jitter);
+            i += 1;
+        }
+        xs.push(x1);
+        let h_max = xs.windows(2).map(|w| w[1] - w[0]).fold(0.0, f64::max);
+        let amp = 1e-3;
+        let z = |x: f64| amp * (k * x).sin();
+        let mut p = IrregularityParams {
+            points: xs.iter().map(|&x| [x, z(x)]).collect(),
+            interpolation: Interpolation::Cubic,
+            ..Default::default()
+        };
+        p.validate().unwrap();
+        let cubic = p.profile(x0, x1);
+        p.interpolation = Interpolation::Linear;
+        let linear = p.profile(x0, x1);
+        let bound =
+            amp * (5.0 / 384.0 * h_max.powi(4) * k.powi(4) + (h_max / 16.0).powi(2) * k * k / 8.0);
+        let (mut err_c, mut err_l) = (0.0_f64, 0.0_f64);
+        for j in 0..=6_000 {
+            let x = x0 + (x1 - x0) * f64::from(j) / 6_000.0;
+            err_c = err_c.max((cubic.at(x) - z(x)).abs());
+            err_l = err_l.max((linear.at(x) - z(x)).abs());
+        }
+        assert!(err_c <= bound, "cubic error {err_c:e} > bound {bound:e}");
+        assert!(err_l > 20.0 * err_c, "linear {err_l:e}, cubic {err_c:e}");
+        // the spline passes through every point (to the rounding of the linear reading)
+        for &x in &xs {
+            assert!((cubic.at(x) - z(x)).abs() <= 1e-15 * amp, "at x = {x}");
+        }
+        // two points: the spline is the straight line
+        let two = IrregularityParams {
+            points: vec![[0.0, 1e-3], [2.0, -1e-3]],
+            interpolation: Interpolation::Cubic,
+            ..Default::default()
+        }
+        .profile(0.0, 2.0);
+        assert!((two.at(0.5) - 0.5e-3).abs() < 1e-18, "{}", two.at(0.5));
+    }
+
+    /// `cubic` reads given points; with a spectrum it is an error naming the key. The
+    /// default is not written out (a scenario without it serializes as before).
+    #[test]
+    fn interpolation_is_checked_and_its_default_not_written() {
+        let p = IrregularityParams {
+            spectrum: Some(Spectrum::GermanLow),
+            interpolation: Interpolation::Cubic,
+            ..Default::default()
+        };
+        let e = p.validate().unwrap_err().to_string();
+        assert!(e.contains("irregularity.interpolation"), "{e}");
+        let lin = IrregularityParams {
+            points: vec![[0.0, 0.0], [1.0, 1e-3]],
+            ..Default::default()
+        };
+        let text = toml::to_string(&lin).unwrap();
+        assert!(!text.contains("interpolation"), "{text}");
+        let cubic = IrregularityParams {
+            interpolation: Interpolation::Cubic,
+            ..lin
+        };
+        let text = toml::to_string(&cubic).unwrap();
+        assert!(text.contains("interpolation = \"cubic\""), "{text}");
+        let back: IrregularityParams = toml::from_str(&text).unwrap();
+        assert_eq!(back, cubic);
+        let bad = toml::from_str::<IrregularityParams>("interpolation = \"spline\"");
+        let e = bad.unwrap_err().to_string();
+        assert!(e.contains("spline") && e.contains("cubic"), "{e}");
     }
 
     #[test]

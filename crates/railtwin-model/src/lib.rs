@@ -34,7 +34,7 @@ pub mod vehicle;
 pub mod verify;
 
 pub use error::ModelError;
-pub use irregularity::{IrregularityParams, RailProfile, Spectrum};
+pub use irregularity::{Interpolation, IrregularityParams, RailProfile, Spectrum};
 pub use scenario::{
     ContactParams, FailedFastener, FastenerStiffness, OutputParams, RailBeamTheory, RunParams,
     Scenario, TrackParams, VehicleParams,

@@ -434,6 +434,7 @@ fn synth_args() -> SynthArgs {
         profile_noise_m: None,
         profile_short_wave_error: None,
         profile_shift_m: None,
+        profile_interpolation: None,
     }
 }
 
@@ -448,7 +449,8 @@ fn synth_args() -> SynthArgs {
 /// `primary_stiffness_factor`, `primary_damping_factor`, `bogie_mass_factor`,
 /// `wheelset_mass_factor`, `hertz_factor`), a line (`line_m`, `spectrum` as `"german-low"`
 /// etc.) and the error of the rail profile given to the fit (`profile_noise_m`,
-/// `profile_short_wave_error`, `profile_shift_m`), and `pass_seed` (the seed of this pass's
+/// `profile_short_wave_error`, `profile_shift_m`, `profile_interpolation` as `"linear"` or
+/// `"cubic"`), and `pass_seed` (the seed of this pass's
 /// recorder: passes over one track with one `seed`). With `out`, also writes DIR/measurements.csv, experiment.toml and truth.json as the CLI
 /// does. Returns a dict: `time_s` (array), `columns` (list), `measured` and `clean` (dicts of
 /// arrays by column), `noise_sigma` (dict of floats), `truth` (dict).
@@ -466,7 +468,7 @@ fn synth_args() -> SynthArgs {
     data_rail_beam = None, data_pad_length_m = None, primary_stiffness_factor = None,
     primary_damping_factor = None, bogie_mass_factor = None, wheelset_mass_factor = None,
     hertz_factor = None, profile_noise_m = None, profile_short_wave_error = None,
-    profile_shift_m = None, pass_seed = None
+    profile_shift_m = None, profile_interpolation = None, pass_seed = None
 ))]
 #[allow(clippy::too_many_arguments)]
 fn synthesize<'py>(
@@ -509,6 +511,7 @@ fn synthesize<'py>(
     profile_noise_m: Option<f64>,
     profile_short_wave_error: Option<f64>,
     profile_shift_m: Option<f64>,
+    profile_interpolation: Option<&str>,
     pass_seed: Option<u64>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let mut args = synth_args();
@@ -532,6 +535,10 @@ fn synthesize<'py>(
     args.profile_noise_m = profile_noise_m;
     args.profile_short_wave_error = profile_short_wave_error;
     args.profile_shift_m = profile_shift_m;
+    args.profile_interpolation = profile_interpolation
+        .map(|s| s.parse::<railtwin_model::Interpolation>())
+        .transpose()
+        .map_err(|m| bad_input(py, format!("profile_interpolation: {m}")))?;
     args.failed = failed
         .into_iter()
         .map(|(x_m, gamma)| FailedFastener { x_m, gamma })

@@ -180,13 +180,11 @@ pub(super) fn correct_profile(sc: &mut Scenario, hats: &[ProfileHat], c: &[f64])
         .collect();
     xs.sort_by(f64::total_cmp);
     xs.dedup_by(|a, b| (*a - *b).abs() <= 1e-9);
-    irr.points = xs
-        .into_iter()
-        .map(|x| [x, prof.at(x) + correction(x)])
-        .collect();
-    irr.spectrum = None;
-    irr.file = None;
-    irr.amplitude_scale = 1.0;
+    irr.set_linear_points(
+        xs.into_iter()
+            .map(|x| [x, prof.at(x) + correction(x)])
+            .collect(),
+    );
 }
 
 /// The support parameters of the Jacobian of pass `p`: the candidates' `g`, then the global
