@@ -86,6 +86,7 @@ def synthesize(
     profile_noise_m: Optional[float] = None,
     profile_short_wave_error: Optional[float] = None,
     profile_shift_m: Optional[float] = None,
+    profile_interpolation: Optional[str] = None,
     pass_seed: Optional[int] = None,
 ) -> dict[str, Any]:
     """Synthetic measurements (`railtwin synth`, the options of the same names): keys
@@ -94,7 +95,8 @@ def synthesize(
     (`"german-low"` etc.); the data's model-form error: `model_form_error`, `data_rail_beam`
     (`"euler-bernoulli"` or `"timoshenko"`), `data_pad_length_m` and the vehicle's factors;
     the error of the profile given to the fit: `profile_noise_m`,
-    `profile_short_wave_error`, `profile_shift_m`; `pass_seed`: this pass's recorder draws.
+    `profile_short_wave_error`, `profile_shift_m`, `profile_interpolation` ("linear" or
+    "cubic"); `pass_seed`: this pass's recorder draws.
     With `out`, also writes measurements.csv, experiment.toml, truth.json."""
 
 class Detection:
