@@ -6,14 +6,16 @@ cd "$(dirname "$0")/.."
 
 echo "== formatting and lints"
 cargo fmt --all -- --check
-cargo clippy --workspace --all-targets --locked -- -D warnings
+# in the release profile: its build scripts and proc macros are then those of the test build
+# below, compiled once
+cargo clippy --workspace --all-targets --locked --release -- -D warnings
 
 echo "== Python venv (.venv)"
 if [ ! -x .venv/bin/python ]; then
     python3 -m venv .venv
 fi
-if ! .venv/bin/python -c "import fmpy, fmu_manipulation_toolbox, pytest, numpy" 2>/dev/null; then
-    .venv/bin/pip install -q fmpy fmu-manipulation-toolbox pytest numpy
+if ! .venv/bin/python -c "import fmpy, fmu_manipulation_toolbox, pytest, xdist, numpy" 2>/dev/null; then
+    .venv/bin/pip install -q fmpy fmu-manipulation-toolbox pytest pytest-xdist numpy
 fi
 # railtwin-batch (python/): validate-paper and sweeps on Dask; tests in tests/python/test_sweep.py etc.
 if ! .venv/bin/python -c "import railtwin_batch, distributed, pandas, matplotlib, tqdm" 2>/dev/null; then
@@ -59,9 +61,9 @@ t0=$(date +%s)
 PATH="$PWD/.venv/bin:$PATH" .venv/bin/pip install -q --no-build-isolation ./crates/railtwin-py
 echo "built and installed the bindings in $(( $(date +%s) - t0 )) s"
 
-echo "== Python tests (tests/python)"
+echo "== Python tests (tests/python, two worker processes, each test file on one of them)"
 set +e
-.venv/bin/python -m pytest -q --durations=15 tests/python
+.venv/bin/python -m pytest -q --durations=15 -n 2 --dist loadfile tests/python
 rc=$?
 set -e
 if [ "$rc" -eq 5 ]; then

@@ -220,6 +220,7 @@ struct RawSearch {
     robust: Option<bool>,
     discrepancy: Option<bool>,
     profile_sd_m: Option<Spanned<f64>>,
+    profile_basis: Option<crate::settings::ProfileBasis>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -588,6 +589,9 @@ fn search_settings(
             ));
         }
         field.profile_sd_m = Some(v);
+    }
+    if let Some(b) = s.profile_basis {
+        field.profile_basis = b;
     }
     Ok((threshold, method, field))
 }

@@ -57,4 +57,4 @@ pub use result::{
     Detection, FastenerEstimate, FieldReport, Identification, IdentifyResult, NuisanceEstimate,
     SensorFit,
 };
-pub use settings::FieldSettings;
+pub use settings::{FieldSettings, ProfileBasis};

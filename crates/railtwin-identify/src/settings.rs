@@ -5,11 +5,33 @@
 //! ([`crate::line`]) read them.
 
 use crate::nuisance::NuisanceSwitches;
+use serde::Deserialize;
 
-/// Spacing of the hats of a rail profile's correction (`search.profile_sd_m`), m: the
-/// correction is linear between them, so it carries wavelengths from about twice this up,
-/// those of a measured profile's error that move the on-board signals most (1-3 m).
+/// The functions a rail profile's correction is made of (`search.profile_basis`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum ProfileBasis {
+    /// Linear hats every [`PROFILE_HAT_SPACING_M`], each coefficient with the prior
+    /// `N(0, profile_sd_m^2)`: a piecewise linear correction, whose kinks the contact
+    /// force and the wheelset acceleration see as a support's change would not look.
+    Linear,
+    /// Cubic B-splines every [`PROFILE_BSPLINE_SPACING_M`], each coefficient with the prior
+    /// `N(0, 2 profile_sd_m^2)` (a knot's value is `(c_(k-1) + 4 c_k + c_(k+1)) / 6`, so
+    /// that of independent coefficients has the standard deviation `profile_sd_m`): a
+    /// correction as smooth as the profile read through a cubic spline.
+    #[default]
+    Cubic,
+}
+
+/// Spacing of the linear hats of a rail profile's correction (`search.profile_sd_m` with
+/// `search.profile_basis = "linear"`), m: the correction is linear between them, so it
+/// carries wavelengths from about twice this up, those of a measured profile's error that
+/// move the on-board signals most (1-3 m).
 pub const PROFILE_HAT_SPACING_M: f64 = 0.5;
+/// Knot spacing of the cubic B-splines of a rail profile's correction
+/// (`search.profile_basis = "cubic"`, the default), m: that of a profile measured every
+/// 0.25 m, the spacing of a track recording car's profile.
+pub const PROFILE_BSPLINE_SPACING_M: f64 = 0.25;
 /// The largest `search.profile_sd_m` accepted, m.
 pub const PROFILE_SD_MAX_M: f64 = 1e-3;
 
@@ -78,10 +100,12 @@ pub struct FieldSettings {
     pub discrepancy: bool,
     /// The standard deviation of the given rail profile's error, m (the experiment file's
     /// `search.profile_sd_m`; `None`: the profile is taken as exact). With it the fit
-    /// estimates a correction of the profile of each pass with a profile, on hats every
-    /// [`PROFILE_HAT_SPACING_M`] under the wheels' path, each with this prior
-    /// standard deviation (in-process model only).
+    /// estimates a correction of the profile of each pass with a profile, on functions
+    /// ([`ProfileBasis`]) under the wheels' path whose prior gives the corrected profile this
+    /// standard deviation at the knots (in-process model only).
     pub profile_sd_m: Option<f64>,
+    /// The functions of that correction (the experiment file's `search.profile_basis`).
+    pub profile_basis: ProfileBasis,
 }
 
 impl Default for FieldSettings {
@@ -102,6 +126,7 @@ impl Default for FieldSettings {
             support_damping: true,
             discrepancy: true,
             profile_sd_m: None,
+            profile_basis: ProfileBasis::default(),
         }
     }
 }

@@ -259,6 +259,37 @@ fn profile_sd_out_of_range() {
     }
 }
 
+/// `search.profile_basis`: cubic B-splines by default, linear hats when asked; another
+/// value is an error naming the key, its line and the values allowed.
+#[test]
+fn profile_basis_is_read_and_checked() {
+    use railtwin_identify::ProfileBasis;
+    let dir = tempfile::tempdir().unwrap();
+    let set = load(dir.path(), EXPERIMENT, CSV).unwrap();
+    assert_eq!(set.search.field.profile_basis, ProfileBasis::Cubic);
+    let with = |v: &str| {
+        EXPERIMENT.replace(
+            "x_max_m = 17.7",
+            &format!("x_max_m = 17.7\nprofile_sd_m = 5e-5\nprofile_basis = {v}"),
+        )
+    };
+    let set = load(dir.path(), &with("\"linear\""), CSV).unwrap();
+    assert_eq!(set.search.field.profile_basis, ProfileBasis::Linear);
+    assert_eq!(set.search.field.profile_sd_m, Some(5e-5));
+    bad(
+        &with("\"quintic\""),
+        CSV,
+        &[
+            "e.toml",
+            "line 28, column 17",
+            "profile_basis",
+            "quintic",
+            "linear",
+            "cubic",
+        ],
+    );
+}
+
 /// A sensor's `offset_sd` (how well its zero is known) must be a positive number in the
 /// quantity's unit; a valid one is read.
 #[test]

@@ -39,5 +39,5 @@ pub use scenario::{
     ContactParams, FailedFastener, FastenerStiffness, OutputParams, RailBeamTheory, RunParams,
     Scenario, TrackParams, VehicleParams,
 };
-pub use sensitivity::{FastenerTerm, ProfileHat, Sensitivities, SupportParam};
+pub use sensitivity::{FastenerTerm, HatShape, ProfileHat, Sensitivities, SupportParam};
 pub use simulation::{ModelState, Simulation, SolverStats, StepInfo, STATE_VERSION};

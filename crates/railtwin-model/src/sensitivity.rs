@@ -72,22 +72,52 @@ pub struct SupportParam {
     pub profile: Option<ProfileHat>,
 }
 
-/// A hat function on the rail profile: `phi(x) = max(0, 1 - |x - x_m| / half_width_m)`, m of
-/// profile (downward positive) per unit of the parameter. Hats `half_width_m` apart
-/// interpolate a correction linearly between their centres.
+/// A hat function on the rail profile, m of profile (downward positive) per unit of the
+/// parameter: linear, `phi(x) = max(0, 1 - |x - x_m| / half_width_m)` (hats `half_width_m`
+/// apart interpolate a correction linearly between their centres), or the cubic B-spline
+/// on knots `half_width_m` apart (hats that far apart make a correction that is a cubic
+/// spline, twice continuously differentiable, as a measured profile read through a cubic
+/// spline is).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ProfileHat {
     /// Centre, m.
     pub x_m: f64,
-    /// Half width, m (> 0).
+    /// Half width, m (> 0); of a cubic B-spline its knot spacing (it reaches twice as far).
     pub half_width_m: f64,
+    /// The hat's shape.
+    pub shape: HatShape,
+}
+
+/// The shape of a [`ProfileHat`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum HatShape {
+    /// Linear: `max(0, 1 - |t|)`, `t = (x - x_m) / half_width_m`.
+    #[default]
+    Linear,
+    /// The uniform cubic B-spline: `(4 - 6 t^2 + 3 |t|^3) / 6` for `|t| < 1`,
+    /// `(2 - |t|)^3 / 6` for `1 <= |t| < 2`, 0 beyond.
+    CubicBSpline,
 }
 
 impl ProfileHat {
     /// `phi(x)` at `x` (m).
     #[inline]
     pub fn at(&self, x: f64) -> f64 {
-        (1.0 - (x - self.x_m).abs() / self.half_width_m).max(0.0)
+        let t = (x - self.x_m).abs() / self.half_width_m;
+        match self.shape {
+            HatShape::Linear => (1.0 - t).max(0.0),
+            HatShape::CubicBSpline if t < 1.0 => (4.0 - 6.0 * t * t + 3.0 * t * t * t) / 6.0,
+            HatShape::CubicBSpline if t < 2.0 => (2.0 - t).powi(3) / 6.0,
+            HatShape::CubicBSpline => 0.0,
+        }
+    }
+
+    /// How far from its centre `phi` is not zero, m.
+    pub fn reach_m(&self) -> f64 {
+        match self.shape {
+            HatShape::Linear => self.half_width_m,
+            HatShape::CubicBSpline => 2.0 * self.half_width_m,
+        }
     }
 }
 
@@ -382,8 +412,8 @@ impl Sensitivities {
                     });
                 }
                 x_range = (
-                    x_range.0.min(h.x_m - h.half_width_m),
-                    x_range.1.max(h.x_m + h.half_width_m),
+                    x_range.0.min(h.x_m - h.reach_m()),
+                    x_range.1.max(h.x_m + h.reach_m()),
                 );
             }
             params.push(Param {
@@ -951,5 +981,86 @@ impl Sensitivities {
         for (p, o) in out.iter_mut().enumerate() {
             *o = self.tz[(dof, p)];
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{HatShape, ProfileHat};
+
+    /// The cubic hat is the uniform cubic B-spline: 2/3 at its centre and 1/6 at the next
+    /// knots, zero from two knots on; a row of them sums to 1 and to `x` weighted by their
+    /// centres (the B-splines reproduce linear functions); and its first and second
+    /// derivatives are continuous at the knots.
+    #[test]
+    fn a_cubic_hat_is_the_uniform_b_spline() {
+        let h = 0.25;
+        let hat = |k: i32| ProfileHat {
+            x_m: 1.0 + h * f64::from(k),
+            half_width_m: h,
+            shape: HatShape::CubicBSpline,
+        };
+        let c = hat(0);
+        for (x, want) in [
+            (1.0, 2.0 / 3.0),
+            (1.25, 1.0 / 6.0),
+            (0.75, 1.0 / 6.0),
+            (1.5, 0.0),
+            (0.3, 0.0),
+        ] {
+            assert!(
+                (c.at(x) - want).abs() < 1e-15,
+                "phi({x}) = {}, not {want}",
+                c.at(x)
+            );
+        }
+        assert_eq!(c.reach_m(), 2.0 * h);
+        let row: Vec<ProfileHat> = (-10..=10).map(hat).collect();
+        for i in 0..400 {
+            let x = 1.0 - 1.5 + 3.0 * f64::from(i) / 400.0 + 1e-3;
+            let (s0, s1) = row
+                .iter()
+                .fold((0.0, 0.0), |(a, b), r| (a + r.at(x), b + r.x_m * r.at(x)));
+            assert!((s0 - 1.0).abs() < 1e-14, "sum at {x}: {s0}");
+            assert!((s1 - x).abs() < 1e-13, "first moment at {x}: {s1}");
+        }
+        // one-sided differences of phi, phi' and phi'' on both sides of each knot
+        let e = 1e-4;
+        for knot in [-2.0, -1.0, 0.0, 1.0, 2.0] {
+            let x = 1.0 + knot * h;
+            let d1 = |x: f64| (c.at(x + e) - c.at(x - e)) / (2.0 * e);
+            let d2 = |x: f64| (c.at(x + e) - 2.0 * c.at(x) + c.at(x - e)) / (e * e);
+            let (l, r) = (x - 3.0 * e, x + 3.0 * e);
+            // phi changes by at most |phi'| 6e = 2 / (3 h) 6e between l and r
+            let allowed = 2.0 / (3.0 * h) * 6.0 * e * 1.5;
+            assert!(
+                (c.at(l) - c.at(r)).abs() < allowed,
+                "phi jumps at knot {knot}"
+            );
+            // phi' by at most |phi''| 6e = 2 / h^2 6e
+            assert!(
+                (d1(l) - d1(r)).abs() < 2.0 / (h * h) * 6.0 * e * 1.5,
+                "phi' jumps at knot {knot}: {} vs {}",
+                d1(l),
+                d1(r)
+            );
+            // phi'' changes by at most |phi'''| 6e = 3/h^3 6e over the 6e between l and r
+            let allowed = 3.0 / (h * h * h) * 6.0 * e * 1.5;
+            assert!(
+                (d2(l) - d2(r)).abs() < allowed,
+                "phi'' jumps at knot {knot}: {} vs {}",
+                d2(l),
+                d2(r)
+            );
+        }
+        // the linear hat as before
+        let lin = ProfileHat {
+            shape: HatShape::Linear,
+            ..c
+        };
+        assert_eq!(
+            (lin.at(1.0), lin.at(1.125), lin.at(1.3), lin.reach_m()),
+            (1.0, 0.5, 0.0, h)
+        );
     }
 }

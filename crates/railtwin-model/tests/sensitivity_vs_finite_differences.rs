@@ -329,7 +329,7 @@ fn support_parameter_sensitivities_match_finite_differences() {
 #[test]
 #[allow(clippy::needless_range_loop)] // p indexes the parameters of both sides
 fn profile_hat_sensitivities_match_finite_differences() {
-    use railtwin_model::{IrregularityParams, ProfileHat, SupportParam};
+    use railtwin_model::{HatShape, IrregularityParams, ProfileHat, SupportParam};
     let mut sc = small_case();
     // a smooth profile of 1 mm amplitude, given every 0.05 m
     let points: Vec<[f64; 2]> = (0..=1_300)
@@ -348,14 +348,17 @@ fn profile_hat_sensitivities_match_finite_differences() {
         ProfileHat {
             x_m: 10.0,
             half_width_m: 0.25,
+            shape: HatShape::Linear,
         },
         ProfileHat {
             x_m: 11.45,
             half_width_m: 0.25,
+            shape: HatShape::Linear,
         },
         ProfileHat {
             x_m: 0.6,
             half_width_m: 0.25,
+            shape: HatShape::Linear,
         },
     ];
     let params: Vec<SupportParam> = hats

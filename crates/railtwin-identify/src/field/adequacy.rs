@@ -234,6 +234,16 @@ pub(super) fn discrepancy_reason(d: &DiscrepancyFit) -> Option<String> {
     })
 }
 
+/// `v` in four significant figures: fixed below 1e4 and from 1e-2 (a factor, a gain),
+/// else in exponent form (a profile correction in metres, a clock offset in seconds).
+fn short(v: f64) -> String {
+    if v == 0.0 || (1e-2..1e4).contains(&v.abs()) {
+        format!("{v:.4}")
+    } else {
+        format!("{v:.3e}")
+    }
+}
+
 /// Every detector over the nuisances, the spread, the mesh rounds and the used sensors
 /// (`sensors`, with `residual_autocorrelation` filled): the [`Adequacy`] with its reasons.
 pub(super) fn assess(i: &Inputs, sensors: &[SensorFit]) -> Adequacy {
@@ -252,8 +262,12 @@ pub(super) fn assess(i: &Inputs, sensors: &[SensorFit]) -> Adequacy {
         let sd = cov_prior_sd(lay, k, i.tau_h, i.failed);
         if let Some(s) = far_from_start(&lay.names[k], i.theta0[k], i.theta[k], sd) {
             reasons.push(format!(
-                "{} moved {:.1} prior standard deviations from its start: {:.4} to {:.4} (prior sd {})",
-                s.name, s.sigmas, s.start, s.value, s.prior_sd
+                "{} moved {:.1} prior standard deviations from its start: {} to {} (prior sd {})",
+                s.name,
+                s.sigmas,
+                short(s.start),
+                short(s.value),
+                short(s.prior_sd)
             ));
             far.push(s);
         }
@@ -328,6 +342,16 @@ pub(super) fn assess(i: &Inputs, sensors: &[SensorFit]) -> Adequacy {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A profile correction in metres and a clock offset in seconds are not shown as zero.
+    #[test]
+    fn small_values_are_shown_in_exponent_form() {
+        assert_eq!(short(-3.1e-4), "-3.100e-4");
+        assert_eq!(short(7.071e-5), "7.071e-5");
+        assert_eq!(short(0.6), "0.6000");
+        assert_eq!(short(0.0), "0.0000");
+        assert_eq!(short(21800.0), "2.180e4");
+    }
     use rand::rngs::StdRng;
     use rand::SeedableRng;
     use rand_distr::{Distribution, Normal};

@@ -232,13 +232,15 @@ impl Group {
 /// coefficients from index `first` on, and the coefficients' names; `reach_m(scenario)`: how
 /// far beside a wayside sensor the vehicle still moves it, m.
 /// `speed0`, `clock0`: each pass's start speed factor and clock offset (s), where the
-/// wayside term is made orthogonal to the measured signal.
+/// wayside term is made orthogonal to the measured signal; `on_board[p]`: whether pass `p`
+/// gets terms of its on-board quantities.
 pub(super) fn groups(
     passes: &[PassData],
     mut first: usize,
     reach_m: &dyn Fn(&Scenario) -> f64,
     speed0: &[f64],
     clock0: &[f64],
+    on_board: &[bool],
 ) -> (Vec<Group>, Vec<String>) {
     let (mut out, mut names) = (Vec::new(), Vec::new());
     for (p, pd) in passes.iter().enumerate() {
@@ -249,6 +251,7 @@ pub(super) fn groups(
                 quantities.push(sensor.quantity);
             }
         }
+        quantities.retain(|q| q.is_wayside() || on_board[p]);
         for q in quantities {
             let sensors: Vec<usize> = (0..pd.sensors.len())
                 .filter(|&s| pd.active[s] && pd.sensors[s].quantity == q)
@@ -596,7 +599,14 @@ mod tests {
             vec![true; 3],
             0,
         );
-        let (gs, names) = groups(std::slice::from_ref(&pd), 7, &|_| 3.2, &[1.0], &[0.0]);
+        let (gs, names) = groups(
+            std::slice::from_ref(&pd),
+            7,
+            &|_| 3.2,
+            &[1.0],
+            &[0.0],
+            &[true],
+        );
         assert_eq!(gs.len(), 1);
         let g = &gs[0];
         assert_eq!((g.first, g.sensors.clone()), (7, vec![0, 1, 2]));

@@ -6,10 +6,11 @@
 
 use nalgebra::{DMatrix, DVector};
 use railtwin_model::rail::RailBeam;
-use railtwin_model::{ProfileHat, Scenario};
+use railtwin_model::{HatShape, ProfileHat, Scenario};
 
 use crate::experiment::{Candidate, ExperimentSet};
 use crate::nuisance::{self, NuisanceSwitches, PassPhysics};
+use crate::settings::ProfileBasis;
 
 use super::discrepancy::Group;
 use super::passes::PassData;
@@ -54,8 +55,9 @@ pub(super) struct Layout {
 }
 
 /// A correction of a pass's given rail profile: `r(x) + sum_j c_j phi_j(x)` with the hats
-/// `phi_j` ([`ProfileHat`]) every [`super::PROFILE_HAT_SPACING_M`] under the wheels' path,
-/// the coefficients `c_j` (m) at `first ..`, each with the prior `N(0, sd_m^2)`.
+/// `phi_j` ([`ProfileHat`], one [`crate::settings::ProfileBasis`]) evenly spaced under the
+/// wheels' path, the coefficients `c_j` (m) at `first ..`, each with the prior
+/// `N(0, sd_m^2)`.
 #[derive(Debug, Clone)]
 pub(super) struct ProfileCorrection {
     pub(super) first: usize,
@@ -67,6 +69,13 @@ impl ProfileCorrection {
     /// The coefficients' indices in the parameter vector.
     pub(super) fn indices(&self) -> std::ops::Range<usize> {
         self.first..self.first + self.hats.len()
+    }
+
+    /// Whether it is made of cubic B-splines ([`ProfileBasis::Cubic`]).
+    pub(super) fn is_cubic(&self) -> bool {
+        self.hats
+            .first()
+            .is_some_and(|h| h.shape == HatShape::CubicBSpline)
     }
 }
 
@@ -297,11 +306,26 @@ impl Layout {
         }
     }
 
-    /// Adds a correction of the given rail profile of every pass with one (hats every
-    /// [`super::PROFILE_HAT_SPACING_M`] from a rear wheelset's start to the front one's end,
-    /// prior sd `sd_m`), after the other parameters (before the discrepancy terms).
-    pub(super) fn add_profile_correction(&mut self, passes: &[PassData], sd_m: f64) {
-        let dx = super::PROFILE_HAT_SPACING_M;
+    /// Adds a correction of the given rail profile of every pass with one (functions of
+    /// `basis` from a rear wheelset's start to the front one's end, a B-spline's knot
+    /// further on each side, with the prior that gives the corrected profile the standard
+    /// deviation `sd_m` at the knots), after the other parameters (before the discrepancy
+    /// terms).
+    pub(super) fn add_profile_correction(
+        &mut self,
+        passes: &[PassData],
+        sd_m: f64,
+        basis: ProfileBasis,
+    ) {
+        let (dx, extra, shape, coefficient_sd_m) = match basis {
+            ProfileBasis::Linear => (super::PROFILE_HAT_SPACING_M, 0, HatShape::Linear, sd_m),
+            ProfileBasis::Cubic => (
+                super::PROFILE_BSPLINE_SPACING_M,
+                1,
+                HatShape::CubicBSpline,
+                std::f64::consts::SQRT_2 * sd_m,
+            ),
+        };
         for (p, pd) in passes.iter().enumerate() {
             let sc = &pd.scenario;
             if sc.irregularity.is_none() {
@@ -310,11 +334,15 @@ impl Layout {
             let off = sc.vehicle.wheelset_offsets_m();
             let x0 = sc.run.x_front_start_m + off[3];
             let x1 = sc.run.x_front_start_m + sc.run.distance_m;
-            let (k0, k1) = ((x0 / dx).floor() as i64, (x1 / dx).ceil() as i64);
+            let (k0, k1) = (
+                (x0 / dx).floor() as i64 - extra,
+                (x1 / dx).ceil() as i64 + extra,
+            );
             let hats: Vec<ProfileHat> = (k0..=k1)
                 .map(|k| ProfileHat {
                     x_m: k as f64 * dx,
                     half_width_m: dx,
+                    shape,
                 })
                 .collect();
             let first = self.bounds.len();
@@ -327,7 +355,11 @@ impl Layout {
                     .push(format!("profile correction m [{:.3} m] [{p}]", h.x_m));
             }
             self.n = self.bounds.len();
-            self.profile[p] = Some(ProfileCorrection { first, hats, sd_m });
+            self.profile[p] = Some(ProfileCorrection {
+                first,
+                hats,
+                sd_m: coefficient_sd_m,
+            });
         }
     }
 
@@ -456,11 +488,18 @@ impl Layout {
     }
 
     /// Adds the discrepancy terms of `passes` ([`super::discrepancy::groups`]) after the
-    /// other parameters.
+    /// other parameters; none of the on-board quantities of a pass whose profile is
+    /// corrected on cubic B-splines (their knots 0.25 m apart carry the wavelength of the
+    /// fastener spacing too, which is the on-board term's: the two would share one error).
     /// `speed0`, `clock0`: the passes' start speed factors and clock offsets, s.
     pub(super) fn add_discrepancy(&mut self, passes: &[PassData], speed0: &[f64], clock0: &[f64]) {
+        let on_board: Vec<bool> = self
+            .profile
+            .iter()
+            .map(|c| !c.as_ref().is_some_and(ProfileCorrection::is_cubic))
+            .collect();
         let (groups, names) =
-            super::discrepancy::groups(passes, self.n, &guard_length_m, speed0, clock0);
+            super::discrepancy::groups(passes, self.n, &guard_length_m, speed0, clock0, &on_board);
         for name in names {
             self.bounds.push((f64::NEG_INFINITY, f64::INFINITY));
             self.names.push(name);

@@ -74,7 +74,9 @@ use crate::result::Identification;
 
 pub use crate::result::{FieldReport, NuisanceEstimate};
 pub use crate::settings::FieldSettings;
-pub use crate::settings::{PROFILE_HAT_SPACING_M, PROFILE_SD_MAX_M};
+pub use crate::settings::{
+    ProfileBasis, PROFILE_BSPLINE_SPACING_M, PROFILE_HAT_SPACING_M, PROFILE_SD_MAX_M,
+};
 pub use signal::noise_from_data;
 
 pub(crate) use layout::guard_length_m;
@@ -142,10 +144,16 @@ pub fn identify_field(
     lay.support_damping = settings.support_damping && runner.is_none();
     if let Some(sd) = settings.profile_sd_m {
         if runner.is_none() {
-            lay.add_profile_correction(passes, sd);
+            lay.add_profile_correction(passes, sd, settings.profile_basis);
             let n: usize = lay.profile.iter().flatten().map(|c| c.hats.len()).sum();
+            let what = match settings.profile_basis {
+                ProfileBasis::Linear => format!("linear hats every {PROFILE_HAT_SPACING_M} m"),
+                ProfileBasis::Cubic => format!(
+                    "cubic B-splines every {PROFILE_BSPLINE_SPACING_M} m (no on-board discrepancy term for these passes)"
+                ),
+            };
             say(&format!(
-                "the given rail profile corrected on {n} hats every {PROFILE_HAT_SPACING_M} m (prior sd {:.3} mm)",
+                "the given rail profile corrected on {n} {what}, its sd at the knots {:.3} mm",
                 sd * 1e3
             ));
         } else {

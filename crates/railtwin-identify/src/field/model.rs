@@ -10,7 +10,9 @@ use std::sync::atomic::{AtomicU64, Ordering};
 
 use nalgebra::{DMatrix, DVector};
 use railtwin_model::rail::RailBeam;
-use railtwin_model::{FastenerStiffness, FastenerTerm, ProfileHat, Scenario, SupportParam};
+use railtwin_model::{
+    FastenerStiffness, FastenerTerm, HatShape, ProfileHat, Scenario, SupportParam,
+};
 use rayon::prelude::*;
 
 use crate::error::IdentifyError;
@@ -144,40 +146,47 @@ pub(super) fn pass_scenario(
     sc
 }
 
+/// Points per knot interval at which a correction on cubic B-splines is sampled in
+/// [`correct_profile`]: read linearly between them, the correction is off by at most
+/// `(1/32)^2` of its largest coefficient, 1e-3 of it (the profile's own cubic reading is
+/// sampled at half this density, `railtwin_model::SPLINE_SAMPLES_PER_INTERVAL`).
+const BSPLINE_SAMPLES_PER_INTERVAL: u32 = 32;
+
 /// `sc`'s rail profile with the correction `sum_j c_j phi_j` added: at its points (a
 /// generated profile's on the grid the model samples it) and at the correction's knots (the
-/// hats' centres and the outer hats' ends), the sum of both (both are linear between these
-/// points, so the corrected profile is exact). The hats are those of a
-/// [`super::layout::ProfileCorrection`]: one half width apart, in order.
+/// hats' centres and the outer hats' ends), the sum of both; linear hats are linear
+/// between these points, so the corrected profile is exact; cubic B-splines are sampled
+/// [`BSPLINE_SAMPLES_PER_INTERVAL`] times between knots as well. The hats are those of a
+/// [`super::layout::ProfileCorrection`]: evenly spaced, in order.
 pub(super) fn correct_profile(sc: &mut Scenario, hats: &[ProfileHat], c: &[f64]) {
     let (x0, x1) = (sc.track.x_start_m, sc.track.x_end_m);
     let Some(irr) = sc.irregularity.as_mut() else {
         return;
     };
-    let Some(h0) = hats.first() else {
+    let (Some(h0), Some(hn)) = (hats.first(), hats.last()) else {
         return;
     };
     let prof = irr.profile(x0, x1);
     let dx = h0.half_width_m;
     let correction = |x: f64| {
+        // the hats whose reach covers x: those within two spacings
         let k = ((x - h0.x_m) / dx).floor();
         let mut v = 0.0;
-        for j in [k, k + 1.0] {
+        for j in [k - 1.0, k, k + 1.0, k + 2.0] {
             if j >= 0.0 && (j as usize) < hats.len() {
                 v += c[j as usize] * hats[j as usize].at(x);
             }
         }
         v
     };
-    // the knots of the correction: the hats' centres and the outer hats' ends
-    let ends = [h0.x_m - dx, hats[hats.len() - 1].x_m + dx];
-    let mut xs: Vec<f64> = prof
-        .x_m
-        .iter()
-        .copied()
-        .chain(hats.iter().map(|h| h.x_m))
-        .chain(ends)
-        .collect();
+    let ends = [h0.x_m - h0.reach_m(), hn.x_m + hn.reach_m()];
+    let per = match h0.shape {
+        HatShape::Linear => 1,
+        HatShape::CubicBSpline => BSPLINE_SAMPLES_PER_INTERVAL,
+    };
+    let n_knots = ((ends[1] - ends[0]) / dx).round() as u32;
+    let knots = (0..=n_knots * per).map(|i| ends[0] + dx * f64::from(i) / f64::from(per));
+    let mut xs: Vec<f64> = prof.x_m.iter().copied().chain(knots).collect();
     xs.sort_by(f64::total_cmp);
     xs.dedup_by(|a, b| (*a - *b).abs() <= 1e-9);
     irr.set_linear_points(
@@ -789,6 +798,7 @@ impl<'a> FieldModel<'a> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::settings::ProfileBasis;
 
     /// A candidate's support scales its stiffness (and damping, if asked) on top of a factor
     /// the scenario already gives it; the scenario's failures are replaced by the supports.
@@ -835,55 +845,71 @@ mod tests {
 
     /// A corrected profile is the given one plus the hats' sum everywhere on the rail (not
     /// only at the points), for a profile given as points off the hats' grid and for a
-    /// generated one.
+    /// generated one: exactly with linear hats; with cubic B-splines within the linear
+    /// reading's error of their samples, `(delta^2 / 8) max |c''|` with `delta` the sample
+    /// spacing and `|c''| <= 4 max |c_j| / h^2` (at most four B-splines overlap, each
+    /// `|phi''| <= 1 / h^2` there on average).
     #[test]
     fn a_corrected_profile_is_the_given_one_plus_the_hats() {
         use railtwin_model::{IrregularityParams, Spectrum};
         let mut sc = Scenario::default();
         let (x0, x1) = (sc.track.x_start_m, sc.track.x_end_m);
-        let hats: Vec<ProfileHat> = (0..20)
-            .map(|k| ProfileHat {
-                x_m: 3.0 + 0.5 * f64::from(k),
-                half_width_m: 0.5,
-            })
-            .collect();
-        let c: Vec<f64> = (0..20).map(|k| 1e-5 * (f64::from(k) * 1.7).sin()).collect();
-        let sum = |x: f64| hats.iter().zip(&c).map(|(h, c)| c * h.at(x)).sum::<f64>();
-        for irr in [
-            IrregularityParams {
-                points: (0..=200)
-                    .map(|i| {
-                        let x = x0 + 0.137 + 0.3 * f64::from(i);
-                        [x, 1e-3 * (0.8 * x).sin()]
-                    })
-                    .collect(),
-                ..Default::default()
-            },
-            IrregularityParams {
-                spectrum: Some(Spectrum::GermanLow),
-                ..Default::default()
-            },
-        ] {
-            sc.irregularity = Some(irr.clone());
-            let mut corrected = sc.clone();
-            correct_profile(&mut corrected, &hats, &c);
-            corrected.validate().expect("a corrected profile is valid");
-            let (given, got) = (
-                irr.profile(x0, x1),
-                corrected
-                    .irregularity
-                    .as_ref()
-                    .expect("kept")
-                    .profile(x0, x1),
-            );
-            for i in 0..2_000 {
-                let x = 1.0 + 0.0071 * f64::from(i);
-                let want = given.at(x) + sum(x);
-                assert!(
-                    (got.at(x) - want).abs() < 1e-15,
-                    "x = {x} m: {} vs {want}",
-                    got.at(x)
+        for (shape, h) in [(HatShape::Linear, 0.5), (HatShape::CubicBSpline, 0.25)] {
+            let hats: Vec<ProfileHat> = (0..20)
+                .map(|k| ProfileHat {
+                    x_m: 3.0 + h * f64::from(k),
+                    half_width_m: h,
+                    shape,
+                })
+                .collect();
+            let c: Vec<f64> = (0..20).map(|k| 1e-5 * (f64::from(k) * 1.7).sin()).collect();
+            let sum = |x: f64| hats.iter().zip(&c).map(|(h, c)| c * h.at(x)).sum::<f64>();
+            let tol = match shape {
+                HatShape::Linear => 1e-15,
+                HatShape::CubicBSpline => {
+                    let delta = h / f64::from(BSPLINE_SAMPLES_PER_INTERVAL);
+                    delta * delta / 8.0 * 4.0 * 1e-5 / (h * h) + 1e-15
+                }
+            };
+            for irr in [
+                IrregularityParams {
+                    points: (0..=200)
+                        .map(|i| {
+                            let x = x0 + 0.137 + 0.3 * f64::from(i);
+                            [x, 1e-3 * (0.8 * x).sin()]
+                        })
+                        .collect(),
+                    ..Default::default()
+                },
+                IrregularityParams {
+                    spectrum: Some(Spectrum::GermanLow),
+                    ..Default::default()
+                },
+            ] {
+                sc.irregularity = Some(irr.clone());
+                let mut corrected = sc.clone();
+                correct_profile(&mut corrected, &hats, &c);
+                corrected.validate().expect("a corrected profile is valid");
+                let (given, got) = (
+                    irr.profile(x0, x1),
+                    corrected
+                        .irregularity
+                        .as_ref()
+                        .expect("kept")
+                        .profile(x0, x1),
                 );
+                let mut largest = 0.0f64;
+                for i in 0..2_000 {
+                    let x = 1.0 + 0.0071 * f64::from(i);
+                    let want = given.at(x) + sum(x);
+                    largest = largest.max(sum(x).abs());
+                    assert!(
+                        (got.at(x) - want).abs() < tol,
+                        "{shape:?}, x = {x} m: {} vs {want}",
+                        got.at(x)
+                    );
+                }
+                assert!(largest > 5e-6, "{shape:?}: the correction is there");
             }
         }
     }
@@ -907,8 +933,19 @@ mod tests {
     /// steps: less truncation than the model's own, so that what disagrees is the
     /// Jacobian's. Rows are weighed by their sensor's peak predicted value (a sensor's noise
     /// and so its weight in the fit scale with it), so that no unit hides another's error.
+    /// The profile's correction on linear hats ([`ProfileBasis::Linear`]).
     #[test]
     fn jacobian_matches_central_differences_of_the_prediction() {
+        jacobian_matches_central_differences(ProfileBasis::Linear);
+    }
+
+    /// The same with the profile's correction on cubic B-splines ([`ProfileBasis::Cubic`]).
+    #[test]
+    fn jacobian_matches_central_differences_with_a_cubic_correction() {
+        jacobian_matches_central_differences(ProfileBasis::Cubic);
+    }
+
+    fn jacobian_matches_central_differences(basis: ProfileBasis) {
         use crate::experiment::{Place, Quantity, Sensor};
         use crate::nuisance::NuisanceSwitches;
         use railtwin_model::{IrregularityParams, Spectrum};
@@ -997,7 +1034,7 @@ mod tests {
         }];
         let sw = NuisanceSwitches::all(true);
         let mut lay = Layout::new(&cands, cands.len(), &passes, &sw, false);
-        lay.add_profile_correction(&passes, 5e-5);
+        lay.add_profile_correction(&passes, 5e-5, basis);
         let lay = lay;
         let row_sensor: Vec<(usize, usize)> = (0..ns)
             .flat_map(|s| std::iter::repeat_n((0, s), nu))
@@ -1128,7 +1165,7 @@ mod tests {
         }
         assert!(
             off.is_empty(),
-            "Jacobian columns off the central differences of the prediction: {}",
+            "{basis:?} correction: Jacobian columns off the central differences of the prediction: {}",
             off.join("; ")
         );
     }
