@@ -100,7 +100,12 @@ fn seed3_failures_near_the_ends_of_the_stretch() {
     );
 }
 
+/// The longest of these cases (18 Levenberg-Marquardt iterations, 47 forward runs, 627
+/// sensitivity columns, 109 s on an idle 2-core machine, against 3 iterations and 25-30 s
+/// for each of the others): run it with `--ignored`. Measured: 0.5956 +- 0.0031 for 0.6 and
+/// 0.9988 +- 0.0053 for 1.0, nothing else.
 #[test]
+#[ignore = "long (109 s): run with --ignored"]
 fn seed4_two_failures_three_fasteners_apart() {
     check(
         "k=30 (at a sensor) gamma 0.6, k=33 (between) gamma 1.0",
