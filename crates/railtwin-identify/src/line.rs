@@ -1078,9 +1078,24 @@ pub fn pilot_bounds_warning(pilot_fits: &[SegmentOutcome]) -> Option<String> {
             format!("pilot {}: {}", p.plan.index, list.join(", "))
         })
         .collect();
+    let mut keys: Vec<&str> = Vec::new();
+    for h in pilot_fits.iter().flat_map(|p| &p.nuisances_at_bounds) {
+        if let Some(k) = nuisance::switch_key(&h.name).filter(|k| !keys.contains(k)) {
+            keys.push(k);
+        }
+    }
+    let hold = if keys.is_empty() {
+        String::new()
+    } else {
+        let list: Vec<String> = keys.iter().map(|k| format!("{k} = false")).collect();
+        format!(
+            "; what is known from elsewhere (the track's design or a wayside measurement for the fasteners, the train's load weighing for the car body) can be held at its stated value with [nuisance] {}",
+            list.join(", ")
+        )
+    };
     (!hits.is_empty()).then(|| {
         format!(
-            "the pass's nuisances are not what the data determine: the pilot fits left them at their bounds ({}); every segment is fitted with them, so the map inherits what they absorbed (segments.csv, detections_reliable, says how each segment fared)",
+            "the pass's nuisances are not what the data determine: the pilot fits left them at their bounds ({}); every segment is fitted with them, so the map inherits what they absorbed (segments.csv, detections_reliable, says how each segment fared){hold}",
             hits.join("; ")
         )
     })
@@ -1529,12 +1544,29 @@ mod tests {
             }],
             ..SegmentOutcome::empty(&plan_at(4))
         };
-        let w = pilot_bounds_warning(&[within, at]).expect("a warning");
+        let w = pilot_bounds_warning(&[within.clone(), at.clone()]).expect("a warning");
         assert!(
             w.contains("pilot 4: fastener stiffness factor 0.6000 (bound 0.6)"),
             "{w}"
         );
         assert!(!w.contains("pilot 1"), "{w}");
+        assert!(
+            w.ends_with("held at its stated value with [nuisance] fastener_stiffness = false"),
+            "{w}"
+        );
+        // two pilots at the stiffness's bound, one at the load's: each switch named once
+        let mut both = at.clone();
+        both.plan = plan_at(1);
+        both.nuisances_at_bounds.push(BoundHit {
+            name: "mass factor [0]".into(),
+            value: 0.8,
+            bound: 0.8,
+        });
+        let w = pilot_bounds_warning(&[both, at]).expect("a warning");
+        assert!(
+            w.ends_with("[nuisance] fastener_stiffness = false, carbody_mass = false"),
+            "{w}"
+        );
     }
 
     /// The per-km threshold is that of one km's fasteners whatever the line's length; the

@@ -116,6 +116,29 @@ impl NuisanceSwitches {
     }
 }
 
+/// The `[nuisance]` key that switches the field method's parameter named `name` (its
+/// name in the fit's parameter list and warnings: `fastener stiffness factor`, `mass factor
+/// [0]`, `gain basis 1 [0]`, `offset[u_40] [0]`, ...); None for the fasteners and the
+/// model-form terms (profile correction, discrepancy), which no switch holds.
+pub fn switch_key(name: &str) -> Option<&'static str> {
+    const KEYS: [(&str, &str); 11] = [
+        ("fastener stiffness factor", "fastener_stiffness"),
+        ("fastener damping factor", "fastener_damping"),
+        ("rail bending stiffness factor", "rail_bending"),
+        ("speed factor", "speed"),
+        ("clock offset", "clock"),
+        ("mass factor", "carbody_mass"),
+        ("wheelset mass factor", "wheelset_mass"),
+        ("hertz constant factor", "hertz"),
+        ("profile shift m", "profile_shift"),
+        ("gain basis", "gains"),
+        ("offset[", "offsets"),
+    ];
+    KEYS.iter()
+        .find(|(stem, _)| name.starts_with(stem))
+        .map(|(_, key)| *key)
+}
+
 /// Bounds of the speed factor.
 pub const SPEED_FACTOR_RANGE: (f64, f64) = (0.95, 1.05);
 /// Bounds of the clock offset, s.

@@ -672,6 +672,48 @@ mod tests {
         assert_eq!(GainBasis::new(0, vec![0, 1, 2], &q), None);
     }
 
+    /// Every parameter a switch adds maps back to that switch's key
+    /// ([`nuisance::switch_key`], which a line's warning uses to say what can be held): with
+    /// every switch on and a pass with wayside and on-board sensors and a rail profile,
+    /// switching one key off removes exactly the names that map to it; the fasteners map to
+    /// none.
+    #[test]
+    fn every_nuisance_name_maps_to_its_switch() {
+        use crate::experiment::{Place, Quantity};
+        let mut p = pass(vec![vec![1.0; 3]; 4], vec![true; 4], 0);
+        for (s, w) in [(2, 0), (3, 3)] {
+            p.sensors[s].quantity = Quantity::ContactForce;
+            p.sensors[s].place = Place::Wheelset(w);
+            p.sensors[s].column = format!("f_{w}");
+        }
+        p.scenario.irregularity = Some(railtwin_model::IrregularityParams {
+            points: vec![[0.0, 0.0], [100.0, 0.0]],
+            ..Default::default()
+        });
+        let passes = [p];
+        let names = |sw: &NuisanceSwitches| Layout::new(&cands(3), 3, &passes, sw, false).names;
+        let all = names(&NuisanceSwitches::all(true));
+        let on = toml::Value::try_from(NuisanceSwitches::all(true)).expect("a table");
+        let keys: Vec<String> = on.as_table().expect("a table").keys().cloned().collect();
+        assert_eq!(keys.len(), 11);
+        for key in &keys {
+            let mut t = on.clone();
+            t.as_table_mut()
+                .expect("a table")
+                .insert(key.clone(), toml::Value::Boolean(false));
+            let sw: NuisanceSwitches = t.try_into().expect("switches");
+            let kept = names(&sw);
+            let gone: Vec<&String> = all.iter().filter(|n| !kept.contains(n)).collect();
+            let mapped: Vec<&String> = all
+                .iter()
+                .filter(|n| nuisance::switch_key(n) == Some(key.as_str()))
+                .collect();
+            assert!(!gone.is_empty(), "{key} adds no parameter: {all:?}");
+            assert_eq!(gone, mapped, "{key}");
+        }
+        assert!(all[..3].iter().all(|n| nuisance::switch_key(n).is_none()));
+    }
+
     /// With every nuisance on: the supports first (the guard named so), then the global
     /// factors (stiffness, damping, rail bending), the pass's speed, clock (two wayside sensors), mass, one gain coefficient for
     /// the two used sensors and their offsets; the start and the priors follow the layout
