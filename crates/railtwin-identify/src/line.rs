@@ -1544,7 +1544,7 @@ mod tests {
             }],
             ..SegmentOutcome::empty(&plan_at(4))
         };
-        let w = pilot_bounds_warning(&[within.clone(), at.clone()]).expect("a warning");
+        let w = pilot_bounds_warning(&[within, at.clone()]).expect("a warning");
         assert!(
             w.contains("pilot 4: fastener stiffness factor 0.6000 (bound 0.6)"),
             "{w}"
