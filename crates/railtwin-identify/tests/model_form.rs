@@ -469,8 +469,16 @@ fn on_board_with_the_vehicle_factors() {
     });
 }
 
+/// Healthy tracks with the model-form error, wayside and on board: no detection, and the
+/// true supports within two standard deviations (against the healthy medians) for at least
+/// 90 % of the fasteners. Measured on seeds 1 to 10 (`MODEL_FORM_HEALTHY_SEEDS`), 21-43 s
+/// a fit: no detection on any of the 20; the coverage on board 1.000 on every seed,
+/// wayside 0.889-0.975 (mean 0.937), seed 9 at 0.889 (72 of 81 fasteners, one short of
+/// 90 %): not met on that seed. A calibrated 2-sd interval covers 95.4 % of 81 fasteners
+/// with a binomial sd of 2.3 %: exact standard deviations would leave a seed under 90 %
+/// with probability 0.011, a coverage of 93.7 % (the ten seeds' mean) with 0.069.
 #[test]
-#[ignore = "acceptance: 1.5 to 2 minutes per fit"]
+#[ignore = "acceptance: 1.5 to 2 minutes per fit; seed 9's wayside coverage 0.889 (see the doc comment)"]
 fn healthy_tracks_give_no_detection() {
     let mut missed = Vec::new();
     // MODEL_FORM_SIDES: "wayside", "on-board" or both (the default)

@@ -37,7 +37,9 @@
 //! The fit weighs each sensor by its robust residual scale, and the covariance counts each
 //! sensor's samples as `N / tau_int` independent ones, `tau_int` the integrated
 //! autocorrelation time of its residual: a model error leaves smooth, correlated residuals,
-//! and these inflate the standard deviations where white noise would not.
+//! and these inflate the standard deviations where white noise would not. A pass whose
+//! rail profile is corrected in the fit counts its samples as white: the correction's
+//! prior carries the profile's error into the covariance already ([`weights`]).
 //!
 //! **Dirty data.** Masked samples (NaN, empty cells) and samples outside the model run are
 //! left out and counted; spikes are down-weighted by Huber weights (iteratively reweighted
@@ -164,6 +166,7 @@ pub fn identify_field(
         lay.add_discrepancy(passes, &prep.speed0, &prep.clock0);
     }
     let lay = lay;
+    let profile_fitted: Vec<bool> = lay.profile.iter().map(Option::is_some).collect();
     let mut theta = lay.start(&prep.speed0, &prep.clock0);
     let theta0 = theta.clone();
     let model = FieldModel::of_settings(
@@ -219,7 +222,7 @@ pub fn identify_field(
             None => model.jacobian_reusing(&theta, &frozen)?,
         };
         wts.update(passes, &rows, &(&pred - &target), settings.huber);
-        let cov = covariance(&jac, &wts.covariance(&rows), &priors)?;
+        let cov = covariance(&jac, &wts.covariance(&rows, &profile_fitted), &priors)?;
         let (zt, pt) = (&mut z[..n_test], &mut p_fail[..n_test]);
         test_all(&normal, &theta, &cov, tau_h, &failed, zt, pt);
         let new_failed: Vec<bool> = (0..lay.nc).map(|k| k < n_test && z[k] > z_crit).collect();

@@ -1,7 +1,7 @@
 //! The weights of the rows: each sensor's scale (the data's noise at first, then the robust
 //! scale of its residual), Huber weights on spikes (iteratively reweighted least squares),
 //! and for the covariance each sensor's correlation time (its samples count as `N /
-//! tau_int` independent ones).
+//! tau_int` independent ones, except in a pass whose rail profile is corrected in the fit).
 
 use nalgebra::DVector;
 
@@ -48,22 +48,35 @@ impl Weights {
 
     /// The fit's weight of each row: `robust / sigma` (0 where not fitted).
     pub(super) fn fit(&self, rows: &Rows) -> DVector<f64> {
-        self.of(rows, false)
+        self.of(rows, None)
     }
 
-    /// The covariance's weight of each row: `robust / sigma / sqrt(tau_int)`.
-    pub(super) fn covariance(&self, rows: &Rows) -> DVector<f64> {
-        self.of(rows, true)
+    /// The covariance's weight of each row: `robust / sigma / sqrt(tau_int)`, and `robust /
+    /// sigma` in the passes whose rail profile is corrected in the fit (`profile_fitted[p]`).
+    ///
+    /// `N / tau_int` stands for a residual whose correlation comes from an error the fit has
+    /// no parameters for (the vehicle's, the rail's physics): that error reaches the
+    /// estimates as the residual's correlation says. A profile's error has parameters, the
+    /// correction's coefficients, and their prior carries it into the covariance; what it
+    /// leaves in the residual (smooth as well) is what those parameters could not absorb,
+    /// and counting it again through `tau_int` counts the profile's error twice. Measured on
+    /// a 300 m on-board line whose profile carries noise, a wavelength error and a shift:
+    /// with `N / tau_int` the supports' sd is 1.3 to 2.4 times their actual error (coverage
+    /// 97-100 %); counted as white their actual error is 0.79 to 1.16 times the sd (95 %).
+    pub(super) fn covariance(&self, rows: &Rows, profile_fitted: &[bool]) -> DVector<f64> {
+        self.of(rows, Some(profile_fitted))
     }
 
-    /// `robust / sigma`, divided by `sqrt(tau_int)` `with_corr`; 0 where not fitted.
-    fn of(&self, rows: &Rows, with_corr: bool) -> DVector<f64> {
+    /// `robust / sigma`, divided by `sqrt(tau_int)` in the passes not marked in
+    /// `white_passes` (`None`: in none); 0 where not fitted.
+    fn of(&self, rows: &Rows, white_passes: Option<&[bool]>) -> DVector<f64> {
         DVector::from_fn(rows.present.len(), |row, _| {
             if !rows.present[row] {
                 return 0.0;
             }
             let (p, s) = rows.sensor_of_row[row];
-            let c = if with_corr { self.corr_time[p][s] } else { 1.0 };
+            let white = white_passes.is_none_or(|w| w.get(p).copied().unwrap_or(false));
+            let c = if white { 1.0 } else { self.corr_time[p][s] };
             self.robust[row] / self.sigma[p][s] / c.sqrt()
         })
     }
@@ -115,7 +128,9 @@ mod tests {
 
     /// A residual of +-1 with one spike of 20: the scale is 1.4826 (the median absolute
     /// residual), the spike weighs `huber / e`, the rest 1, the alternating residual has a
-    /// correlation time of 1; a flagged sensor keeps its start scale and weighs 0.
+    /// correlation time of 1; a flagged sensor keeps its start scale and weighs 0; a
+    /// correlation time of 4 halves a row's covariance weight unless its pass's profile is
+    /// corrected in the fit, and never touches the fit's weight.
     #[test]
     fn robust_scale_huber_weights_and_correlation_time() {
         let n = 101;
@@ -137,7 +152,13 @@ mod tests {
         assert_eq!(wts.corr_time[0][0], 1.0);
         let w = wts.fit(&rows);
         assert!((w[0] - 1.0 / scale).abs() < 1e-12 && w[n] == 0.0);
-        assert_eq!(wts.covariance(&rows)[0], w[0]);
+        assert_eq!(wts.covariance(&rows, &[false])[0], w[0]);
+        // a residual correlated over 4 samples: the covariance counts a quarter of them,
+        // except in a pass whose profile is corrected in the fit
+        wts.corr_time[0][0] = 4.0;
+        assert!((wts.covariance(&rows, &[false])[0] - w[0] / 2.0).abs() < 1e-12);
+        assert_eq!(wts.covariance(&rows, &[true])[0], w[0]);
+        assert_eq!(wts.fit(&rows)[0], w[0]);
         // no Huber: every weight 1
         wts.update(&passes, &rows, &resid, 0.0);
         assert_eq!(wts.robust[50], 1.0);
