@@ -293,6 +293,81 @@ fn a_shifted_profile_is_found_by_the_pilots() {
     check(&r, &failed, &data);
 }
 
+/// The spec of the 300 m on-board line whose rail profile is given with the errors of a
+/// measured one: that of `railtwin synth --line-m 300 --spectrum german-low --failed
+/// 102.7:0.5 --failed 165.2:0.7 --failed 227.7:1 --failed 290.825:0.5
+/// --data-elements-per-spacing 4 --scatter-cov 0.1 --seed 1 --profile-noise-m 5e-5
+/// --profile-short-wave-error 0.2 --profile-shift-m 0.05 --profile-interpolation cubic`
+/// (docs/identify.md, "A rail profile with measurement error"): the failed fasteners
+/// scatter too, the sensors' zeros not declared.
+fn measured_profile_line(failed: &[(f64, f64)]) -> synth::SynthSpec {
+    let mut spec = synth::line_spec(300.0, failed, 1);
+    spec.declare_offset_sd = None;
+    spec.field.scatter_failed = true;
+    spec.field.profile_error = synth::ProfileError {
+        noise_m: 5e-5,
+        short_wave_error: 0.2,
+        shift_m: 0.05,
+        reading: Some(railtwin_model::Interpolation::Cubic),
+    };
+    spec
+}
+
+/// The 300 m line of [`measured_profile_line`] with its profile corrected in the fit
+/// (`profile_sd_m = 8e-5`, the given points' error), every nuisance estimated, tested at
+/// 0.01 false alarms per km (z > 4.37): the three failures that the exact profile's map
+/// finds (165.2, 227.7 and 290.825 m; the 0.5 at 102.7 m, 0.469 with its scatter, is
+/// under the threshold with the exact profile too), nothing else, and the supports'
+/// standard deviations honest: 2-sd coverage of the healthy ones at least 85 % and their
+/// median sd at most 0.07. With the residual's correlation counted on top of the
+/// correction's prior (`N / tau_int`, before) the same fit found 1 of 4, its median sd
+/// 0.080-0.120 per segment for errors of 0.062-0.102. Measured: 3 of 4 (0.341 / 0.634 /
+/// 0.997 / 0.612, z 3.7 / 5.4 / 8.6 / 4.9), no false detection, coverage 86-95 % and
+/// median sd 0.047-0.054 per segment (errors 0.055-0.071 RMS), 820 s on 2 cores.
+#[test]
+#[ignore = "acceptance: about 14 minutes on 2 cores"]
+fn a_measured_profiles_error_is_corrected_in_the_fit() {
+    let dir = tempfile::tempdir().unwrap();
+    let failed = [
+        (fastener_x(100), 0.5),
+        (fastener_x(200), 0.7),
+        (fastener_x(300), 1.0),
+        (fastener_x(401), 0.5),
+    ];
+    let (mut set, data) = make_line_with(dir.path(), measured_profile_line(&failed));
+    set.search.field.profile_sd_m = Some(8e-5);
+    let settings = LineSettings {
+        false_alarm_rate_per_km: Some(0.01),
+        ..LineSettings::default()
+    };
+    let r = line::identify_line(&set, &opts(&set), &settings, &line::Quiet).unwrap();
+    report(&r);
+    let is_failed = |x: f64| failed.iter().any(|&(xf, _)| (xf - x).abs() < 1e-6);
+    for d in &r.detections {
+        assert!(is_failed(d.x_m), "false detection at {} m", d.x_m);
+    }
+    for &(x, _) in &failed[1..] {
+        assert!(
+            r.detections.iter().any(|d| (d.x_m - x).abs() < 1e-6),
+            "the failure at {x} m is not detected"
+        );
+    }
+    let truth = &data.truth.support;
+    let mut sd = Vec::new();
+    let mut covered = 0;
+    for f in r.fasteners.iter().filter(|f| !is_failed(f.x_m)) {
+        let s = truth.iter().find(|t| (t.0 - f.x_m).abs() < 1e-6).unwrap().1;
+        covered += usize::from((f.support - s).abs() <= 2.0 * f.support_std);
+        sd.push(f.support_std);
+    }
+    let coverage = covered as f64 / sd.len() as f64;
+    sd.sort_by(f64::total_cmp);
+    let median_sd = sd[sd.len() / 2];
+    eprintln!("  healthy supports: 2-sd coverage {coverage:.3}, median sd {median_sd:.4}");
+    assert!(coverage >= 0.85, "2-sd coverage {coverage}");
+    assert!(median_sd <= 0.07, "median support sd {median_sd}");
+}
+
 /// Segmented against unsegmented on a 200 m on-board line (four segments of 50 m against
 /// one field fit of all 320 fasteners on the whole rail): the same detections, gamma within
 /// 0.01. Both fit the fasteners with the nuisances fixed at their stated values (the data
