@@ -323,9 +323,10 @@ fn measured_profile_line(failed: &[(f64, f64)]) -> synth::SynthSpec {
 /// correction's prior (`N / tau_int`, before) the same fit found 1 of 4, its median sd
 /// 0.080-0.120 per segment for errors of 0.062-0.102. Measured: 3 of 4 (0.341 / 0.634 /
 /// 0.997 / 0.612, z 3.7 / 5.4 / 8.6 / 4.9), no false detection, coverage 86-95 % and
-/// median sd 0.047-0.054 per segment (errors 0.055-0.071 RMS), 820 s on 2 cores.
+/// median sd 0.047-0.054 per segment (errors 0.055-0.071 RMS); over the line coverage 0.910,
+/// median sd 0.052; 995 s on 2 cores (`railtwin identify-line`: the same map in 820 s).
 #[test]
-#[ignore = "acceptance: about 14 minutes on 2 cores"]
+#[ignore = "acceptance: about 17 minutes on 2 cores"]
 fn a_measured_profiles_error_is_corrected_in_the_fit() {
     let dir = tempfile::tempdir().unwrap();
     let failed = [
