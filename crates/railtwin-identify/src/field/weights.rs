@@ -61,8 +61,10 @@ impl Weights {
     /// leaves in the residual (smooth as well) is what those parameters could not absorb,
     /// and counting it again through `tau_int` counts the profile's error twice. Measured on
     /// a 300 m on-board line whose profile carries noise, a wavelength error and a shift:
-    /// with `N / tau_int` the supports' sd is 1.3 to 2.4 times their actual error (coverage
-    /// 97-100 %); counted as white their actual error is 0.79 to 1.16 times the sd (95 %).
+    /// with `N / tau_int` the supports' sd is 1.2 to 1.5 times their actual error (2-sd
+    /// coverage 97-100 %) and 1 of 4 failures is found; counted as white their actual error
+    /// is 1.0 to 1.4 times the sd (86-95 %) and 3 of 4 are found, the three that the exact
+    /// profile's map finds.
     pub(super) fn covariance(&self, rows: &Rows, profile_fitted: &[bool]) -> DVector<f64> {
         self.of(rows, Some(profile_fitted))
     }
